@@ -1,0 +1,232 @@
+"""The ``vcbr`` command line. Bad input: one line on stderr, exit status 2, no traceback."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+from cbr.case import Case, Demonstration, ImageSource, VCBRError
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _demo_args(p: argparse.ArgumentParser, required: bool = True) -> None:
+    p.add_argument("--initial", required=required, help="initial-state image S_i")
+    p.add_argument("--final", required=required, help="final-state image S_f")
+
+
+def _config_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", help="YAML config (default: configs/default.yaml)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="vcbr", description="Visual case-based reasoning over skill demonstrations.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("retrieve", help="retrieve the cases most similar to a demonstration")
+    p.add_argument("library")
+    _demo_args(p)
+    p.add_argument("-k", type=int, default=1, help="how many cases (default 1)")
+    _config_arg(p)
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+
+    p = sub.add_parser("retain", help="add a labelled demonstration to a library")
+    p.add_argument("library")
+    _demo_args(p)
+    p.add_argument("--label", required=True)
+    p.add_argument("--id", help="case id (default: retained/<n>)")
+    p.add_argument("--group", help="who demonstrated (participant)")
+    p.add_argument("--objects", nargs="*", default=[], help="objects involved")
+    p.add_argument("--trajectory", help="action model CSV (header line, then x,y[,...] rows)")
+    _config_arg(p)
+
+    p = sub.add_parser("encode", help="precompute every strategy's representations (the cache)")
+    p.add_argument("library")
+    _config_arg(p)
+
+    p = sub.add_parser("info", help="describe a library and its cache")
+    p.add_argument("library")
+    _config_arg(p)
+
+    p = sub.add_parser("evaluate", help="leave-one-out evaluation under the paper's protocols")
+    p.add_argument("library")
+    _config_arg(p)
+    p.add_argument("--protocol", action="append", help="protocol YAML (repeatable; default: "
+                   "loo, aggregate, individual, analogical from configs/protocols)")
+    p.add_argument("--strategy", action="append", help="evaluate only this strategy (repeatable)")
+    p.add_argument("--label-field", help="field that counts as correct (builds a protocol)")
+    p.add_argument("--same", action="append", default=[], help="field a candidate must share")
+    p.add_argument("--differ", action="append", default=[], help="field a candidate must differ on")
+    p.add_argument("--json", dest="json_out", help="write results as JSON to this file")
+    p.add_argument("--report", help="write PNG plots and index.html to this folder")
+    p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
+
+    p = sub.add_parser("generate", help="render a synthetic demonstration library")
+    p.add_argument("kind", choices=["tabletop"])
+    p.add_argument("out")
+    p.add_argument("--seed", type=int, default=2015)
+    p.add_argument("--participants", type=int, default=9)
+    p.add_argument("--orientations", type=int, default=3)
+    p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
+    p.add_argument("--clutter", type=float, default=0.15, help="share of states with a hand in view")
+    p.add_argument("--quality", type=int, default=80, help="JPEG quality")
+
+    p = sub.add_parser("bench", help="print speed figures (ratios measured in one run)")
+    p.add_argument("--cases", type=int, default=1000, help="case memory size for comparisons")
+    p.add_argument("--repeat", type=int, default=5)
+
+    p = sub.add_parser("explain", help="draw why a case was retrieved")
+    p.add_argument("library")
+    _demo_args(p)
+    p.add_argument("--case", help="explain this case instead of the retrieved one")
+    _config_arg(p)
+    p.add_argument("--out", required=True, help="output folder")
+
+    p = sub.add_parser("meta", help="fit or describe the learned meta-selector")
+    msub = p.add_subparsers(dest="meta_command", required=True, parser_class=_Parser)
+    q = msub.add_parser("fit", help="train the learned selector from leave-one-out outcomes")
+    q.add_argument("library")
+    q.add_argument("-o", "--output", required=True, help="model file (JSON)")
+    _config_arg(q)
+    q.add_argument("--protocol", help="protocol whose outcomes train it (default: loo)")
+    q.add_argument("--feedback", action="store_true", help="add revise() feedback of the library")
+    q = msub.add_parser("show", help="describe a model file")
+    q.add_argument("model")
+    return parser
+
+
+def _open(args: argparse.Namespace):
+    from cbr.memory import CaseMemory
+
+    return CaseMemory.open(args.library, config=args.config)
+
+
+def _target(args: argparse.Namespace) -> Demonstration:
+    for key in ("initial", "final"):
+        if not Path(getattr(args, key)).is_file():
+            raise VCBRError(f"--{key}: image not found: {getattr(args, key)}")
+    demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
+    demo.initial.image, demo.final.image  # decode now, for a clear error
+    return demo
+
+
+def cmd_retrieve(args: argparse.Namespace) -> int:
+    target = _target(args)
+    memory = _open(args)
+    memory.encode_all()
+    retrieval = memory.retrieve(target, k=args.k)
+    if args.json:
+        print(json.dumps(retrieval.to_dict(), indent=2))
+        return 0
+    names = list(memory.strategies)
+    print(f"{'rank':>4}  {'case':<24} {'label':<16} {'score':>8}  " +
+          "  ".join(f"{n:>19}" for n in names))
+    for c in retrieval.candidates:
+        print(f"{c.rank:>4}  {c.case.id:<24} {c.case.label:<16} {c.score:8.3f}  " +
+              "  ".join(f"{c.scores[n]:19.3f}" for n in names))
+    return 0
+
+
+def cmd_retain(args: argparse.Namespace) -> int:
+    from cbr.library import read_trajectory
+
+    demo = _target(args)
+    memory = _open(args)
+    cid = args.id or f"retained/{len(memory) + 1:05d}"
+    traj = read_trajectory(Path(args.trajectory)) if args.trajectory else None
+    case = memory.retain(Case(demo.initial, demo.final, objects=list(args.objects), trajectory=traj,
+                              id=cid, label=args.label, group=args.group))
+    print(f"retained {case.id} ({case.label}); the library now holds {len(memory)} cases")
+    return 0
+
+
+def cmd_encode(args: argparse.Namespace) -> int:
+    memory = _open(args)
+    memory.encode_all()
+    print(f"{memory.name}: {len(memory)} cases encoded for {', '.join(memory.strategies)}")
+    return 0
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    from collections import Counter
+
+    from cbr.registry import params_hash
+
+    memory = _open(args)
+    print(f"library  {memory.name} ({memory.root})")
+    print(f"cases    {len(memory)}")
+    for label, n in sorted(Counter(c.label for c in memory.cases).items()):
+        print(f"  {label:<20} {n}")
+    groups = sorted({c.group for c in memory.cases if c.group})
+    if groups:
+        print(f"groups   {len(groups)}: {', '.join(groups)}")
+    print(f"config   {memory.config.source} (combine: {memory.config.combine.method})")
+    for name, strategy in memory.strategies.items():
+        keys = [(c.id, c.digest()) for c in memory.cases]
+        cached = len(memory.store.get_many(name, params_hash(strategy), keys))
+        print(f"  {name:<20} cached {cached}/{len(memory)}")
+    print(f"feedback {len(memory.feedback())} revise() records")
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from cbr.evaluation import run_cli
+
+    return run_cli(args)
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from cbr.tabletop import generate_library
+
+    generate_library(args.out, seed=args.seed, participants=args.participants,
+                     orientations=args.orientations, skills=args.skills, clutter=args.clutter,
+                     quality=args.quality)
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from cbr.bench import run_bench
+
+    return run_bench(n_cases=args.cases, repeat=args.repeat)
+
+
+def cmd_explain(args: argparse.Namespace) -> int:
+    from cbr.explain import explain_cli
+
+    return explain_cli(args)
+
+
+def cmd_meta(args: argparse.Namespace) -> int:
+    from meta.cli import run_meta
+
+    return run_meta(args)
+
+
+COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "encode": cmd_encode,
+            "info": cmd_info, "evaluate": cmd_evaluate, "generate": cmd_generate,
+            "bench": cmd_bench, "explain": cmd_explain, "meta": cmd_meta}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except VCBRError as exc:
+        print(f"vcbr: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        print(f"vcbr: error: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "), file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("vcbr: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,147 @@
+"""YAML configuration: which strategies run with which parameters, and how scores combine.
+
+Every key is checked: an unknown key, strategy or parameter is an error that lists the valid
+choices. ``yaml.safe_load`` only. See docs/configuration.md for every key.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from cbr.case import VCBRError
+from cbr.registry import Strategy, available, make_strategy
+
+COMBINE_METHODS = ("single", "weighted", "rrf", "selector")
+NORMALISATIONS = ("minmax", "rank", "zscore")
+DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
+
+
+def _check_keys(where: str, got: Mapping[str, Any], valid: set[str]) -> None:
+    unknown = set(got) - valid
+    if unknown:
+        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
+
+
+@dataclass(frozen=True)
+class CombineSpec:
+    """How per-strategy scores become one score per candidate.
+
+    - ``single``: the one strategy named by ``strategy`` decides.
+    - ``weighted``: scores normalised over the candidates (``normalise``) then weighted-summed.
+    - ``rrf``: reciprocal-rank fusion, sum of w / (rrf_k + rank).
+    - ``selector``: the meta-selector gives per-target weights (see docs/meta.md).
+    """
+
+    method: str = "weighted"
+    strategy: str | None = None
+    weights: dict[str, float] = field(default_factory=dict)
+    normalise: str = "minmax"
+    rrf_k: float = 10.0
+
+
+@dataclass(frozen=True)
+class Config:
+    """A parsed configuration. ``Config.load(path)``, ``Config.from_dict(doc)``, ``Config.default()``."""
+
+    strategies: dict[str, dict[str, Any]]
+    combine: CombineSpec = CombineSpec()
+    selector: dict[str, Any] = field(default_factory=dict)
+    source: str = "<dict>"
+
+    @classmethod
+    def default(cls) -> "Config":
+        return cls.load(DEFAULT_CONFIG)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Config":
+        path = Path(path)
+        if not path.is_file():
+            raise VCBRError(f"config file not found: {path}")
+        try:
+            doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+        except yaml.YAMLError as exc:
+            raise VCBRError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+        return cls.from_dict(doc, source=str(path))
+
+    @classmethod
+    def from_dict(cls, doc: Any, source: str = "<dict>") -> "Config":
+        if not isinstance(doc, dict):
+            raise VCBRError(f"{source}: a config must be a mapping")
+        _check_keys(source, doc, {"strategies", "combine", "selector"})
+        strategies = doc.get("strategies")
+        if not isinstance(strategies, dict) or not strategies:
+            raise VCBRError(f"{source}: 'strategies' must map at least one strategy name to its "
+                            f"parameters; valid names: {', '.join(sorted(available()))}")
+        parsed: dict[str, dict[str, Any]] = {}
+        for name, params in strategies.items():
+            params = {} if params is None else params
+            if not isinstance(params, dict):
+                raise VCBRError(f"{source}: strategies.{name}: parameters must be a mapping")
+            make_strategy(name, params)  # validates the name and every parameter
+            parsed[name] = dict(params)
+        combine = _parse_combine(source, doc.get("combine") or {}, list(parsed))
+        selector = doc.get("selector") or {}
+        if not isinstance(selector, dict):
+            raise VCBRError(f"{source}: 'selector' must be a mapping")
+        if combine.method == "selector" and not selector:
+            raise VCBRError(f"{source}: combine.method 'selector' needs a 'selector' section")
+        if selector:
+            from meta.selectors import validate_selector_spec  # meta depends on cbr, not back
+
+            validate_selector_spec(selector, list(parsed), source)
+        return cls(strategies=parsed, combine=combine, selector=dict(selector), source=source)
+
+    def build(self) -> dict[str, Strategy]:
+        """Fresh strategy objects, in config order."""
+        return {name: make_strategy(name, params) for name, params in self.strategies.items()}
+
+    def with_strategies(self, names: list[str]) -> "Config":
+        """A copy restricted to ``names`` (each must be configured)."""
+        missing = [n for n in names if n not in self.strategies]
+        if missing:
+            raise VCBRError(f"strategy {missing[0]!r} is not in {self.source}; "
+                            f"configured: {', '.join(self.strategies)}")
+        combine = self.combine
+        if combine.method == "single" and combine.strategy not in names:
+            combine = CombineSpec(method="single", strategy=names[0])
+        weights = {k: v for k, v in combine.weights.items() if k in names}
+        combine = CombineSpec(combine.method, combine.strategy, weights, combine.normalise,
+                              combine.rrf_k)
+        return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.source)
+
+
+def _parse_combine(source: str, doc: Any, names: list[str]) -> CombineSpec:
+    if not isinstance(doc, dict):
+        raise VCBRError(f"{source}: 'combine' must be a mapping")
+    _check_keys(f"{source}: combine", doc, {"method", "strategy", "weights", "normalise", "rrf_k"})
+    method = doc.get("method", "weighted" if len(names) > 1 else "single")
+    if method not in COMBINE_METHODS:
+        raise VCBRError(f"{source}: combine.method {method!r} is unknown; valid: {', '.join(COMBINE_METHODS)}")
+    strategy = doc.get("strategy")
+    if method == "single":
+        strategy = strategy or names[0]
+        if strategy not in names:
+            raise VCBRError(f"{source}: combine.strategy {strategy!r} is not configured; "
+                            f"configured: {', '.join(names)}")
+    weights = doc.get("weights") or {}
+    if not isinstance(weights, dict):
+        raise VCBRError(f"{source}: combine.weights must map strategy names to numbers")
+    for key, w in weights.items():
+        if key not in names:
+            raise VCBRError(f"{source}: combine.weights: {key!r} is not configured; "
+                            f"configured: {', '.join(names)}")
+        if isinstance(w, bool) or not isinstance(w, (int, float)) or w < 0:
+            raise VCBRError(f"{source}: combine.weights.{key} must be a number >= 0")
+    normalise = doc.get("normalise", "minmax")
+    if normalise not in NORMALISATIONS:
+        raise VCBRError(f"{source}: combine.normalise {normalise!r} is unknown; "
+                        f"valid: {', '.join(NORMALISATIONS)}")
+    rrf_k = doc.get("rrf_k", 10.0)
+    if isinstance(rrf_k, bool) or not isinstance(rrf_k, (int, float)) or rrf_k <= 0:
+        raise VCBRError(f"{source}: combine.rrf_k must be a number > 0")
+    return CombineSpec(method, strategy, {k: float(v) for k, v in weights.items()}, normalise,
+                       float(rrf_k))

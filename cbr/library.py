@@ -1,0 +1,211 @@
+"""Case libraries on disk: a folder with a ``cases.yaml`` manifest, validated on load.
+
+Manifest format (paths relative to the manifest's folder)::
+
+    name: tabletop
+    cases:
+      - id: box/p1/003
+        label: box-closing
+        initial: box/p1/003/initial.jpg
+        final: box/p1/003/final.jpg
+        trajectory: box/p1/003/trajectory.csv   # optional
+        group: p1                               # optional
+        objects: [box-a]                        # optional
+        skill: close                            # any further key is metadata
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+import yaml
+
+from cbr.case import Case, ImageSource, VCBRError, read_image
+
+MANIFEST = "cases.yaml"
+_RESERVED = {"id", "label", "initial", "final", "trajectory", "group", "objects",
+             "object_features", "parameters"}
+
+try:  # libyaml is much faster for libraries of tens of thousands of cases
+    _Loader: Any = yaml.CSafeLoader
+    _Dumper: Any = yaml.CSafeDumper
+except AttributeError:  # pragma: no cover - PyYAML built without libyaml
+    _Loader, _Dumper = yaml.SafeLoader, yaml.SafeDumper
+
+
+def read_trajectory(path: Path) -> np.ndarray:
+    """An action model from CSV: a header line of column names, then one row per time step."""
+    try:
+        arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise VCBRError(f"cannot read trajectory {path}: {exc}") from None
+    return arr
+
+
+def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None = None) -> None:
+    cols = list(columns) if columns else ["x", "y", "z", "gripper"][: traj.shape[1]]
+    cols += [f"c{i}" for i in range(len(cols), traj.shape[1])]
+    np.savetxt(path, traj, delimiter=",", header=",".join(cols), comments="", fmt="%.4f")
+
+
+def _inside(root: Path, rel: Any, where: str) -> Path:
+    if not isinstance(rel, str) or not rel:
+        raise VCBRError(f"{where}: must be a relative path string")
+    if os.path.isabs(rel):
+        raise VCBRError(f"{where}: path {rel!r} must be relative to the library folder")
+    path = (root / rel).resolve()
+    if not path.is_relative_to(root.resolve()):
+        raise VCBRError(f"{where}: path {rel!r} leaves the library folder")
+    return path
+
+
+def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> Case:
+    if not isinstance(entry, dict):
+        raise VCBRError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
+    cid = entry.get("id")
+    if not isinstance(cid, str) or not cid:
+        raise VCBRError(f"{MANIFEST}: case #{index + 1}: field 'id' must be a non-empty string")
+    where = f"case {cid}"
+    for key in ("label", "initial", "final"):
+        if key not in entry:
+            raise VCBRError(f"{where}: field '{key}' is missing")
+    if not isinstance(entry["label"], str) or not entry["label"]:
+        raise VCBRError(f"{where}: field 'label' must be a non-empty string")
+    group = entry.get("group")
+    if group is not None and not isinstance(group, (str, int)):
+        raise VCBRError(f"{where}: field 'group' must be a string")
+    objects = entry.get("objects", [])
+    if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
+        raise VCBRError(f"{where}: field 'objects' must be a list of strings")
+    for key in ("object_features", "parameters"):
+        if not isinstance(entry.get(key, {}), dict):
+            raise VCBRError(f"{where}: field '{key}' must be a mapping")
+    images = {}
+    for key in ("initial", "final"):
+        path = _inside(root, entry[key], f"{where}: field '{key}'")
+        if not path.is_file():
+            raise VCBRError(f"{where}: field '{key}': image {entry[key]} not found")
+        if check_images:
+            try:
+                read_image(path)
+            except VCBRError:
+                raise VCBRError(f"{where}: field '{key}': cannot decode image {entry[key]}") from None
+        images[key] = ImageSource(path)
+    traj = None
+    if entry.get("trajectory") is not None:
+        tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'")
+        if not tpath.is_file():
+            raise VCBRError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
+        try:
+            traj = read_trajectory(tpath)
+        except VCBRError as exc:
+            raise VCBRError(f"{where}: field 'trajectory': {exc}") from None
+    metadata = {k: v for k, v in entry.items() if k not in _RESERVED}
+    if traj is not None:
+        metadata["_trajectory_path"] = entry["trajectory"]
+    try:
+        return Case(images["initial"], images["final"], objects=list(objects),
+                    object_features=dict(entry.get("object_features", {})),
+                    parameters=dict(entry.get("parameters", {})), trajectory=traj,
+                    id=cid, label=entry["label"], group=None if group is None else str(group),
+                    metadata=metadata)
+    except VCBRError as exc:
+        raise VCBRError(f"{where}: {exc}") from None
+
+
+def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[str, list[Case]]:
+    """Read and validate a library folder; returns (name, cases).
+
+    Every problem raises ``VCBRError`` naming the case and the field. ``check_images`` decodes
+    each image once (an undecodable file is caught at load rather than at first retrieval).
+    """
+    root = Path(library_dir)
+    manifest = root / MANIFEST
+    if not root.is_dir():
+        raise VCBRError(f"library folder not found: {root}")
+    if not manifest.is_file():
+        raise VCBRError(f"{root} is not a case library: {MANIFEST} is missing")
+    try:
+        doc = yaml.load(manifest.read_text(encoding="utf-8"), Loader=_Loader)
+    except yaml.YAMLError as exc:
+        raise VCBRError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
+    if doc is None:
+        doc = {}
+    if not isinstance(doc, dict):
+        raise VCBRError(f"{manifest}: must be a mapping with 'name' and 'cases'")
+    unknown = set(doc) - {"name", "cases", "description"}
+    if unknown:
+        raise VCBRError(f"{manifest}: unknown key(s) {sorted(unknown)}; valid: cases, description, name")
+    entries = doc.get("cases") or []
+    if not isinstance(entries, list):
+        raise VCBRError(f"{manifest}: 'cases' must be a list")
+    cases: list[Case] = []
+    seen: set[str] = set()
+    for i, entry in enumerate(entries):
+        case = _case_from_entry(root, entry, i, check_images)
+        if case.id in seen:
+            raise VCBRError(f"case {case.id}: field 'id' is a duplicate")
+        seen.add(case.id)
+        cases.append(case)
+    return str(doc.get("name") or root.name), cases
+
+
+def case_entry(case: Case, root: Path) -> dict[str, Any]:
+    """The manifest entry of a case whose files lie inside ``root``."""
+    def rel(src: ImageSource, key: str) -> str:
+        if src.path is None:
+            raise VCBRError(f"case {case.id}: field '{key}': an in-memory image must be written "
+                            "to the library before the manifest can be saved")
+        return Path(os.path.relpath(src.path.resolve(), root.resolve())).as_posix()
+
+    entry: dict[str, Any] = {"id": case.id, "label": case.label,
+                             "initial": rel(case.initial, "initial"),
+                             "final": rel(case.final, "final")}
+    if case.metadata.get("_trajectory_path"):
+        entry["trajectory"] = case.metadata["_trajectory_path"]
+    elif case.trajectory is not None:
+        raise VCBRError(f"case {case.id}: field 'trajectory': an in-memory action model must be "
+                        "written to the library before the manifest can be saved")
+    if case.group is not None:
+        entry["group"] = case.group
+    if case.objects:
+        entry["objects"] = list(case.objects)
+    if case.object_features:
+        entry["object_features"] = dict(case.object_features)
+    if case.parameters:
+        entry["parameters"] = dict(case.parameters)
+    entry.update({k: v for k, v in case.metadata.items() if not k.startswith("_")})
+    return entry
+
+
+def write_manifest(root: Path, name: str, entries: list[dict[str, Any]]) -> None:
+    """Write ``cases.yaml`` atomically: a crash leaves either the old or the new manifest."""
+    root.mkdir(parents=True, exist_ok=True)
+    text = yaml.dump({"name": name, "cases": entries}, Dumper=_Dumper, sort_keys=False,
+                     allow_unicode=True, default_flow_style=None, width=100)
+    fd, tmp = tempfile.mkstemp(dir=root, prefix=".cases.", suffix=".yaml.tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, root / MANIFEST)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    dfd = os.open(root, os.O_RDONLY)
+    try:
+        os.fsync(dfd)
+    finally:
+        os.close(dfd)
+
+
+def save_library(library_dir: str | Path, name: str, cases: list[Case]) -> None:
+    """Save cases whose image files already lie inside ``library_dir`` as its manifest."""
+    root = Path(library_dir)
+    write_manifest(root, name, [case_entry(c, root) for c in cases])

@@ -1,0 +1,12 @@
+"""The visual retrieval strategies of visual-cbr, one module each.
+
+One job: turn a demonstration's two images into a representation and score representations
+against each other. Each strategy is a dataclass whose fields are its parameters and which
+implements ``cbr.registry.Strategy`` (``encode``, ``prepare``, ``similarity``):
+
+- ``fractal``: McGreggor & Goel's fractal transformation codes and Tversky similarity
+  (paper section 4.1; strategies/fractal.py).
+- ``sift-matching``: count of SIFT features shared with the case (section 4.2).
+- ``sift-transformation``: SIFT feature displacements S_i -> S_f compared over 7 blur levels
+  (section 4.3).
+"""

@@ -1,0 +1,363 @@
+"""Fractal strategy: the transformation S_i -> S_f as fractal codes, compared by Tversky's ratio model.
+
+Encoding (paper section 4.1; McGreggor & Goel): at each abstraction level the source image is
+cut into a grid of b x b blocks; for every block s the other image is searched for the block d
+and the dihedral transform k that minimise the photometric error ||k(s) + c - d||^2, with c the
+mean colour shift. Each best match is a code <<sx,sy>,<dx,dy>,k,c>. The search is a
+nearest-neighbour problem over mean-removed block vectors:
+
+    ||k(s)' - d'||^2 = ||s'||^2 + ||d'||^2 - 2 k(s)' . d'
+
+so one level is one matrix product (all 8 transforms of all source blocks against all candidate
+blocks) followed by an argmin, with a tiny distance term that makes the nearest of equally good
+blocks win.
+
+Features: every code yields one hashed feature per chosen combination of its fields (source
+position S, destination position D, transform K, quantised colour shift C, translation T = D - S).
+Two demonstrations compare by Tversky's ratio model on the feature multisets,
+f(X & Y) / (f(X & Y) + alpha f(X - Y) + beta f(Y - X)), per level, summed (or max) over levels.
+Batch similarity is an inverted index over the hashed features (sorted arrays, searchsorted,
+bincount): no Python loop over cases or features.
+
+See docs/fractal.md for each choice where the paper is silent.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Sequence
+
+import cv2
+import numpy as np
+
+from cbr.case import Demonstration, to_grey, to_working_size
+from cbr.registry import Representation, StrategyBase
+
+# Dihedral transforms of a square block, in the order the paper lists its six, then the two
+# diagonal reflections. Ties between transforms go to the lower index (identity first).
+TRANSFORM_NAMES = ("identity", "rot90", "rot180", "rot270", "flip-h", "flip-v", "transpose",
+                   "anti-transpose")
+TRANSFORM_SETS = {"paper": (0, 1, 2, 3, 4, 5), "dihedral": tuple(range(8))}
+INVERSE = (0, 3, 2, 1, 4, 5, 6, 7)  # rot90 <-> rot270; the reflections are their own inverse
+FIELDS = ("S", "D", "K", "C", "T")  # source pos, destination pos, transform, colour shift, translation
+
+
+def dihedral(blocks: np.ndarray, k: int) -> np.ndarray:
+    """Apply dihedral transform ``k`` to the last two (square) axes of ``blocks``.
+
+    rot90 etc. are clockwise, as in the paper; flip-h mirrors left-right, flip-v top-bottom.
+    """
+    if k == 0:
+        return blocks
+    if k == 1:
+        return np.rot90(blocks, -1, axes=(-2, -1))
+    if k == 2:
+        return np.rot90(blocks, 2, axes=(-2, -1))
+    if k == 3:
+        return np.rot90(blocks, 1, axes=(-2, -1))
+    if k == 4:
+        return blocks[..., ::-1]
+    if k == 5:
+        return blocks[..., ::-1, :]
+    if k == 6:
+        return np.swapaxes(blocks, -2, -1)
+    if k == 7:
+        return np.rot90(np.swapaxes(blocks, -2, -1), 2, axes=(-2, -1))
+    raise ValueError(f"unknown transform index {k}")
+
+
+def derive_block_sizes(width: int, height: int, levels: int, min_block: int) -> list[int]:
+    """Block size of each abstraction level, coarsest first.
+
+    Preferred: divisors of gcd(width, height) between ``min_block`` and min(width, height) / 3
+    (the coarsest grid has at least 3 blocks across), so every grid tiles the image exactly; for
+    300 x 180 these are exactly 60, 30, 20, 15, 12, 10, 6 (7 levels, the paper's count). If the
+    divisors are too few, sizes are spaced geometrically between the same bounds and the grid
+    drops the right/bottom remainder.
+    """
+    top = max(min_block, min(width, height) // 3)
+    g = math.gcd(width, height)
+    divisors = [d for d in range(min_block, top + 1) if g % d == 0]
+    if len(divisors) >= levels:
+        picks = np.unique(np.round(np.geomspace(1, len(divisors), levels)).astype(int) - 1)
+        if len(picks) == levels:
+            return sorted((divisors[i] for i in picks), reverse=True)
+        return sorted(divisors[-levels:], reverse=True) if levels <= len(divisors) else divisors
+    sizes = np.unique(np.round(np.geomspace(min_block, top, levels)).astype(int))
+    return sorted(sizes.tolist(), reverse=True)
+
+
+def _grid_blocks(img: np.ndarray, b: int) -> tuple[np.ndarray, np.ndarray]:
+    """Cut a (C, H, W) image into grid blocks: (N, C, b, b) and their top-left (x, y)."""
+    c, h, w = img.shape
+    ny, nx = h // b, w // b
+    blocks = img[:, : ny * b, : nx * b].reshape(c, ny, b, nx, b).transpose(1, 3, 0, 2, 4)
+    ys, xs = np.mgrid[0:ny, 0:nx]
+    pos = np.stack([xs.ravel() * b, ys.ravel() * b], axis=1)
+    return blocks.reshape(ny * nx, c, b, b), pos
+
+
+def _dense_blocks(img: np.ndarray, b: int, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """All b x b windows of a (C, H, W) image at ``stride``: (M, C, b, b) and their (x, y)."""
+    win = np.lib.stride_tricks.sliding_window_view(img, (b, b), axis=(1, 2))[:, ::stride, ::stride]
+    c, ny, nx = win.shape[:3]
+    blocks = np.ascontiguousarray(win.transpose(1, 2, 0, 3, 4)).reshape(ny * nx, c, b, b)
+    ys, xs = np.mgrid[0:ny, 0:nx]
+    return blocks, np.stack([xs.ravel() * stride, ys.ravel() * stride], axis=1)
+
+
+def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[int],
+                 dense_stride: int = 0, shift_gain: float = 1.0,
+                 tie_weight: float = 0.5) -> np.ndarray:
+    """Fractal codes of one level: for every grid block of ``src`` the best block of ``dst``.
+
+    ``src``/``dst`` are (C, H, W) float32. Returns an (N, 6 + C) float32 array with columns
+    sx, sy, dx, dy, k, error, c_0..c_{C-1} (positions in pixels, error = sum of squared residuals).
+    ``shift_gain`` is the colour-shift contraction gamma: c = gamma * (mean(d) - mean(k(s))).
+    """
+    src, dst = np.asarray(src, np.float32), np.asarray(dst, np.float32)
+    s_blocks, s_pos = _grid_blocks(src, b)
+    if dense_stride > 0:
+        d_blocks, d_pos = _dense_blocks(dst, b, dense_stride)
+    else:
+        d_blocks, d_pos = _grid_blocks(dst, b)
+    n, c = s_blocks.shape[:2]
+    m = d_blocks.shape[0]
+    nk = len(transforms)
+    s_mean = s_blocks.mean(axis=(2, 3), dtype=np.float32)               # (N, C)
+    d_mean = d_blocks.mean(axis=(2, 3), dtype=np.float32)               # (M, C)
+    s_c = (s_blocks - s_mean[:, :, None, None]).reshape(n, -1)
+    d_c = d_blocks - d_mean[:, :, None, None]
+    dim = s_c.shape[1]
+    # k(s) . d == s . k^-1(d): transform the candidates, so that one contiguous argmin over
+    # (N, K*M) finds transform and block at once; columns are transform-major, so exact ties
+    # go to the lower transform index (identity first)
+    d_all = np.concatenate([dihedral(d_c, INVERSE[k]).reshape(m, -1) for k in transforms])
+    cost = s_c @ d_all.T                                                 # (N, K*M)
+    cost *= -2.0
+    d_norm = np.einsum("ij,ij->i", d_all[:m], d_all[:m])
+    view = cost.reshape(n, nk, m)
+    view += d_norm[None, None, :]
+    # a contracted shift leaves b^2 (1-gamma)^2 ||mu_s - mu_d||^2 of the colour difference
+    if shift_gain != 1.0:
+        q = np.float32((b * b) * (1.0 - shift_gain) ** 2)
+        diff = s_mean[:, None, :] - d_mean[None, :, :]
+        view += (q * np.einsum("nmc,nmc->nm", diff, diff))[:, None, :]
+    # tie-break: the nearest of equally good blocks wins (at most tie_weight grey levels^2/value)
+    sp, dp = s_pos.astype(np.float32), d_pos.astype(np.float32)
+    dist = np.hypot(sp[:, None, 0] - dp[None, :, 0], sp[:, None, 1] - dp[None, :, 1])
+    tie = dist * np.float32(tie_weight * dim / math.hypot(src.shape[2], src.shape[1]))
+    view += tie[:, None, :]
+    best = cost.argmin(axis=1)
+    rows = np.arange(n)
+    kk, j = np.divmod(best, m)
+    k = np.asarray(transforms)[kk]
+    err = cost[rows, best] - tie[rows, j] + np.einsum("ij,ij->i", s_c, s_c)
+    shift = shift_gain * (d_mean[j] - s_mean)                            # (N, C)
+    out = np.empty((n, 6 + c), dtype=np.float32)
+    out[:, 0:2] = s_pos
+    out[:, 2:4] = d_pos[j]
+    out[:, 4] = k
+    out[:, 5] = np.maximum(err, 0.0)
+    out[:, 6:] = shift
+    return out
+
+
+_PRIME = np.uint64(0x100000001B3)
+_OFFSET = np.uint64(0xCBF29CE484222325)
+
+
+def _mix(h: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """FNV-1a-style mixing of int64 values into uint64 hashes (wrapping arithmetic)."""
+    with np.errstate(over="ignore"):
+        return (h ^ v.astype(np.int64).view(np.uint64)) * _PRIME
+
+
+def feature_subsets(spec: str | Sequence[str]) -> list[tuple[str, ...]]:
+    """The field combinations that become features.
+
+    ``"all"``: every non-empty subset of S, D, K, C, T except those holding S, D and T together
+    (T = D - S adds nothing to S and D): 27 features per code.
+    Or a list such as ``["K", "T", "K+C+T"]``.
+    """
+    if spec == "all":
+        subsets = []
+        for r in range(1, len(FIELDS) + 1):
+            for combo in itertools.combinations(FIELDS, r):
+                if {"S", "D", "T"} <= set(combo):
+                    continue
+                subsets.append(combo)
+        return subsets
+    if isinstance(spec, str):
+        raise ValueError(f"parameter 'features' must be 'all' or a list like ['K', 'K+C+T'], not {spec!r}")
+    out = []
+    for item in spec:
+        parts = tuple(p.strip().upper() for p in str(item).split("+"))
+        bad = [p for p in parts if p not in FIELDS]
+        if bad or not parts:
+            raise ValueError(f"parameter 'features': {item!r} must combine fields of "
+                             f"{', '.join(FIELDS)} with '+'")
+        out.append(tuple(f for f in FIELDS if f in parts))
+    return out
+
+
+def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
+                  shift_step: float, position_step: float) -> np.ndarray:
+    """Hashed features (uint64 viewed as int64) of an (N, 6 + C) code array, N * len(subsets)."""
+    if len(codes) == 0:
+        return np.empty(0, dtype=np.int64)
+    cell = b * position_step
+    sx, sy, dx, dy = (np.round(codes[:, i] / cell).astype(np.int64) for i in range(4))
+    k = codes[:, 4].astype(np.int64)
+    qc = np.round(codes[:, 6:] / shift_step).astype(np.int64)
+    c = np.zeros(len(codes), dtype=np.int64)
+    for ch in range(qc.shape[1]):  # pack per-channel shifts into one value
+        c = c * 1021 + qc[:, ch]
+    values = {"S": (sx, sy), "D": (dx, dy), "K": (k,), "C": (c,), "T": (dx - sx, dy - sy)}
+    out = []
+    for tag, combo in enumerate(subsets):
+        h = np.full(len(codes), _OFFSET, dtype=np.uint64)
+        h = _mix(h, np.full(len(codes), tag + 1, dtype=np.int64))
+        for name in combo:
+            for v in values[name]:
+                h = _mix(h, v)
+        out.append(h)
+    return np.concatenate(out).view(np.int64)
+
+
+@dataclass
+class FractalIndex:
+    """Inverted index of one level's features over all cases (sorted hash arrays)."""
+
+    hashes: np.ndarray    # sorted feature hashes over all cases
+    cases: np.ndarray     # case index of each entry
+    counts: np.ndarray    # multiplicity of the feature in that case
+    sizes: np.ndarray     # f(Y): total feature count of each case
+
+
+@dataclass
+class FractalStrategy(StrategyBase):
+    """The fractal strategy; every field is a YAML parameter (docs/fractal.md)."""
+
+    name: ClassVar[str] = "fractal"
+    version: ClassVar[str] = "1"
+
+    working_size: list = field(default_factory=lambda: [300, 180])
+    levels: int = 7
+    block_sizes: list = field(default_factory=list)
+    min_block: int = 6
+    transforms: str = "dihedral"
+    search: str = "grid"
+    stride: int = 0
+    colour: str = "grey"
+    shift_model: str = "mean"
+    contraction: float = 0.75
+    shift_step: float = 8.0
+    position_step: float = 1.0
+    features: Any = "all"
+    mutual: bool = False
+    alpha: float = 1.0
+    beta: float = 1.0
+    combine_levels: str = "sum"
+    tie_weight: float = 0.5
+
+    def __post_init__(self) -> None:
+        _choice("transforms", self.transforms, TRANSFORM_SETS)
+        _choice("search", self.search, ("grid", "dense"))
+        _choice("colour", self.colour, ("grey", "channels"))
+        _choice("shift_model", self.shift_model, ("mean", "contraction"))
+        _choice("combine_levels", self.combine_levels, ("sum", "max"))
+        if len(self.working_size) != 2 or min(self.working_size) < 16:
+            raise ValueError("parameter 'working_size' must be [width, height], each >= 16")
+        if self.levels < 1 or self.min_block < 2:
+            raise ValueError("parameters 'levels' >= 1 and 'min_block' >= 2 are required")
+        if self.shift_step <= 0 or self.position_step <= 0:
+            raise ValueError("parameters 'shift_step' and 'position_step' must be > 0")
+        if self.alpha < 0 or self.beta < 0:
+            raise ValueError("parameters 'alpha' and 'beta' must be >= 0")
+        self._subsets = feature_subsets(self.features)
+
+    # -- encoding ---------------------------------------------------------------------------
+    def sizes(self) -> list[int]:
+        if self.block_sizes:
+            return [int(b) for b in self.block_sizes]
+        w, h = self.working_size
+        return derive_block_sizes(int(w), int(h), self.levels, self.min_block)
+
+    def prepare_image(self, img: np.ndarray) -> np.ndarray:
+        """Working-size (C, H, W) float32 image: grey by luminance, or the three BGR channels."""
+        img = to_working_size(img, tuple(self.working_size))
+        if self.colour == "grey":
+            return to_grey(img).astype(np.float32)[None]
+        if img.ndim == 2:
+            img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
+        return img.astype(np.float32).transpose(2, 0, 1).copy()
+
+    def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
+        a, b = self.prepare_image(initial), self.prepare_image(final)
+        gain = 1.0 if self.shift_model == "mean" else self.contraction
+        transforms = TRANSFORM_SETS[self.transforms]
+        rep: Representation = {"block_sizes": np.array(self.sizes(), dtype=np.int32)}
+        for level, bsize in enumerate(self.sizes()):
+            stride = (self.stride or max(1, bsize // 2)) if self.search == "dense" else 0
+            codes = search_level(a, b, bsize, transforms, stride, gain, self.tie_weight)
+            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step)]
+            if self.mutual:
+                back = search_level(b, a, bsize, transforms, stride, gain, self.tie_weight)
+                feats.append(code_features(back, bsize, self._subsets, self.shift_step,
+                                           self.position_step))
+            hashes, counts = np.unique(np.concatenate(feats), return_counts=True)
+            rep[f"L{level}/codes"] = codes
+            rep[f"L{level}/hash"] = hashes
+            rep[f"L{level}/count"] = counts.astype(np.int32)
+        return rep
+
+    def encode(self, demonstration: Demonstration) -> Representation:
+        return self.encode_images(demonstration.initial.image, demonstration.final.image)
+
+    # -- similarity -------------------------------------------------------------------------
+    def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
+        index = []
+        for level in range(len(self.sizes())):
+            hs = [r[f"L{level}/hash"] for r in case_reprs]
+            cs = [r[f"L{level}/count"] for r in case_reprs]
+            lengths = np.array([len(h) for h in hs], dtype=np.int64)
+            allh = np.concatenate(hs) if hs else np.empty(0, np.int64)
+            allc = np.concatenate(cs) if cs else np.empty(0, np.int32)
+            owner = np.repeat(np.arange(len(hs)), lengths)
+            order = np.argsort(allh, kind="stable")
+            sizes = np.array([c.sum() for c in cs], dtype=np.float64)
+            index.append(FractalIndex(allh[order], owner[order], allc[order], sizes))
+        return index
+
+    def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
+        """Tversky ratio-model similarity per level: (levels, n_cases)."""
+        out = np.zeros((len(index), len(index[0].sizes) if index else 0))
+        for level, idx in enumerate(index):
+            th, tc = target[f"L{level}/hash"], target[f"L{level}/count"].astype(np.float64)
+            lo = np.searchsorted(idx.hashes, th, side="left")
+            hi = np.searchsorted(idx.hashes, th, side="right")
+            lengths = hi - lo
+            total = int(lengths.sum())
+            inter = np.zeros(len(idx.sizes))
+            if total:
+                ends = np.cumsum(lengths)
+                offs = np.arange(total) - np.repeat(ends - lengths, lengths)
+                entries = np.repeat(lo, lengths) + offs
+                contrib = np.minimum(idx.counts[entries], np.repeat(tc, lengths))
+                inter = np.bincount(idx.cases[entries], weights=contrib, minlength=len(idx.sizes))
+            fx = tc.sum()
+            denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
+            out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
+        return out
+
+    def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:
+        per_level = self.level_similarities(target_repr, prepared)
+        return per_level.sum(axis=0) if self.combine_levels == "sum" else per_level.max(axis=0)
+
+
+def _choice(name: str, value: Any, valid: Any) -> None:
+    if value not in valid:
+        raise ValueError(f"parameter {name!r} must be one of {', '.join(map(str, valid))}, not {value!r}")

@@ -1,0 +1,146 @@
+"""SIFT feature matching (paper section 4.2): retrieve the case that shares the most features.
+
+The score of a case is |(U_i & C_i) | (U_f & C_f)|: the target's initial-state features matched
+in the case's initial image plus its final-state features matched in the case's final image,
+under the matcher mode of strategies/sift.py. ``score: normalised`` divides that count by
+sqrt(|U| |C|) (U, C all features of target and case), since a raw count favours busy images.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar, Sequence
+
+import numpy as np
+
+from cbr.case import Demonstration
+from cbr.registry import Representation, StrategyBase
+from strategies.sift import (SiftFeatures, check_mode, extract, make_sift, match_pair,
+                             match_segments, verify)
+
+STATES = ("initial", "final")
+
+
+@dataclass
+class SiftIndex:
+    """All cases' descriptors of one state, concatenated (non-empty images only)."""
+
+    descriptors: np.ndarray   # (M, 128) uint8
+    points: np.ndarray        # (M, 2)
+    starts: np.ndarray        # segment start of each non-empty case
+    owners: np.ndarray        # case index of each segment
+    counts: np.ndarray        # features per case (all cases)
+
+
+@dataclass
+class SiftParamsMixin:
+    working_size: list = field(default_factory=lambda: [300, 180])
+    nfeatures: int = 400
+    n_octave_layers: int = 3
+    contrast_threshold: float = 0.04
+    edge_threshold: float = 10.0
+    sigma: float = 1.6
+    matcher: str = "ratio"
+    ratio: float = 0.8
+    ransac_threshold: float = 8.0
+    min_verify: int = 4
+
+    def _sift(self):
+        check_mode(self.matcher)
+        if not 0 < self.ratio <= 1:
+            raise ValueError("parameter 'ratio' must be in (0, 1]")
+        if self.nfeatures < 0:
+            raise ValueError("parameter 'nfeatures' must be >= 0 (0: no limit)")
+        return make_sift(self.nfeatures, self.n_octave_layers, self.contrast_threshold,
+                         self.edge_threshold, self.sigma)
+
+    def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
+        return extract(self._sift(), img, self.working_size, blur)
+
+    def match(self, a: SiftFeatures, b: SiftFeatures) -> tuple[np.ndarray, np.ndarray]:
+        return match_pair(a, b, self.matcher, self.ratio, self.ransac_threshold, self.min_verify)
+
+
+@dataclass
+class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
+    """SIFT feature matching; every field is a YAML parameter (docs/sift.md)."""
+
+    name: ClassVar[str] = "sift-matching"
+    version: ClassVar[str] = "1"
+    score: str = "count"
+
+    def __post_init__(self) -> None:
+        self._sift()
+        if self.score not in ("count", "normalised"):
+            raise ValueError(f"parameter 'score' must be count or normalised, not {self.score!r}")
+
+    def encode(self, demonstration: Demonstration) -> Representation:
+        rep: Representation = {}
+        for state, src in zip(STATES, (demonstration.initial, demonstration.final)):
+            f = self.features(src.image)
+            rep[f"{state}/points"] = f.points
+            rep[f"{state}/descriptors"] = f.descriptors
+        return rep
+
+    @staticmethod
+    def state_features(rep: Representation, state: str) -> SiftFeatures:
+        return SiftFeatures(rep[f"{state}/points"], rep[f"{state}/descriptors"])
+
+    def prepare(self, case_reprs: Sequence[Representation]) -> dict[str, SiftIndex]:
+        index = {}
+        for state in STATES:
+            descs = [r[f"{state}/descriptors"] for r in case_reprs]
+            pts = [r[f"{state}/points"] for r in case_reprs]
+            counts = np.array([len(d) for d in descs], dtype=np.int64)
+            owners = np.nonzero(counts)[0]
+            starts = np.concatenate([[0], np.cumsum(counts[owners])[:-1]]).astype(np.int64)
+            index[state] = SiftIndex(
+                np.concatenate(descs) if descs else np.zeros((0, 128), np.uint8),
+                np.concatenate(pts) if pts else np.zeros((0, 2), np.float32),
+                starts if len(owners) else np.zeros(0, np.int64), owners, counts)
+        return index
+
+    def match_counts(self, target: Representation, index: dict[str, SiftIndex],
+                     mode: str | None = None) -> dict[str, np.ndarray]:
+        """Matched-feature count of every case, per state, under ``mode`` (default: matcher)."""
+        mode = mode or self.matcher
+        out = {}
+        for state in STATES:
+            idx = index[state]
+            n_cases = len(idx.counts)
+            counts = np.zeros(n_cases)
+            q = self.state_features(target, state)
+            if len(q) and len(idx.owners):
+                m = match_segments(q.descriptors, idx.descriptors, idx.starts, self.ratio)
+                keep = np.ones(len(m.query), bool) if mode == "paper" else m.ratio_ok
+                qi, bj, seg = m.query[keep], m.base[keep], m.segment[keep]
+                if mode == "verified":
+                    inlier = np.zeros(len(qi), bool)
+                    order = np.argsort(seg, kind="stable")
+                    bounds = np.searchsorted(seg[order], np.arange(len(idx.owners) + 1))
+                    for s in np.nonzero(np.diff(bounds) >= max(2, self.min_verify))[0]:
+                        sel = order[bounds[s]:bounds[s + 1]]
+                        inlier[sel] = verify(q.points[qi[sel]], idx.points[bj[sel]],
+                                             self.ransac_threshold, self.min_verify)
+                    seg = seg[inlier]
+                counts = np.bincount(idx.owners[seg], minlength=n_cases).astype(np.float64)
+            out[state] = counts
+        return out
+
+    def similarity(self, target_repr: Representation, prepared: dict[str, SiftIndex]) -> np.ndarray:
+        counts = self.match_counts(target_repr, prepared)
+        total = counts["initial"] + counts["final"]
+        if self.score == "count":
+            return total
+        n_target = sum(len(target_repr[f"{s}/points"]) for s in STATES)
+        n_case = prepared["initial"].counts + prepared["final"].counts
+        denom = np.sqrt(float(n_target) * n_case)
+        return np.divide(total, denom, out=np.zeros_like(total), where=denom > 0)
+
+    def diagnose(self, rep: Representation) -> list[str]:
+        notes = []
+        for state in STATES:
+            if len(rep[f"{state}/points"]) == 0:
+                notes.append(f"sift-matching: the {state} image has no SIFT features; "
+                             f"it can match nothing")
+        return notes

@@ -1,0 +1,175 @@
+"""SIFT feature transformation (paper section 4.3): compare how features move from S_i to S_f.
+
+Each demonstration's S_i features are matched to its own S_f features (the matcher of
+strategies/sift.py); a match is a transformation <<sx, sy>, theta, l>: start position, angle
+and length of the displacement. Two transformations differ by
+
+    diff = w_loc * |start_u - start_c| + w_ang * angle(theta_u, theta_c) + w_len * |l_u - l_c|
+
+with start positions divided by the image width and height, the angle wrapped to [0, pi] and
+divided by pi, and lengths divided by the image diagonal, so each term lies in [0, 1] (the
+location term in [0, sqrt 2]). For every target transformation the closest case transformation
+counts; their sum is the distance at one blur level. Levels: normalised box filter whose kernel
+doubles per level (1, 2, 4, ... px). ``combine_levels: min`` takes a case's smallest distance at
+any level (the paper's pseudo-code), ``sum`` adds the levels. Similarity = 1 / (1 + distance / n),
+n the target's mean transformation count over its non-empty levels: a positive constant per
+target, so the ranking is exactly the distance ranking.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar, Sequence
+
+import numpy as np
+
+from cbr.case import Demonstration
+from cbr.registry import Representation, StrategyBase
+from strategies.sift import nearest_collapse
+from strategies.sift_matching import SiftParamsMixin
+
+_CHUNK = 1 << 22
+
+
+def transformations(src: np.ndarray, dst: np.ndarray, width: float, height: float) -> np.ndarray:
+    """(m, 4) float32 rows <sx/W, sy/H, theta, l/diagonal> of matched point pairs."""
+    d = dst.astype(np.float64) - src.astype(np.float64)
+    out = np.empty((len(src), 4), dtype=np.float32)
+    out[:, 0] = src[:, 0] / width
+    out[:, 1] = src[:, 1] / height
+    out[:, 2] = np.arctan2(d[:, 1], d[:, 0])
+    out[:, 3] = np.hypot(d[:, 0], d[:, 1]) / math.hypot(width, height)
+    return out
+
+
+@dataclass
+class TransformationIndex:
+    transforms: np.ndarray   # (M, 4) all non-empty cases' transformations of one level
+    starts: np.ndarray       # segment start per non-empty case
+    owners: np.ndarray       # case index per segment
+    n_cases: int
+
+
+@dataclass
+class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
+    """SIFT feature transformations; every field is a YAML parameter (docs/sift.md)."""
+
+    name: ClassVar[str] = "sift-transformation"
+    version: ClassVar[str] = "1"
+    blur_levels: int = 7
+    w_loc: float = 1.0
+    w_ang: float = 1.0
+    w_len: float = 1.0
+    combine_levels: str = "min"
+
+    def __post_init__(self) -> None:
+        self._sift()
+        if self.blur_levels < 1:
+            raise ValueError("parameter 'blur_levels' must be >= 1")
+        if min(self.w_loc, self.w_ang, self.w_len) < 0:
+            raise ValueError("weights w_loc, w_ang, w_len must be >= 0")
+        if self.combine_levels not in ("min", "sum"):
+            raise ValueError(f"parameter 'combine_levels' must be min or sum, not {self.combine_levels!r}")
+
+    @property
+    def max_diff(self) -> float:
+        """The largest possible diff: the cost of a target transformation with no partner."""
+        return self.w_loc * math.sqrt(2.0) + self.w_ang + self.w_len
+
+    def encode(self, demonstration: Demonstration) -> Representation:
+        w, h = (float(v) for v in self.working_size)
+        rep: Representation = {}
+        for level in range(self.blur_levels):
+            blur = 2 ** level
+            fi = self.features(demonstration.initial.image, blur)
+            ff = self.features(demonstration.final.image, blur)
+            qi, bj = self.match(fi, ff)
+            rep[f"L{level}/t"] = transformations(fi.points[qi], ff.points[bj], w, h)
+            rep[f"L{level}/src"] = fi.points[qi]
+            rep[f"L{level}/dst"] = ff.points[bj]
+            rep[f"L{level}/features"] = np.array([len(fi), len(ff)], dtype=np.int32)
+            if level == 0:
+                rep["collapse"] = np.array(nearest_collapse(fi, ff), dtype=np.int32)
+        return rep
+
+    def prepare(self, case_reprs: Sequence[Representation]) -> list[TransformationIndex]:
+        out = []
+        for level in range(self.blur_levels):
+            ts = [r[f"L{level}/t"] for r in case_reprs]
+            counts = np.array([len(t) for t in ts], dtype=np.int64)
+            owners = np.nonzero(counts)[0]
+            starts = np.concatenate([[0], np.cumsum(counts[owners])[:-1]]).astype(np.int64)
+            allt = np.concatenate(ts) if ts else np.zeros((0, 4), np.float32)
+            out.append(TransformationIndex(allt, starts if len(owners) else starts[:0], owners,
+                                           len(case_reprs)))
+        return out
+
+    def level_distances(self, target: Representation,
+                        index: list[TransformationIndex]) -> np.ndarray:
+        """Distance of the target to every case at every level: (levels, n_cases); NaN where
+        the target has no transformation at that level."""
+        n_cases = index[0].n_cases if index else 0
+        out = np.full((self.blur_levels, n_cases), np.nan)
+        for level, idx in enumerate(index):
+            tu = target[f"L{level}/t"]
+            if len(tu) == 0:
+                continue
+            # a case without transformations: every target transformation costs max_diff
+            dist = np.full(n_cases, self.max_diff * len(tu))
+            if len(idx.owners):
+                dist[idx.owners] = self._segment_sums(tu, idx)
+            out[level] = dist
+        return out
+
+    def _segment_sums(self, tu: np.ndarray, idx: TransformationIndex) -> np.ndarray:
+        ends = np.append(idx.starts[1:], len(idx.transforms))
+        per_chunk = max(1, _CHUNK // len(tu))
+        sums = np.empty(len(idx.starts))
+        ux, uy, ua, ul = (tu[:, i][:, None] for i in range(4))
+        s0 = 0
+        while s0 < len(idx.starts):
+            s1 = s0 + 1
+            while s1 < len(idx.starts) and ends[s1] - idx.starts[s0] <= per_chunk:
+                s1 += 1
+            lo, hi = int(idx.starts[s0]), int(ends[s1 - 1])
+            tc = idx.transforms[lo:hi]
+            loc = np.hypot(ux - tc[:, 0], uy - tc[:, 1])
+            ang = np.abs(ua - tc[:, 2])
+            np.minimum(ang, np.float32(2 * math.pi) - ang, out=ang)
+            diff = loc
+            diff *= np.float32(self.w_loc)
+            diff += np.float32(self.w_ang / math.pi) * ang
+            diff += np.float32(self.w_len) * np.abs(ul - tc[:, 3])
+            mins = np.minimum.reduceat(diff, idx.starts[s0:s1] - lo, axis=1)  # (n, segments)
+            sums[s0:s1] = mins.sum(axis=0)
+            s0 = s1
+        return sums
+
+    def similarity(self, target_repr: Representation,
+                   prepared: list[TransformationIndex]) -> np.ndarray:
+        per_level = self.level_distances(target_repr, prepared)
+        n_cases = per_level.shape[1]
+        valid = ~np.isnan(per_level[:, 0]) if n_cases else np.zeros(self.blur_levels, bool)
+        if not valid.any():  # no transformation at any level: nothing to compare, all equal
+            return np.zeros(n_cases)
+        d = per_level[valid]
+        distance = d.min(axis=0) if self.combine_levels == "min" else d.sum(axis=0)
+        n_ref = np.mean([len(target_repr[f"L{lv}/t"]) for lv in np.nonzero(valid)[0]])
+        return 1.0 / (1.0 + distance / n_ref)
+
+    def diagnose(self, rep: Representation) -> list[str]:
+        notes = []
+        n_i, n_f = (int(v) for v in rep["L0/features"])
+        if n_i == 0 or n_f == 0:
+            notes.append(f"sift-transformation: {'S_i' if n_i == 0 else 'S_f'} has no SIFT "
+                         "features; no transformation can be built")
+        queries, hit = (int(v) for v in rep["collapse"])
+        if queries >= 4 and hit <= 2:
+            notes.append(f"sift-transformation: all {queries} S_i features map onto {hit} S_f "
+                         "feature(s); the transformations do not reflect the skill")
+        empty = [lv for lv in range(self.blur_levels) if len(rep[f"L{lv}/t"]) == 0]
+        if len(empty) == self.blur_levels:
+            notes.append("sift-transformation: no transformation at any blur level; every case "
+                         "scores the same")
+        return notes

@@ -1,0 +1,70 @@
+"""Shared fixtures: small synthetic libraries written to tmp folders, and a toy strategy."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import ClassVar
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from cbr.case import Demonstration
+from cbr.registry import BUILTINS, StrategyBase
+
+
+@dataclass
+class HistogramStrategy(StrategyBase):
+    """Test-only strategy: grey histograms of S_i and S_f, compared by histogram intersection."""
+
+    name: ClassVar[str] = "test-histogram"
+    version: ClassVar[str] = "1"
+    bins: int = 16
+
+    def encode(self, demonstration: Demonstration):
+        out = {}
+        for key, src in (("i", demonstration.initial), ("f", demonstration.final)):
+            img = src.image if src.image.ndim == 2 else cv2.cvtColor(src.image, cv2.COLOR_BGR2GRAY)
+            h = np.histogram(img, bins=self.bins, range=(0, 256))[0].astype(np.float64)
+            out[key] = h / h.sum()
+        return out
+
+    def similarity(self, target_repr, prepared):
+        return np.array([np.minimum(target_repr["i"], r["i"]).sum() +
+                         np.minimum(target_repr["f"], r["f"]).sum() for r in prepared])
+
+
+BUILTINS.setdefault("test-histogram", "tests.conftest:HistogramStrategy")
+TOY_CONFIG = {"strategies": {"test-histogram": {}}}
+
+
+def scene(seed: int, brightness: int, shift: int = 0, size=(180, 300)) -> np.ndarray:
+    """A textured image whose overall brightness carries the 'skill'."""
+    rng = np.random.default_rng(seed)
+    img = np.clip(rng.normal(brightness, 12, size + (3,)), 0, 255).astype(np.uint8)
+    cv2.rectangle(img, (40 + shift, 40), (120 + shift, 120), (200, 80, 40), -1)
+    return img
+
+
+def write_library(root: Path, n_per_label: int = 3, name: str = "toy") -> Path:
+    """A library of two labels: 'dark' demos get darker, 'bright' demos get brighter."""
+    entries = []
+    for label, (b0, b1) in {"dark": (140, 60), "bright": (60, 160)}.items():
+        for i in range(n_per_label):
+            cid = f"{label}/{i:03d}"
+            folder = root / label / f"{i:03d}"
+            folder.mkdir(parents=True, exist_ok=True)
+            cv2.imwrite(str(folder / "initial.png"), scene(i, b0))
+            cv2.imwrite(str(folder / "final.png"), scene(100 + i, b1, shift=20))
+            entries.append({"id": cid, "label": label, "initial": f"{label}/{i:03d}/initial.png",
+                            "final": f"{label}/{i:03d}/final.png", "group": f"p{i % 2}",
+                            "objects": [f"{label}-thing"], "skill": label[:2]})
+    (root / "cases.yaml").write_text(yaml.safe_dump({"name": name, "cases": entries}, sort_keys=False))
+    return root
+
+
+@pytest.fixture
+def toy_library(tmp_path: Path) -> Path:
+    return write_library(tmp_path / "lib")

@@ -1,0 +1,91 @@
+"""The vcbr command line: real subprocesses, one-line errors with exit status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import yaml
+
+from tests.conftest import scene
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def _plugin_dir() -> Path:
+    """A dist-info that registers the test-only strategy through the entry-point group."""
+    import tempfile
+
+    root = Path(tempfile.mkdtemp(prefix="vcbr-plugin-"))
+    info = root / "vcbr_test_plugin-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: vcbr-test-plugin\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text(
+        "[visual_cbr.strategies]\ntest-histogram = tests.conftest:HistogramStrategy\n")
+    return root
+
+
+PLUGIN_DIR = _plugin_dir()
+
+
+def vcbr(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess:
+    env = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "cbr.cli", *map(str, args)], capture_output=True,
+                          text=True, cwd=cwd, env=env)
+
+
+def _toy_config(tmp_path: Path) -> Path:
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text(yaml.safe_dump({"strategies": {"test-histogram": {}}}))
+    return cfg
+
+
+def _images(tmp_path: Path, b0: int, b1: int) -> tuple[Path, Path]:
+    si, sf = tmp_path / f"si{b0}.png", tmp_path / f"sf{b1}.png"
+    cv2.imwrite(str(si), scene(71, b0))
+    cv2.imwrite(str(sf), scene(72, b1, shift=20))
+    return si, sf
+
+
+def test_help_lists_the_commands():
+    out = vcbr("--help")
+    assert out.returncode == 0
+    for cmd in ("retrieve", "retain", "encode", "info", "evaluate", "generate", "bench", "explain", "meta"):
+        assert cmd in out.stdout
+
+
+def test_retrieve_retain_encode_info(toy_library, tmp_path):
+    cfg = _toy_config(tmp_path)
+    si, sf = _images(tmp_path, 140, 60)
+    out = vcbr("encode", toy_library, "--config", cfg)
+    assert out.returncode == 0, out.stderr
+    out = vcbr("retrieve", toy_library, "--initial", si, "--final", sf, "-k", "2", "--config", cfg, "--json")
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout)
+    assert [c["label"] for c in doc["candidates"]] == ["dark", "dark"]
+    out = vcbr("retain", toy_library, "--initial", si, "--final", sf, "--label", "dark",
+               "--id", "dark/cli", "--config", cfg)
+    assert out.returncode == 0 and "7 cases" in out.stdout
+    out = vcbr("info", toy_library, "--config", cfg)
+    assert out.returncode == 0 and "cases    7" in out.stdout and "cached 7/7" in out.stdout
+
+
+def test_bad_input_is_one_line_exit_2(toy_library, tmp_path):
+    cfg = _toy_config(tmp_path)
+    si, sf = _images(tmp_path, 140, 60)
+    cases = [
+        ("retrieve", tmp_path / "nolib", "--initial", si, "--final", sf),
+        ("retrieve", toy_library, "--initial", tmp_path / "none.png", "--final", sf, "--config", cfg),
+        ("retrieve", toy_library, "--initial", si, "--final", sf, "--config", tmp_path / "no.yaml"),
+        ("retrieve", toy_library, "--initial", si),
+        ("retain", toy_library, "--initial", si, "--final", sf, "--label", "x", "--id", "dark/000", "--config", cfg),
+        ("nonsense",),
+    ]
+    for args in cases:
+        out = vcbr(*args)
+        assert out.returncode == 2, (args, out.stderr)
+        lines = out.stderr.strip().splitlines()
+        assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr, (args, out.stderr)
