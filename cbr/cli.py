@@ -75,7 +75,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--orientations", type=int, default=3)
     p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
     p.add_argument("--clutter", type=float, default=0.15, help="share of states with a hand in view")
-    p.add_argument("--quality", type=int, default=80, help="JPEG quality")
+    p.add_argument("--quality", type=int, default=75, help="JPEG quality")
 
     p = sub.add_parser("bench", help="print speed figures (ratios measured in one run)")
     p.add_argument("--cases", type=int, default=1000, help="case memory size for comparisons")

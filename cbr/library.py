@@ -189,6 +189,7 @@ def write_manifest(root: Path, name: str, entries: list[dict[str, Any]]) -> None
                      allow_unicode=True, default_flow_style=None, width=100)
     fd, tmp = tempfile.mkstemp(dir=root, prefix=".cases.", suffix=".yaml.tmp")
     try:
+        os.fchmod(fd, 0o644)  # mkstemp creates 0600; a manifest is meant to be shared
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
             fh.flush()

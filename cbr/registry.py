@@ -134,7 +134,8 @@ def make_strategy(name: str, params: Mapping[str, Any] | None = None) -> Strateg
                             f"valid: {', '.join(sorted(fields))}")
         defaults = cls()
         for key, value in params.items():
-            params[key] = _coerce(name, key, value, getattr(defaults, key))
+            if fields[key].type not in ("Any", Any):  # Any: the strategy checks it itself
+                params[key] = _coerce(name, key, value, getattr(defaults, key))
     try:
         strategy = cls(**params)
     except (TypeError, ValueError) as exc:

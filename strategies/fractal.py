@@ -227,14 +227,135 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
     return np.concatenate(out).view(np.int64)
 
 
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+
+
+@dataclass
+class HashTable:
+    """Open-addressing (linear probing) map from int64 feature hashes to vocabulary ids.
+
+    A vectorised replacement for ``searchsorted`` over millions of hashes: a lookup is one or
+    two random reads per query instead of ~23 binary-search steps.
+    """
+
+    keys: np.ndarray
+    values: np.ndarray   # vocabulary id, -1 = empty slot
+    shift: np.uint64
+    max_probe: int
+
+    @classmethod
+    def build(cls, hashes: np.ndarray) -> "HashTable":
+        bits = max(4, int(np.ceil(np.log2(max(1, 2 * len(hashes))))))
+        size = 1 << bits
+        keys = np.zeros(size, dtype=np.int64)
+        values = np.full(size, -1, dtype=np.int64)
+        shift = np.uint64(64 - bits)
+        pending = np.arange(len(hashes))
+        slots = cls._slot(hashes, shift)
+        probe = 0
+        while len(pending):
+            s = slots[pending]
+            free = values[s] < 0
+            values[s[free]] = pending[free]          # among rivals for a slot, one write wins
+            won = np.zeros(len(pending), bool)
+            won[free] = values[s[free]] == pending[free]
+            keys[s[won]] = hashes[pending[won]]
+            pending = pending[~won]
+            slots[pending] = (slots[pending] + 1) & (size - 1)
+            probe += 1
+        return cls(keys, values, shift, probe)
+
+    @staticmethod
+    def _slot(h: np.ndarray, shift: np.uint64) -> np.ndarray:
+        with np.errstate(over="ignore"):
+            return ((h.view(np.uint64) * _GOLDEN) >> shift).astype(np.int64)
+
+    def lookup(self, queries: np.ndarray) -> np.ndarray:
+        """Vocabulary id of each query, -1 where absent."""
+        out = np.full(len(queries), -1, dtype=np.int64)
+        active = np.arange(len(queries))
+        slots = self._slot(queries, self.shift)
+        mask = len(self.keys) - 1
+        for _ in range(self.max_probe + 1):
+            if not len(active):
+                break
+            s = slots[active]
+            v = self.values[s]
+            hit = (v >= 0) & (self.keys[s] == queries[active])
+            out[active[hit]] = v[hit]
+            go_on = (v >= 0) & ~hit
+            active = active[go_on]
+            slots[active] = (s[go_on] + 1) & mask
+        return out
+
+
 @dataclass
 class FractalIndex:
-    """Inverted index of one level's features over all cases (sorted hash arrays)."""
+    """One level's features over all cases, in two tiers.
 
-    hashes: np.ndarray    # sorted feature hashes over all cases
-    cases: np.ndarray     # case index of each entry
-    counts: np.ndarray    # multiplicity of the feature in that case
-    sizes: np.ndarray     # f(Y): total feature count of each case
+    Frequent features (in at least ``dense_fraction`` of the cases: static background codes,
+    common transforms and shifts) are a dense (features x cases) uint16 count matrix, so their
+    share of the intersection is one gather, minimum and column sum; the rest is an inverted
+    index (entries sorted by vocabulary id) that a target touches only where it has a feature.
+    """
+
+    vocab: HashTable         # feature hash -> vocabulary id
+    dense_row: np.ndarray    # per vocabulary id: its row in ``dense``, or -1
+    dense: np.ndarray        # (frequent features, cases) uint16 counts
+    starts: np.ndarray       # per vocabulary id: first entry in the rare arrays (len V + 1)
+    rare_cases: np.ndarray   # case of each rare entry
+    rare_counts: np.ndarray  # count of each rare entry
+    sizes: np.ndarray        # f(Y): total feature count of each case
+
+
+def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
+                dense_fraction: float) -> FractalIndex:
+    n = len(hashes)
+    lengths = np.array([len(h) for h in hashes], dtype=np.int64)
+    allh = np.concatenate(hashes) if n else np.empty(0, np.int64)
+    allc = np.concatenate(counts).astype(np.int64) if n else np.empty(0, np.int64)
+    owner = np.repeat(np.arange(n), lengths)
+    vocab, inverse, df = np.unique(allh, return_inverse=True, return_counts=True)
+    frequent = df >= max(2, math.ceil(dense_fraction * n))
+    dense_row = np.full(len(vocab), -1, dtype=np.int64)
+    dense_row[frequent] = np.arange(int(frequent.sum()))
+    dense = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
+    sel = frequent[inverse]
+    dense[dense_row[inverse[sel]], owner[sel]] = np.minimum(allc[sel], 65535)
+    rare = ~sel
+    order = np.argsort(inverse[rare], kind="stable")
+    rare_ids = inverse[rare][order]
+    starts = np.searchsorted(rare_ids, np.arange(len(vocab) + 1))
+    sizes = np.array([c.sum() for c in counts], dtype=np.float64)
+    return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, owner[rare][order],
+                        allc[rare][order], sizes)
+
+
+def intersections(index: FractalIndex, hashes: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """f(X & Y) = sum over features of min(count in X, count in Y), for every case Y."""
+    n = len(index.sizes)
+    inter = np.zeros(n)
+    if len(hashes) == 0:
+        return inter
+    pos = index.vocab.lookup(hashes)
+    known = pos >= 0
+    ids, tc = pos[known], counts[known].astype(np.int64)
+    rows = index.dense_row[ids]
+    dense = rows >= 0
+    if dense.any():
+        block = index.dense[rows[dense]]                                  # (k, cases)
+        np.minimum(block, tc[dense][:, None].astype(np.uint16), out=block)
+        inter += block.sum(axis=0, dtype=np.int32)
+    ids, tc = ids[~dense], tc[~dense]
+    lo, hi = index.starts[ids], index.starts[ids + 1]
+    lengths = hi - lo
+    total = int(lengths.sum())
+    if total:
+        ends = np.cumsum(lengths)
+        entries = np.repeat(lo - (ends - lengths), lengths) + np.arange(total)
+        contrib = np.minimum(index.rare_counts[entries], np.repeat(tc, lengths))
+        inter += np.bincount(index.rare_cases[entries], weights=contrib, minlength=n)
+    return inter
 
 
 @dataclass
@@ -262,6 +383,7 @@ class FractalStrategy(StrategyBase):
     beta: float = 1.0
     combine_levels: str = "sum"
     tie_weight: float = 0.5
+    dense_fraction: float = 0.1
 
     def __post_init__(self) -> None:
         _choice("transforms", self.transforms, TRANSFORM_SETS)
@@ -319,36 +441,17 @@ class FractalStrategy(StrategyBase):
 
     # -- similarity -------------------------------------------------------------------------
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
-        index = []
-        for level in range(len(self.sizes())):
-            hs = [r[f"L{level}/hash"] for r in case_reprs]
-            cs = [r[f"L{level}/count"] for r in case_reprs]
-            lengths = np.array([len(h) for h in hs], dtype=np.int64)
-            allh = np.concatenate(hs) if hs else np.empty(0, np.int64)
-            allc = np.concatenate(cs) if cs else np.empty(0, np.int32)
-            owner = np.repeat(np.arange(len(hs)), lengths)
-            order = np.argsort(allh, kind="stable")
-            sizes = np.array([c.sum() for c in cs], dtype=np.float64)
-            index.append(FractalIndex(allh[order], owner[order], allc[order], sizes))
-        return index
+        return [build_index([r[f"L{lv}/hash"] for r in case_reprs],
+                            [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction)
+                for lv in range(len(self.sizes()))]
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
         """Tversky ratio-model similarity per level: (levels, n_cases)."""
         out = np.zeros((len(index), len(index[0].sizes) if index else 0))
         for level, idx in enumerate(index):
-            th, tc = target[f"L{level}/hash"], target[f"L{level}/count"].astype(np.float64)
-            lo = np.searchsorted(idx.hashes, th, side="left")
-            hi = np.searchsorted(idx.hashes, th, side="right")
-            lengths = hi - lo
-            total = int(lengths.sum())
-            inter = np.zeros(len(idx.sizes))
-            if total:
-                ends = np.cumsum(lengths)
-                offs = np.arange(total) - np.repeat(ends - lengths, lengths)
-                entries = np.repeat(lo, lengths) + offs
-                contrib = np.minimum(idx.counts[entries], np.repeat(tc, lengths))
-                inter = np.bincount(idx.cases[entries], weights=contrib, minlength=len(idx.sizes))
-            fx = tc.sum()
+            th, tc = target[f"L{level}/hash"], target[f"L{level}/count"]
+            inter = intersections(idx, th, tc)
+            fx = float(tc.sum())
             denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
             out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
         return out

@@ -165,7 +165,7 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
             notes.append(f"sift-transformation: {'S_i' if n_i == 0 else 'S_f'} has no SIFT "
                          "features; no transformation can be built")
         queries, hit = (int(v) for v in rep["collapse"])
-        if queries >= 4 and hit <= 2:
+        if queries >= 4 and hit <= max(2, queries // 8):  # most S_i features share few targets
             notes.append(f"sift-transformation: all {queries} S_i features map onto {hit} S_f "
                          "feature(s); the transformations do not reflect the skill")
         empty = [lv for lv in range(self.blur_levels) if len(rep[f"L{lv}/t"]) == 0]
