@@ -76,6 +76,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
     p.add_argument("--clutter", type=float, default=0.15, help="share of states with a hand in view")
     p.add_argument("--quality", type=int, default=75, help="JPEG quality")
+    p.add_argument("--jitter", type=float, default=1.0,
+                   help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
 
     p = sub.add_parser("bench", help="print speed figures (ratios measured in one run)")
     p.add_argument("--cases", type=int, default=1000, help="case memory size for comparisons")
@@ -186,7 +188,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
     generate_library(args.out, seed=args.seed, participants=args.participants,
                      orientations=args.orientations, skills=args.skills, clutter=args.clutter,
-                     quality=args.quality)
+                     quality=args.quality, jitter=args.jitter)
     return 0
 
 

@@ -29,6 +29,7 @@ from cbr.progress import progress
 PROTOCOL_DIR = Path(__file__).resolve().parent.parent / "configs" / "protocols"
 DEFAULT_PROTOCOLS = ("loo", "aggregate", "individual", "analogical")
 ENSEMBLE = "ensemble"
+ORACLE = "oracle"
 PAPER_TABLE1 = {"aggregate": {"fractal": 100.0, "sift-matching": 100.0, "sift-transformation": 91.7},
                 "individual": {"fractal": 87.0, "sift-matching": 100.0, "sift-transformation": 35.2},
                 "analogical": {"fractal": 65.3, "sift-matching": 93.8, "sift-transformation": 84.5}}
@@ -247,6 +248,8 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
         per: dict[str, list[Outcome]] = {n: [] for n in names}
         if ensemble and len(names) > 1:
             per[ENSEMBLE] = []
+        if len(names) > 1:
+            per[ORACLE] = []
         skipped = []
         for row, t in enumerate(targets):
             cand = np.nonzero(mask[row])[0]
@@ -260,6 +263,9 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
                 weights = weights_fn(t, cand) if weights_fn else None
                 fused = fuse(sub, memory.config.combine, weights)
                 per[ENSEMBLE].append(rank_outcome(fused, cand, labels, t, ids))
+            if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection
+                singles = [per[n][-1] for n in names]
+                per[ORACLE].append(next((o for o in singles if o.correct), singles[0]))
         results.append(ProtocolResult(protocol, memory.name,
                                       [StrategyResult(n, o) for n, o in per.items()], skipped))
     return results
@@ -318,12 +324,15 @@ def run_cli(args) -> int:
                               same=tuple(args.same), differ=tuple(args.differ))]
     else:
         protocols = [Protocol.load(p) for p in (args.protocol or DEFAULT_PROTOCOLS)]
+    memory.encode_all(names)
+    matrices = score_matrices(memory, names)
     weights_fn = None
     if memory.config.combine.method == "selector" and not args.no_ensemble:
         from meta.evaluation import selector_weights_fn
 
-        weights_fn = selector_weights_fn(memory, protocols)
-    results = evaluate(memory, protocols, names, ensemble=not args.no_ensemble, weights_fn=weights_fn)
+        weights_fn = selector_weights_fn(memory, matrices, names)
+    results = evaluate(memory, protocols, names, ensemble=not args.no_ensemble, matrices=matrices,
+                       weights_fn=weights_fn)
     print(format_table(results))
     if args.json_out:
         docs = [r.to_dict() for r in results]

@@ -347,8 +347,13 @@ class CaseMemory:
         if label is not None:
             per_strategy = {n: self.case(cid).label == label
                             for n, cid in retrieval.strategy_best.items()}
+        signals = retrieval.signals
+        if not signals:  # the learned meta-selector trains on feedback: keep the target's signals
+            from meta.signals import signals_of
+
+            signals = signals_of(self, target)
         record = {"strategy_best": retrieval.strategy_best, "strategy_correct": per_strategy,
-                  "signals": retrieval.signals, "retrieved_label": best.label}
+                  "signals": signals, "retrieved_label": best.label}
         self.store.add_feedback(target.digest(), best.id, bool(correct), label, record)
         if retain_as is not None:
             if label is None:

@@ -282,8 +282,10 @@ def participant_style(rng: np.random.Generator, index: int) -> dict:
             "noise": float(rng.uniform(1.2, 2.4))}
 
 
-def finish(canvas: np.ndarray, style: dict, rng: np.random.Generator, jitter: bool) -> np.ndarray:
-    """Lighting, camera pose (offset, roll, tilt, jitter), reduction, sensor noise."""
+def finish(canvas: np.ndarray, style: dict, rng: np.random.Generator, jitter: float) -> np.ndarray:
+    """Lighting, camera pose (offset, roll, tilt, jitter), reduction, sensor noise.
+
+    ``jitter``: the camera moves by up to this many pixels (and jitter * 0.3 degrees of roll)."""
     yy, xx = np.mgrid[0:CH, 0:CW].astype(np.float32)
     gx, gy = style["gradient"]
     light = style["gain"] * (1 + gx * (xx / CW - 0.5) * 2 + gy * (yy / CH - 0.5) * 2)
@@ -291,8 +293,10 @@ def finish(canvas: np.ndarray, style: dict, rng: np.random.Generator, jitter: bo
     light = light * (1 - 0.35 * r2)  # vignetting
     canvas = canvas * light[:, :, None] * style["tint"][None, None, :]
     dx, dy, roll = style["camera"]
-    if jitter:
-        dx, dy, roll = dx + rng.uniform(-2, 2) * SS, dy + rng.uniform(-2, 2) * SS, roll + rng.uniform(-0.6, 0.6)
+    if jitter > 0:
+        dx += rng.uniform(-jitter, jitter) * SS
+        dy += rng.uniform(-jitter, jitter) * SS
+        roll += rng.uniform(-0.3, 0.3) * jitter
     src = np.float32([[0, 0], [CW, 0], [CW, CH], [0, CH]])
     dst = src + style["tilt"]
     persp = cv2.getPerspectiveTransform(src, dst)
@@ -398,7 +402,7 @@ def trajectory(rng: np.random.Generator, grasp: np.ndarray, place: np.ndarray, n
     return np.array(out)
 
 
-def render(rng, style, skill, kind, orientation, clutter_i, clutter_f, complete=True):
+def render(rng, style, skill, kind, orientation, clutter_i, clutter_f, complete=True, jitter=1.0):
     tex = table_texture(rng, style)
     if skill == "box-closing":
         init, end, grasp, place = scene_box(rng, style, kind, orientation, complete)
@@ -407,17 +411,18 @@ def render(rng, style, skill, kind, orientation, clutter_i, clutter_f, complete=
     else:
         init, end, grasp, place = scene_blocks(rng, style, kind, orientation, skill == "block-stacking")
     images = []
-    for items, clutter, jitter in ((init, clutter_i, False), (end, clutter_f, True)):
+    for items, clutter, shake in ((init, clutter_i, 0.0), (end, clutter_f, jitter)):
         canvas = compose(tex.copy(), items, style["light"])
         if clutter:
             canvas = hand(rng, canvas, style["skin"])
-        images.append(finish(canvas, style, rng, jitter))
+        images.append(finish(canvas, style, rng, shake))
     return images[0], images[1], trajectory(rng, grasp, place)
 
 
 def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
                      orientations: int = 3, skills: list[str] | None = None, clutter: float = 0.15,
-                     quality: int = 75, incomplete: bool = True, show_progress: bool = True) -> Path:
+                     quality: int = 75, incomplete: bool = True, jitter: float = 1.0,
+                     show_progress: bool = True) -> Path:
     """Render a library folder with its cases.yaml; returns the folder.
 
     One box-closing demonstration (the last participant's first novel-box one) is left
@@ -432,6 +437,8 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
         raise VCBRError(f"participants must be 1..99 and orientations 1..{len(ORIENTATIONS)}")
     if not 0.0 <= clutter <= 1.0:
         raise VCBRError("clutter is a share of states: 0..1")
+    if not 0.0 <= jitter <= 10.0:
+        raise VCBRError("jitter is in pixels: 0..10")
     if not 10 <= quality <= 100:
         raise VCBRError("JPEG quality must be 10..100")
     root = Path(out)
@@ -447,9 +454,8 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
         complete = not (incomplete and skill == "box-closing" and kind == "novel" and o == 0
                         and p == participants - 1)
         clutter_i, clutter_f = bool(rng.random() < clutter), bool(rng.random() < clutter)
-        si, sf, traj = render(rng, style := styles[p], skill, kind, ORIENTATIONS[o], clutter_i,
-                              clutter_f, complete)
-        del style
+        si, sf, traj = render(rng, styles[p], skill, kind, ORIENTATIONS[o], clutter_i, clutter_f,
+                              complete, jitter)
         short = OBJECT_NAMES[skill]
         cid = f"{skill}/{group}/{kind}-{o + 1}"
         folder = root / skill / group

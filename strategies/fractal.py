@@ -165,6 +165,24 @@ def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[
     return out
 
 
+def register_translation(a: np.ndarray, b: np.ndarray, max_shift: float = 4.0) -> np.ndarray:
+    """``b`` shifted so that it lines up with ``a`` (camera shake between S_i and S_f).
+
+    The shift is the phase correlation of the two grey images; what the skill changed is a small
+    part of a textured scene, so the static table dominates the estimate. A shift larger than
+    ``max_shift`` px is no camera shake but the motion of an object on a plain table: then ``b``
+    is returned unchanged.
+    """
+    ga, gb = a.mean(axis=0), b.mean(axis=0)
+    window = cv2.createHanningWindow(ga.shape[::-1], cv2.CV_32F)
+    (dx, dy), _ = cv2.phaseCorrelate(ga.astype(np.float32), gb.astype(np.float32), window)
+    if math.hypot(dx, dy) > max_shift:
+        return b
+    m = np.float32([[1, 0, -dx], [0, 1, -dy]])
+    return np.stack([cv2.warpAffine(ch, m, ch.shape[::-1], flags=cv2.INTER_LINEAR,
+                                    borderMode=cv2.BORDER_REPLICATE) for ch in b])
+
+
 _PRIME = np.uint64(0x100000001B3)
 _OFFSET = np.uint64(0xCBF29CE484222325)
 
@@ -305,11 +323,16 @@ class FractalIndex:
     starts: np.ndarray       # per vocabulary id: first entry in the rare arrays (len V + 1)
     rare_cases: np.ndarray   # case of each rare entry
     rare_counts: np.ndarray  # count of each rare entry
-    sizes: np.ndarray        # f(Y): total feature count of each case
+    sizes: np.ndarray        # f(Y) of each case: its feature count, weighted by salience
+    weights: np.ndarray | None = None   # salience per vocabulary id (None: every feature 1)
+    unknown_weight: float = 1.0         # salience of a feature no case has
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
-                dense_fraction: float) -> FractalIndex:
+                dense_fraction: float, salience: str = "count") -> FractalIndex:
+    """``salience``: ``count`` (f = number of features, the paper) or ``idf`` (each feature weighted
+    by ln((1 + N) / (1 + df)) + 1, df = cases that have it: features every case shares, such as
+    static background, weigh least)."""
     n = len(hashes)
     lengths = np.array([len(h) for h in hashes], dtype=np.int64)
     allh = np.concatenate(hashes) if n else np.empty(0, np.int64)
@@ -326,26 +349,39 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     order = np.argsort(inverse[rare], kind="stable")
     rare_ids = inverse[rare][order]
     starts = np.searchsorted(rare_ids, np.arange(len(vocab) + 1))
+    if salience == "idf":
+        weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
+        sizes = np.bincount(owner, weights=allc * weights[inverse], minlength=n)
+        return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, owner[rare][order],
+                            allc[rare][order], sizes, weights, float(np.log(1.0 + n) + 1.0))
     sizes = np.array([c.sum() for c in counts], dtype=np.float64)
     return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, owner[rare][order],
                         allc[rare][order], sizes)
 
 
-def intersections(index: FractalIndex, hashes: np.ndarray, counts: np.ndarray) -> np.ndarray:
-    """f(X & Y) = sum over features of min(count in X, count in Y), for every case Y."""
+def intersections(index: FractalIndex, hashes: np.ndarray,
+                  counts: np.ndarray) -> tuple[np.ndarray, float]:
+    """f(X & Y) for every case Y (sum over features of min(count in X, count in Y), weighted by
+    salience), and f(X) of the target."""
     n = len(index.sizes)
     inter = np.zeros(n)
     if len(hashes) == 0:
-        return inter
+        return inter, 0.0
     pos = index.vocab.lookup(hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)
+    w = index.weights
+    fx = float(counts.sum()) if w is None else \
+        float((tc * w[ids]).sum() + counts[~known].sum() * index.unknown_weight)
     rows = index.dense_row[ids]
     dense = rows >= 0
     if dense.any():
         block = index.dense[rows[dense]]                                  # (k, cases)
         np.minimum(block, tc[dense][:, None].astype(np.uint16), out=block)
-        inter += block.sum(axis=0, dtype=np.int32)
+        if w is None:
+            inter += block.sum(axis=0, dtype=np.int32)
+        else:
+            inter += w[ids[dense]].astype(np.float32) @ block.astype(np.float32)
     ids, tc = ids[~dense], tc[~dense]
     lo, hi = index.starts[ids], index.starts[ids + 1]
     lengths = hi - lo
@@ -353,9 +389,11 @@ def intersections(index: FractalIndex, hashes: np.ndarray, counts: np.ndarray) -
     if total:
         ends = np.cumsum(lengths)
         entries = np.repeat(lo - (ends - lengths), lengths) + np.arange(total)
-        contrib = np.minimum(index.rare_counts[entries], np.repeat(tc, lengths))
+        contrib = np.minimum(index.rare_counts[entries], np.repeat(tc, lengths)).astype(np.float64)
+        if w is not None:
+            contrib *= np.repeat(w[ids], lengths)
         inter += np.bincount(index.rare_cases[entries], weights=contrib, minlength=n)
-    return inter
+    return inter, fx
 
 
 @dataclass
@@ -384,6 +422,8 @@ class FractalStrategy(StrategyBase):
     combine_levels: str = "sum"
     tie_weight: float = 0.5
     dense_fraction: float = 0.1
+    salience: str = "count"
+    register: str = "translation"
 
     def __post_init__(self) -> None:
         _choice("transforms", self.transforms, TRANSFORM_SETS)
@@ -391,6 +431,8 @@ class FractalStrategy(StrategyBase):
         _choice("colour", self.colour, ("grey", "channels"))
         _choice("shift_model", self.shift_model, ("mean", "contraction"))
         _choice("combine_levels", self.combine_levels, ("sum", "max"))
+        _choice("salience", self.salience, ("count", "idf"))
+        _choice("register", self.register, ("none", "translation"))
         if len(self.working_size) != 2 or min(self.working_size) < 16:
             raise ValueError("parameter 'working_size' must be [width, height], each >= 16")
         if self.levels < 1 or self.min_block < 2:
@@ -419,6 +461,8 @@ class FractalStrategy(StrategyBase):
 
     def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
         a, b = self.prepare_image(initial), self.prepare_image(final)
+        if self.register == "translation":
+            b = register_translation(a, b)
         gain = 1.0 if self.shift_model == "mean" else self.contraction
         transforms = TRANSFORM_SETS[self.transforms]
         rep: Representation = {"block_sizes": np.array(self.sizes(), dtype=np.int32)}
@@ -442,7 +486,8 @@ class FractalStrategy(StrategyBase):
     # -- similarity -------------------------------------------------------------------------
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
         return [build_index([r[f"L{lv}/hash"] for r in case_reprs],
-                            [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction)
+                            [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction,
+                            self.salience)
                 for lv in range(len(self.sizes()))]
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
@@ -450,8 +495,7 @@ class FractalStrategy(StrategyBase):
         out = np.zeros((len(index), len(index[0].sizes) if index else 0))
         for level, idx in enumerate(index):
             th, tc = target[f"L{level}/hash"], target[f"L{level}/count"]
-            inter = intersections(idx, th, tc)
-            fx = float(tc.sum())
+            inter, fx = intersections(idx, th, tc)
             denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
             out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
         return out

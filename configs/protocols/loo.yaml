@@ -1,9 +1,6 @@
 name: loo
 description: >
-  Plain leave-one-out over the whole library: every complete demonstration is a target and
-  every other complete demonstration, of any skill, participant or object, is a candidate.
+  Plain leave-one-out over the whole library: every demonstration is a target and every other
+  demonstration, of any skill, participant or object, is a candidate. It works on any library
+  (it needs no field but the label).
 label_field: label
-targets:
-  where: {complete: true}
-library:
-  where: {complete: true}

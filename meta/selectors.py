@@ -1,0 +1,238 @@
+"""Selectors: per target, which strategy to trust (``pick``) or how much (``weights``).
+
+Configured under ``selector:`` in a config (docs/meta.md)::
+
+    selector:
+      kind: rules                    # or: learned
+      output: weights                # or: pick (one strategy gets weight 1)
+      rules:                         # first rule whose every condition holds wins
+        - name: hand-in-view
+          when: {border_change: [0.3, null]}      # [low, high], null = unbounded
+          weights: {fractal: 1.0, sift-transformation: 0.5, sift-matching: 0.2}
+      default: {weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0}}
+
+    selector: {kind: learned, model: models/selector.json, output: weights}
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from cbr.case import VCBRError
+from meta.signals import SIGNALS
+
+MODEL_FORMAT = "visual-cbr/learned-selector"
+
+
+def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
+    where = f"{source}: selector"
+    kind = spec.get("kind")
+    if kind not in ("rules", "learned"):
+        raise VCBRError(f"{where}.kind must be rules or learned, not {kind!r}")
+    valid = {"kind", "output", "rules", "default"} if kind == "rules" else {"kind", "output", "model"}
+    unknown = set(spec) - valid
+    if unknown:
+        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
+    if spec.get("output", "weights") not in ("weights", "pick"):
+        raise VCBRError(f"{where}.output must be weights or pick")
+    if kind == "rules":
+        rules = spec.get("rules") or []
+        if not isinstance(rules, list):
+            raise VCBRError(f"{where}.rules must be a list")
+        for i, rule in enumerate(rules):
+            _check_rule(rule, f"{where}.rules[{i}]", strategies, needs_when=True)
+        _check_rule(spec.get("default") or {"weights": {s: 1.0 for s in strategies}},
+                    f"{where}.default", strategies, needs_when=False)
+    elif not isinstance(spec.get("model"), str):
+        raise VCBRError(f"{where}.model must be the path of a model file (vcbr meta fit)")
+
+
+def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bool) -> None:
+    if not isinstance(rule, dict):
+        raise VCBRError(f"{where} must be a mapping")
+    unknown = set(rule) - {"name", "when", "use", "weights"}
+    if unknown:
+        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: name, use, weights, when")
+    when = rule.get("when", {})
+    if needs_when and not when:
+        raise VCBRError(f"{where}: a rule needs 'when' conditions")
+    for sig, bounds in (when or {}).items():
+        if sig not in SIGNALS:
+            raise VCBRError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(SIGNALS)}")
+        if not (isinstance(bounds, list) and len(bounds) == 2 and
+                all(b is None or isinstance(b, (int, float)) for b in bounds)):
+            raise VCBRError(f"{where}.when.{sig} must be [low, high] (null for unbounded)")
+    if ("use" in rule) == ("weights" in rule):
+        raise VCBRError(f"{where}: give exactly one of 'use' (a strategy) or 'weights'")
+    names = [rule["use"]] if "use" in rule else list(rule["weights"] or {})
+    for n in names:
+        if n not in strategies:
+            raise VCBRError(f"{where}: strategy {n!r} is not configured; configured: {', '.join(strategies)}")
+
+
+@dataclass
+class Rule:
+    name: str
+    when: dict[str, tuple[float | None, float | None]]
+    weights: dict[str, float]
+
+    def matches(self, signals: Mapping[str, float]) -> bool:
+        for sig, (lo, hi) in self.when.items():
+            v = signals[sig]
+            if (lo is not None and v < lo) or (hi is not None and v > hi):
+                return False
+        return True
+
+
+@dataclass
+class RulesSelector:
+    """Thresholds on signals; the first rule that holds gives the weights."""
+
+    rules: list[Rule]
+    default: Rule
+    strategies: list[str]
+    output: str = "weights"
+
+    @classmethod
+    def from_spec(cls, spec: Mapping[str, Any], strategies: Sequence[str]) -> "RulesSelector":
+        def rule(d: Mapping[str, Any], name: str) -> Rule:
+            w = {d["use"]: 1.0} if "use" in d else {k: float(v) for k, v in d["weights"].items()}
+            w = {s: w.get(s, 0.0) for s in strategies}
+            when = {k: (v[0], v[1]) for k, v in (d.get("when") or {}).items()}
+            return Rule(str(d.get("name", name)), when, w)
+
+        rules = [rule(r, f"rule {i + 1}") for i, r in enumerate(spec.get("rules") or [])]
+        default = rule(spec.get("default") or {"weights": {s: 1.0 for s in strategies}}, "default")
+        return cls(rules, default, list(strategies), spec.get("output", "weights"))
+
+    def choose(self, signals: Mapping[str, float]) -> Rule:
+        return next((r for r in self.rules if r.matches(signals)), self.default)
+
+    def weights_from_signals(self, signals: Mapping[str, float]) -> dict[str, float]:
+        return _output(self.choose(signals).weights, self.output)
+
+
+def _output(weights: Mapping[str, float], output: str) -> dict[str, float]:
+    if output == "pick":
+        best = max(weights, key=lambda k: weights[k])
+        return {k: 1.0 if k == best else 0.0 for k in weights}
+    return dict(weights)
+
+
+@dataclass
+class LearnedSelector:
+    """Per strategy, a logistic model of P(its top-1 is right | the target's signals)."""
+
+    strategies: list[str]
+    mean: np.ndarray
+    scale: np.ndarray
+    coef: np.ndarray          # (strategies, signals)
+    intercept: np.ndarray     # (strategies,)
+    output: str = "weights"
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def probabilities(self, x: np.ndarray) -> np.ndarray:
+        """(n, strategies) probabilities for an (n, signals) matrix."""
+        z = ((np.atleast_2d(x) - self.mean) / self.scale) @ self.coef.T + self.intercept
+        return 1.0 / (1.0 + np.exp(-z))
+
+    def weights_from_signals(self, signals: Mapping[str, float]) -> dict[str, float]:
+        p = self.probabilities(np.array([[signals[s] for s in SIGNALS]]))[0]
+        return _output(dict(zip(self.strategies, p.tolist())), self.output)
+
+    # -- the model file: JSON with a checksum, never pickle ------------------------------------
+    def to_json(self) -> str:
+        payload = {"format": MODEL_FORMAT, "version": 1, "signals": list(SIGNALS),
+                   "strategies": self.strategies, "output": self.output,
+                   "scaler": {"mean": self.mean.tolist(), "scale": self.scale.tolist()},
+                   "models": {s: {"coef": self.coef[i].tolist(), "intercept": float(self.intercept[i])}
+                              for i, s in enumerate(self.strategies)},
+                   "meta": self.meta}
+        body = json.dumps(payload, sort_keys=True)
+        return json.dumps({"sha256": hashlib.sha256(body.encode()).hexdigest(), "payload": payload},
+                          indent=1, sort_keys=True)
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(self.to_json(), encoding="utf-8")
+
+    @classmethod
+    def load(cls, path: str | Path, output: str | None = None) -> "LearnedSelector":
+        path = Path(path)
+        try:
+            doc = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise VCBRError(f"selector model not found: {path} (make one with vcbr meta fit)") from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise VCBRError(f"{path}: not a selector model file (corrupt JSON: {exc})") from None
+        try:
+            payload = doc["payload"]
+            body = json.dumps(payload, sort_keys=True)
+            if hashlib.sha256(body.encode()).hexdigest() != doc["sha256"]:
+                raise VCBRError(f"{path}: the model file is corrupted (checksum mismatch)")
+            if payload["format"] != MODEL_FORMAT or payload["version"] != 1:
+                raise VCBRError(f"{path}: not a visual-cbr selector model (format {payload.get('format')!r})")
+            if payload["signals"] != list(SIGNALS):
+                raise VCBRError(f"{path}: the model was trained on other signals; fit it again")
+            strategies = list(payload["strategies"])
+            coef = np.array([payload["models"][s]["coef"] for s in strategies], dtype=np.float64)
+            intercept = np.array([payload["models"][s]["intercept"] for s in strategies], dtype=np.float64)
+            mean = np.array(payload["scaler"]["mean"], dtype=np.float64)
+            scale = np.array(payload["scaler"]["scale"], dtype=np.float64)
+            if coef.shape != (len(strategies), len(SIGNALS)) or mean.shape != scale.shape != (len(SIGNALS),):
+                raise VCBRError(f"{path}: the model file has arrays of the wrong shape")
+        except (KeyError, TypeError, ValueError) as exc:
+            raise VCBRError(f"{path}: the model file is incomplete or corrupted ({exc!r})") from None
+        return cls(strategies, mean, scale, coef, intercept, output or payload.get("output", "weights"),
+                   dict(payload.get("meta") or {}))
+
+    def describe(self) -> str:
+        lines = [f"learned selector: {len(self.strategies)} strategies, {len(SIGNALS)} signals, output {self.output}"]
+        for k, v in self.meta.items():
+            lines.append(f"  {k}: {v}")
+        lines.append("  coefficients (standardised signals; positive = more likely right):")
+        lines.append("    " + " " * 22 + "".join(f"{s[:12]:>13}" for s in self.strategies))
+        for j, sig in enumerate(SIGNALS):
+            lines.append(f"    {sig:<22}" + "".join(f"{self.coef[i, j]:13.3f}" for i in range(len(self.strategies))))
+        lines.append(f"    {'intercept':<22}" + "".join(f"{b:13.3f}" for b in self.intercept))
+        return "\n".join(lines)
+
+
+class MemorySelector:
+    """A selector bound to a case memory: signals come through the memory's cache."""
+
+    def __init__(self, inner: RulesSelector | LearnedSelector, memory):
+        self.inner = inner
+        self.memory = memory
+
+    def weights(self, target) -> tuple[dict[str, float], dict[str, float]]:
+        from meta.signals import signals_of
+
+        signals = signals_of(self.memory, target)
+        return self.inner.weights_from_signals(signals), signals
+
+
+def build_selector(spec: Mapping[str, Any], strategies: Sequence[str], memory=None):
+    if spec["kind"] == "rules":
+        inner: Any = RulesSelector.from_spec(spec, strategies)
+    else:
+        model = Path(spec["model"])
+        inner = LearnedSelector.load(model, spec.get("output"))
+        missing = [s for s in strategies if s not in inner.strategies]
+        if missing:
+            raise VCBRError(f"{model}: the model knows no strategy {missing[0]!r}; fit it with this config")
+        keep = [inner.strategies.index(s) for s in strategies]
+        inner = LearnedSelector(list(strategies), inner.mean, inner.scale, inner.coef[keep],
+                                inner.intercept[keep], inner.output, inner.meta)
+    return MemorySelector(inner, memory) if memory is not None else inner
+
+
+def logit(p: float) -> float:
+    p = min(max(p, 1e-3), 1 - 1e-3)
+    return math.log(p / (1 - p))

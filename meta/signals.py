@@ -1,0 +1,123 @@
+"""Per-demonstration signals for the meta-selector, each with what it is meant to detect.
+
+| signal | what it measures | meant to detect |
+|---|---|---|
+| `features_initial`, `features_final` | log(1 + SIFT keypoints) in S_i, S_f | too few features for SIFT (paper: feature transformation fails) |
+| `ratio_share` | share of S_i features whose S_i -> S_f match passes Lowe's ratio test and the cross-check | poor correspondence between the states |
+| `collapse` | 1 - (distinct S_f features hit) / (S_i features), plain nearest neighbours | the paper's failure: every initial feature maps onto one final feature |
+| `inlier_share` | RANSAC similarity-transform inliers among the ratio matches | how much of the scene is static and well matched |
+| `change_area` | share of pixels that changed between the registered states | magnitude of visual change |
+| `change_blobs` | log(1 + connected changed regions) | fragmented change: clutter |
+| `border_change` | share of changed pixels in regions touching the image border | a hand or arm left in view (it enters from an edge) |
+| `outside_change` | share of changed pixels outside the two largest regions | foreground blobs besides the main change |
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import cv2
+import numpy as np
+
+from cbr.case import Demonstration, to_grey, to_working_size
+from cbr.registry import Representation, StrategyBase
+from strategies.fractal import register_translation
+from strategies.sift import extract, make_sift, match_pair, nearest_collapse, verify
+
+SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
+           "change_area", "change_blobs", "border_change", "outside_change")
+
+
+@dataclass
+class SignalExtractor(StrategyBase):
+    """Computes the signals of one demonstration; cached like a strategy's representation."""
+
+    name: ClassVar[str] = "meta-signals"
+    version: ClassVar[str] = "1"
+    working_size: list = field(default_factory=lambda: [300, 180])
+    nfeatures: int = 400
+    ratio: float = 0.8
+    diff_threshold: int = 20
+    min_region: int = 20
+
+    def encode(self, demonstration: Demonstration) -> Representation:
+        return {"values": np.array([self.compute(demonstration)[s] for s in SIGNALS], dtype=np.float64)}
+
+    def similarity(self, target_repr, prepared):  # pragma: no cover - not a retrieval strategy
+        raise NotImplementedError("meta-signals is not a retrieval strategy")
+
+    def compute(self, demonstration: Demonstration) -> dict[str, float]:
+        size = (int(self.working_size[0]), int(self.working_size[1]))
+        sift = make_sift(self.nfeatures, 3, 0.04, 10.0, 1.6)
+        fi = extract(sift, demonstration.initial.image, size)
+        ff = extract(sift, demonstration.final.image, size)
+        qi, bj = match_pair(fi, ff, "ratio", self.ratio, 8.0, 4)
+        queries, hit = nearest_collapse(fi, ff)
+        inliers = verify(fi.points[qi], ff.points[bj], 3.0, 4).sum() if len(qi) else 0
+        out = {"features_initial": float(np.log1p(len(fi))), "features_final": float(np.log1p(len(ff))),
+               "ratio_share": len(qi) / len(fi) if len(fi) else 0.0,
+               "collapse": 1.0 - hit / queries if queries else 1.0,
+               "inlier_share": float(inliers) / len(qi) if len(qi) else 0.0}
+        out.update(self.change_signals(demonstration, size))
+        return out
+
+    def change_signals(self, demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
+        a = to_grey(to_working_size(demonstration.initial.image, size)).astype(np.float32)
+        b = to_grey(to_working_size(demonstration.final.image, size)).astype(np.float32)
+        b = register_translation(a[None], b[None])[0]
+        diff = cv2.absdiff(cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0))
+        mask = (diff > self.diff_threshold).astype(np.uint8)
+        mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0  # registration border
+        mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+        areas = stats[1:, cv2.CC_STAT_AREA]
+        keep = np.nonzero(areas >= self.min_region)[0]
+        total = float(areas[keep].sum())
+        if total == 0:
+            return {"change_area": 0.0, "change_blobs": 0.0, "border_change": 0.0, "outside_change": 0.0}
+        x, y = stats[1:, cv2.CC_STAT_LEFT][keep], stats[1:, cv2.CC_STAT_TOP][keep]
+        w, h = stats[1:, cv2.CC_STAT_WIDTH][keep], stats[1:, cv2.CC_STAT_HEIGHT][keep]
+        edge = (x <= 4) | (y <= 4) | (x + w >= size[0] - 4) | (y + h >= size[1] - 4)
+        kept = areas[keep]
+        top2 = np.sort(kept)[::-1][:2].sum()
+        return {"change_area": total / (size[0] * size[1]), "change_blobs": float(np.log1p(len(keep))),
+                "border_change": float(kept[edge].sum()) / total, "outside_change": float(total - top2) / total}
+
+
+def signals_of(memory, demonstration: Demonstration, extractor: SignalExtractor | None = None) -> dict[str, float]:
+    """A demonstration's signals through the memory's cache (by image content)."""
+    from cbr.registry import params_hash
+
+    extractor = extractor or SignalExtractor()
+    ph = params_hash(extractor)
+    case_id = getattr(demonstration, "id", None) or "@target"
+    key = (case_id, demonstration.digest())
+    hit = memory.store.get_many(extractor.name, ph, [key]).get(key)
+    if hit is None:
+        hit = extractor.encode(demonstration)
+        memory.store.put_many(extractor.name, ph, [(key[0], key[1], hit)])
+    return dict(zip(SIGNALS, hit["values"].tolist()))
+
+
+def signal_matrix(memory, extractor: SignalExtractor | None = None) -> np.ndarray:
+    """(cases, signals) for every case of a memory, computed once and cached."""
+    from cbr.progress import progress
+    from cbr.registry import params_hash
+
+    extractor = extractor or SignalExtractor()
+    ph = params_hash(extractor)
+    keys = [(c.id, c.digest()) for c in memory.cases]
+    cached = memory.store.get_many(extractor.name, ph, keys)
+    todo = [i for i, k in enumerate(keys) if k not in cached]
+    batch = []
+    for i in progress(todo, len(todo), "signals", enabled=memory.show_progress and len(todo) > 1):
+        rep = extractor.encode(memory.cases[i])
+        cached[keys[i]] = rep
+        batch.append((keys[i][0], keys[i][1], rep))
+        if len(batch) >= 50:
+            memory.store.put_many(extractor.name, ph, batch)
+            batch = []
+    if batch:
+        memory.store.put_many(extractor.name, ph, batch)
+    return np.array([cached[k]["values"] for k in keys]).reshape(len(keys), len(SIGNALS))

@@ -1,0 +1,140 @@
+"""Protocols, metrics, JSON output, the report, and the generator's determinism."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cbr.case import VCBRError
+from cbr.evaluation import (DEFAULT_PROTOCOLS, Outcome, Protocol, StrategyResult, rank_outcome,
+                            wilson)
+from cbr.library import load_library
+from cbr.tabletop import generate_library
+
+REPO = Path(__file__).resolve().parent.parent
+BUNDLED = REPO / "cases" / "tabletop"
+
+
+@pytest.fixture(scope="module")
+def bundled_cases():
+    return load_library(BUNDLED, check_images=False)[1]
+
+
+@pytest.mark.parametrize("name, targets, sizes", [
+    ("aggregate", 12, {48}), ("individual", 54, {5}), ("analogical", 161, {14, 15}), ("loo", 324, {323})])
+def test_paper_protocols_give_the_papers_counts_on_the_bundled_library(bundled_cases, name, targets, sizes):
+    p = Protocol.load(name)
+    t = p.target_indices(bundled_cases)
+    mask = p.candidate_mask(bundled_cases, t)
+    assert len(t) == targets
+    assert set(mask.sum(axis=1).tolist()) == sizes
+    assert not mask[np.arange(len(t)), t].any()          # never the target itself
+
+
+def test_same_and_differ_constraints_hold(bundled_cases):
+    p = Protocol.load("analogical")
+    t = p.target_indices(bundled_cases)
+    mask = p.candidate_mask(bundled_cases, t)
+    for row, ti in enumerate(t):
+        target = bundled_cases[ti]
+        for j in np.nonzero(mask[row])[0]:
+            c = bundled_cases[j]
+            assert c.group == target.group and c.objects != target.objects
+            assert c.label in ("box-closing", "pouring") and c.metadata["complete"]
+    same_label = Protocol("x", same=("label",), differ=("group",))
+    t = same_label.target_indices(bundled_cases)
+    m = same_label.candidate_mask(bundled_cases, t)
+    labels = np.array([c.label for c in bundled_cases])
+    groups = np.array([c.group for c in bundled_cases])
+    rows, cols = np.nonzero(m)
+    assert np.all(labels[t[rows]] == labels[cols]) and np.all(groups[t[rows]] != groups[cols])
+
+
+def test_protocol_errors(tmp_path):
+    with pytest.raises(VCBRError, match="protocol not found"):
+        Protocol.load(tmp_path / "none.yaml")
+    with pytest.raises(VCBRError, match=r"unknown key\(s\) \['target'\]"):
+        Protocol.from_dict({"target": {}})
+    with pytest.raises(VCBRError, match=r"library: unknown key\(s\) \['same_as'\]"):
+        Protocol.from_dict({"library": {"same_as": ["group"]}})
+
+
+def test_metrics_on_hand_made_retrievals():
+    outcomes = [Outcome("a", "x", True, 1, "box", "box"), Outcome("b", "y", False, 2, "box", "pour"),
+                Outcome("c", "z", False, 4, "pour", "box"), Outcome("d", "w", True, 1, "pour", "pour")]
+    s = StrategyResult("s", outcomes).summary()
+    assert s["accuracy"] == 0.5 and s["correct"] == 2 and s["targets"] == 4
+    assert s["top3"] == 0.75
+    assert s["mrr"] == pytest.approx((1 + 0.5 + 0.25 + 1) / 4)
+    assert s["per_label"] == {"box": {"accuracy": 0.5, "correct": 1, "targets": 2},
+                              "pour": {"accuracy": 0.5, "correct": 1, "targets": 2}}
+    assert s["confusion"] == {"box": {"box": 1, "pour": 1}, "pour": {"box": 1, "pour": 1}}
+    lo, hi = wilson(2, 4)
+    assert lo == pytest.approx(0.15003, abs=1e-4) and hi == pytest.approx(0.84997, abs=1e-4)
+    assert wilson(0, 0) == (0.0, 0.0)
+
+
+def test_rank_outcome_breaks_ties_by_library_order():
+    labels = np.array(["a", "b", "a", "b"], dtype=object)
+    ids = ["t", "c1", "c2", "c3"]
+    o = rank_outcome(np.array([0.5, 0.5, 0.1]), np.array([1, 2, 3]), labels, 0, ids)
+    assert (o.retrieved, o.correct, o.first_correct_rank) == ("c1", False, 2)
+
+
+def _digest(root: Path) -> str:
+    h = hashlib.sha1()
+    for p in sorted(root.rglob("*")):
+        if p.is_file():
+            h.update(p.relative_to(root).as_posix().encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def test_generator_is_deterministic_and_validates(tmp_path):
+    kw = dict(participants=1, orientations=2, skills=["box-closing", "block-sorting"], show_progress=False)
+    a = generate_library(tmp_path / "a", seed=5, **kw)
+    b = generate_library(tmp_path / "b", seed=5, **kw)
+    c = generate_library(tmp_path / "c", seed=6, **kw)
+    assert _digest(a) == _digest(b) != _digest(c)
+    name, cases = load_library(a)
+    assert name == "tabletop" and len(cases) == 12
+    assert {c.label for c in cases} == {"box-closing", "block-sorting"}
+    assert all(c.initial.image.shape == (180, 300, 3) and c.trajectory.shape[1] == 4 for c in cases)
+    with pytest.raises(VCBRError, match="already holds"):
+        generate_library(a, **kw)
+    with pytest.raises(VCBRError, match="unknown skill"):
+        generate_library(tmp_path / "d", skills=["juggling"])
+
+
+def test_evaluate_cli_json_and_report(tmp_path):
+    lib = generate_library(tmp_path / "lib", participants=2, orientations=2,
+                           skills=["box-closing", "pouring"], show_progress=False)
+    out = subprocess.run([sys.executable, "-m", "cbr.cli", "evaluate", str(lib), "--label-field", "label",
+                          "--differ", "group", "--json", str(tmp_path / "r.json"), "--report", str(tmp_path / "rep")],
+                         capture_output=True, text=True, cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    assert "custom" in out.stdout and "ensemble" in out.stdout
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert set(doc) >= {"library", "protocol", "results", "retrievals"}
+    assert doc["protocol"]["library"]["differ"] == ["group"]
+    strategies = {r["strategy"] for r in doc["results"]}
+    assert strategies == {"fractal", "sift-matching", "sift-transformation", "ensemble", "oracle"}
+    for r in doc["results"]:
+        assert set(r) >= {"strategy", "accuracy", "correct", "targets", "top3", "mrr", "per_label", "confusion"}
+        assert r["targets"] == 24 and 0 <= r["accuracy"] <= 1
+        assert r["correct"] == sum(x["correct"] for x in doc["retrievals"] if x["strategy"] == r["strategy"])
+    ids = {c.id: c for c in load_library(lib)[1]}
+    for x in doc["retrievals"]:
+        assert ids[x["target"]].group != ids[x["retrieved"]].group
+        assert x["correct"] == (ids[x["target"]].label == ids[x["retrieved"]].label)
+    index = (tmp_path / "rep" / "index.html").read_text()
+    import re
+    for src in re.findall(r'(?:src|href)="([^"]+)"', index):
+        assert (tmp_path / "rep" / src).is_file(), src
+    assert (tmp_path / "rep" / "accuracy.png").stat().st_size > 1000
