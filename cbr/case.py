@@ -146,6 +146,12 @@ class Demonstration:
     def from_paths(cls, initial: str | Path, final: str | Path, **kw: Any) -> "Demonstration":
         return cls(ImageSource(initial), ImageSource(final), **kw)
 
+    def load(self) -> "Demonstration":
+        """Decode both images now (a clear error at once rather than at first use)."""
+        for src in (self.initial, self.final):
+            _ = src.image
+        return self
+
     def digest(self) -> str:
         """Content hash of the two state images; representations are cached under it."""
         return hashlib.sha1((self.initial.digest() + self.final.digest()).encode()).hexdigest()

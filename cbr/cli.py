@@ -6,7 +6,7 @@ import argparse
 import json
 import sys
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Sequence
 
 from cbr.case import Case, Demonstration, ImageSource, VCBRError
 
@@ -78,6 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quality", type=int, default=75, help="JPEG quality")
     p.add_argument("--jitter", type=float, default=1.0,
                    help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
+    p.add_argument("--sheet", help="also write a contact sheet (PNG/JPEG) of the library here")
 
     p = sub.add_parser("bench", help="print speed figures (ratios measured in one run)")
     p.add_argument("--cases", type=int, default=1000, help="case memory size for comparisons")
@@ -114,8 +115,7 @@ def _target(args: argparse.Namespace) -> Demonstration:
         if not Path(getattr(args, key)).is_file():
             raise VCBRError(f"--{key}: image not found: {getattr(args, key)}")
     demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
-    demo.initial.image, demo.final.image  # decode now, for a clear error
-    return demo
+    return demo.load()
 
 
 def cmd_retrieve(args: argparse.Namespace) -> int:
@@ -184,11 +184,17 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
-    from cbr.tabletop import generate_library
+    import cv2
 
-    generate_library(args.out, seed=args.seed, participants=args.participants,
-                     orientations=args.orientations, skills=args.skills, clutter=args.clutter,
-                     quality=args.quality, jitter=args.jitter)
+    from cbr.tabletop import contact_sheet, generate_library
+
+    root = generate_library(args.out, seed=args.seed, participants=args.participants,
+                            orientations=args.orientations, skills=args.skills, clutter=args.clutter,
+                            quality=args.quality, jitter=args.jitter)
+    print(f"wrote {root / 'cases.yaml'}")
+    if args.sheet:
+        cv2.imwrite(args.sheet, contact_sheet(root, group="p1", orientation=1))
+        print(f"wrote {args.sheet}")
     return 0
 
 

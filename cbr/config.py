@@ -20,6 +20,16 @@ NORMALISATIONS = ("minmax", "rank", "zscore")
 DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
 
 
+def read_yaml(path: Path, what: str) -> Any:
+    """``yaml.safe_load`` of a file, with one-line errors naming it."""
+    if not path.is_file():
+        raise VCBRError(f"{what} not found: {path}")
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise VCBRError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+
+
 def _check_keys(where: str, got: Mapping[str, Any], valid: set[str]) -> None:
     unknown = set(got) - valid
     if unknown:
@@ -59,13 +69,7 @@ class Config:
     @classmethod
     def load(cls, path: str | Path) -> "Config":
         path = Path(path)
-        if not path.is_file():
-            raise VCBRError(f"config file not found: {path}")
-        try:
-            doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-        except yaml.YAMLError as exc:
-            raise VCBRError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
-        return cls.from_dict(doc, source=str(path))
+        return cls.from_dict(read_yaml(path, "config file"), source=str(path))
 
     @classmethod
     def from_dict(cls, doc: Any, source: str = "<dict>") -> "Config":

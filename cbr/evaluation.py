@@ -15,14 +15,14 @@ import json
 import math
 import sys
 from collections import Counter, defaultdict
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-import yaml
 
 from cbr.case import Case, VCBRError
+from cbr.config import read_yaml
 from cbr.fusion import fuse
 from cbr.progress import progress
 
@@ -56,11 +56,7 @@ class Protocol:
             path = PROTOCOL_DIR / f"{path}.yaml"
         if not path.is_file():
             raise VCBRError(f"protocol not found: {path} (built-in: {', '.join(DEFAULT_PROTOCOLS)})")
-        try:
-            doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-        except yaml.YAMLError as exc:
-            raise VCBRError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
-        return cls.from_dict(doc, str(path))
+        return cls.from_dict(read_yaml(path, "protocol"), str(path))
 
     @classmethod
     def from_dict(cls, doc: Any, source: str = "<protocol>") -> "Protocol":
@@ -232,8 +228,8 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
              weights_fn=None) -> list[ProtocolResult]:
     """Evaluate each strategy (and the config's combination) under each protocol.
 
-    ``weights_fn(target_index, candidate_indices) -> weights or None`` supplies per-target
-    ensemble weights (the meta-selector); by default the config's combination is used.
+    ``weights_fn(protocol, target_index, candidate_indices) -> weights or None`` supplies
+    per-target ensemble weights (the meta-selector); by default the config's combination is used.
     """
     names = list(strategies or memory.strategies)
     memory.encode_all(names)
@@ -260,7 +256,7 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
             for n in names:
                 per[n].append(rank_outcome(sub[n], cand, labels, t, ids))
             if ENSEMBLE in per:
-                weights = weights_fn(t, cand) if weights_fn else None
+                weights = weights_fn(protocol, t, cand) if weights_fn else None
                 fused = fuse(sub, memory.config.combine, weights)
                 per[ENSEMBLE].append(rank_outcome(fused, cand, labels, t, ids))
             if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection

@@ -19,7 +19,7 @@ from __future__ import annotations
 import html
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Sequence
 
 import cv2
 import numpy as np
@@ -137,7 +137,7 @@ def figures_sift_transformation(strategy, t_rep, c_rep, target: Demonstration, c
 def figures_fractal(strategy, t_rep, c_rep, target: Demonstration, case: Case,
                     level: int | None = None) -> list[tuple]:
     sizes = strategy.sizes()
-    level = len(sizes) // 2 if level is None else level
+    level = min(1, len(sizes) - 1) if level is None else level   # 30 px blocks: readable arrows
     b = sizes[level]
     size = tuple(int(v) for v in strategy.working_size)
     panels, counts = [], {}
@@ -235,7 +235,7 @@ def explain_cli(args) -> int:
         if not Path(getattr(args, key)).is_file():
             raise VCBRError(f"--{key}: image not found: {getattr(args, key)}")
     target = Demonstration(ImageSource(args.initial), ImageSource(args.final))
-    target.initial.image, target.final.image
+    target.load()
     memory = CaseMemory.open(args.library, config=args.config)
     retrieval = memory.retrieve(target, k=5)
     figures = explain(memory, target, retrieval, Path(args.out), args.case)

@@ -12,7 +12,7 @@ import re
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any, Iterable, Sequence
 
 import cv2
 import numpy as np
@@ -204,7 +204,8 @@ class CaseMemory:
         if self._selector is None and self.config.selector:
             from meta.selectors import build_selector
 
-            self._selector = build_selector(self.config.selector, list(self.strategies), self)
+            base = Path(self.config.source).parent if self.config.source != "<dict>" else None
+            self._selector = build_selector(self.config.selector, list(self.strategies), self, base)
         return self._selector
 
     def retrieve(self, target: Demonstration, k: int = 1,
@@ -252,7 +253,7 @@ class CaseMemory:
             raise VCBRError(f"retain needs a Case, not {type(case).__name__}")
         if case.id in self._index:
             raise VCBRError(f"case {case.id}: field 'id' is a duplicate")
-        case.initial.image, case.final.image  # decode now: fail before anything is written
+        case.load()  # fail before anything is written
         reps = {name: s.encode(case) for name, s in self.strategies.items()}
         stored = self._persist(case) if self.root is not None else case
         i = self._add(stored)

@@ -64,6 +64,9 @@ class StrategyBase:
 
     name: ClassVar[str] = ""
     version: ClassVar[str] = "1"
+    #: parameters that only change how representations are compared, not what ``encode``
+    #: produces: changing them keeps the cached representations
+    score_params: ClassVar[tuple[str, ...]] = ()
 
     def get_params(self) -> dict[str, Any]:
         return dataclasses.asdict(self)  # type: ignore[call-overload]
@@ -73,9 +76,12 @@ class StrategyBase:
 
 
 def params_hash(strategy: Strategy) -> str:
-    """Hash of name, code version and parameters: the cache key part that a change invalidates."""
+    """Hash of name, code version and the parameters that shape ``encode``'s output: the cache
+    key part that a change invalidates (``score_params`` are left out)."""
+    skip = set(getattr(strategy, "score_params", ()))
+    params = {k: v for k, v in strategy.get_params().items() if k not in skip}
     blob = json.dumps({"name": strategy.name, "version": getattr(strategy, "version", "1"),
-                       "params": strategy.get_params()}, sort_keys=True, default=str)
+                       "params": params}, sort_keys=True, default=str)
     return hashlib.sha1(blob.encode()).hexdigest()[:16]
 
 

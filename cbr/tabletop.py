@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import cv2
 import numpy as np
@@ -477,3 +476,30 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
                         "hand_initial": clutter_i, "hand_final": clutter_f})
     write_manifest(root, "tabletop", entries)
     return root
+
+
+def contact_sheet(library_dir: str | Path, group: str = "p1", orientation: int = 1) -> np.ndarray:
+    """One row per skill and object set: initial | final of one participant's demonstration."""
+    from cbr.library import load_library
+    from cbr.plots import text
+
+    _, cases = load_library(library_dir, check_images=False)
+    rows = []
+    for skill in SKILLS:
+        for kind in KINDS:
+            pick = [c for c in cases if c.label == skill and c.metadata.get("object_set") == kind
+                    and c.group == group and c.metadata.get("orientation") == orientation]
+            if not pick:
+                continue
+            c = pick[0]
+            label = np.full((H, 120, 3), 255, np.uint8)
+            text(label, skill, (6, 70), 0.45)
+            text(label, f"objects: {kind}", (6, 92), 0.42, (90, 90, 90))
+            text(label, c.group or "", (6, 114), 0.42, (90, 90, 90))
+            rows.append(np.hstack([label, c.initial.image, np.full((H, 4, 3), 255, np.uint8), c.final.image]))
+    if not rows:
+        raise VCBRError(f"no demonstration of {group} at orientation {orientation} in {library_dir}")
+    head = np.full((24, rows[0].shape[1], 3), 255, np.uint8)
+    text(head, "initial state S_i", (120 + W // 2, 17), 0.5, anchor="centre")
+    text(head, "final state S_f", (124 + W + W // 2, 17), 0.5, anchor="centre")
+    return np.vstack([head] + [np.vstack([r, np.full((4, r.shape[1], 3), 255, np.uint8)]) for r in rows])

@@ -1,7 +1,7 @@
 # The default configuration: the paper's three strategies and their weighted ensemble.
 # Every key is documented in docs/configuration.md; parameters left out take their defaults.
 strategies:
-  fractal: {}
+  fractal: {register: dominant}   # measured choice, docs/fractal.md; the paper: none
   sift-matching: {}
   sift-transformation: {}
 combine:

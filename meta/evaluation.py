@@ -7,15 +7,15 @@ from typing import Callable, Sequence
 import numpy as np
 
 from meta.learn import OutcomeTable, fit_selector
-from meta.selectors import RulesSelector, build_selector
+from meta.selectors import RulesSelector
 from meta.signals import SIGNALS, signal_matrix
 
 
-def training_rows(memory, protocol_name: str = "loo") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(targets, candidate mask (N, N), labels) of the protocol that trains the learned selector."""
+def training_rows(memory, protocol) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(targets, candidate mask (N, N), labels) of a protocol (a Protocol or a built-in name)."""
     from cbr.evaluation import Protocol
 
-    p = Protocol.load(protocol_name)
+    p = Protocol.load(protocol) if isinstance(protocol, str) else protocol
     targets = p.target_indices(memory.cases)
     mask = np.zeros((len(memory.cases), len(memory.cases)), bool)
     mask[targets] = p.candidate_mask(memory.cases, targets)
@@ -23,29 +23,34 @@ def training_rows(memory, protocol_name: str = "loo") -> tuple[np.ndarray, np.nd
     return targets, mask, labels
 
 
-def selector_weights_fn(memory, matrices: dict[str, np.ndarray],
-                        names: Sequence[str]) -> Callable[[int, np.ndarray], dict[str, float]]:
-    """weights_fn(target index, candidates) for ``cbr.evaluation.evaluate``.
+def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence[str]) -> Callable:
+    """weights_fn(protocol, target index, candidates) for ``cbr.evaluation.evaluate``.
 
-    ``rules``: the rules on the target's signals. ``learned``: nested leave-one-out; the model
-    file of the config is not used, a model is fitted per target without it.
+    ``rules``: the rules on the target's signals. ``learned``: nested leave-one-out within the
+    protocol being evaluated: for target t, a model is fitted on the outcomes of the protocol's
+    other targets, each computed with t removed from its candidates (the config's model file is
+    not used), then asked about t's signals.
     """
     spec = memory.config.selector
     x = signal_matrix(memory)
     if spec["kind"] == "rules":
         rules = RulesSelector.from_spec(spec, list(names))
-        return lambda t, cand: rules.weights_from_signals(dict(zip(SIGNALS, x[t])))
-    targets, mask, labels = training_rows(memory)
-    table = OutcomeTable({n: matrices[n] for n in names}, labels, mask, targets)
+        return lambda protocol, t, cand: rules.weights_from_signals(dict(zip(SIGNALS, x[t])))
     output = spec.get("output", "weights")
-    cache: dict[int, dict[str, float]] = {}
+    tables: dict[str, OutcomeTable] = {}
+    cache: dict[tuple[str, int], dict[str, float]] = {}
 
-    def weights(t: int, cand: np.ndarray) -> dict[str, float]:
-        if t not in cache:
-            rows, y = table.correct(exclude=t)
+    def weights(protocol, t: int, cand: np.ndarray) -> dict[str, float]:
+        if protocol.name not in tables:
+            targets, mask, labels = training_rows(memory, protocol)
+            tables[protocol.name] = OutcomeTable({n: matrices[n] for n in names}, labels, mask, targets)
+        key = (protocol.name, t)
+        if key not in cache:
+            rows, y = tables[protocol.name].correct(exclude=t)
             model = fit_selector(x[rows], y, list(names), output)
-            cache[t] = model.weights_from_signals(dict(zip(SIGNALS, x[t])))
-        return cache[t]
+            model.power = float(spec.get("power", 1.0))
+            cache[key] = model.weights_from_signals(dict(zip(SIGNALS, x[t])))
+        return cache[key]
 
     return weights
 

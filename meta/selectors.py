@@ -36,7 +36,7 @@ def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], s
     kind = spec.get("kind")
     if kind not in ("rules", "learned"):
         raise VCBRError(f"{where}.kind must be rules or learned, not {kind!r}")
-    valid = {"kind", "output", "rules", "default"} if kind == "rules" else {"kind", "output", "model"}
+    valid = {"kind", "output", "rules", "default"} if kind == "rules" else {"kind", "output", "model", "power"}
     unknown = set(spec) - valid
     if unknown:
         raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
@@ -52,6 +52,9 @@ def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], s
                     f"{where}.default", strategies, needs_when=False)
     elif not isinstance(spec.get("model"), str):
         raise VCBRError(f"{where}.model must be the path of a model file (vcbr meta fit)")
+    power = spec.get("power", 1.0)
+    if isinstance(power, bool) or not isinstance(power, (int, float)) or power <= 0:
+        raise VCBRError(f"{where}.power must be a number > 0")
 
 
 def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bool) -> None:
@@ -137,6 +140,7 @@ class LearnedSelector:
     intercept: np.ndarray     # (strategies,)
     output: str = "weights"
     meta: dict[str, Any] = field(default_factory=dict)
+    power: float = 1.0        # weights = p ** power: 1 keeps the probabilities, large ~ pick
 
     def probabilities(self, x: np.ndarray) -> np.ndarray:
         """(n, strategies) probabilities for an (n, signals) matrix."""
@@ -144,7 +148,7 @@ class LearnedSelector:
         return 1.0 / (1.0 + np.exp(-z))
 
     def weights_from_signals(self, signals: Mapping[str, float]) -> dict[str, float]:
-        p = self.probabilities(np.array([[signals[s] for s in SIGNALS]]))[0]
+        p = self.probabilities(np.array([[signals[s] for s in SIGNALS]]))[0] ** self.power
         return _output(dict(zip(self.strategies, p.tolist())), self.output)
 
     # -- the model file: JSON with a checksum, never pickle ------------------------------------
@@ -218,18 +222,23 @@ class MemorySelector:
         return self.inner.weights_from_signals(signals), signals
 
 
-def build_selector(spec: Mapping[str, Any], strategies: Sequence[str], memory=None):
+def build_selector(spec: Mapping[str, Any], strategies: Sequence[str], memory=None,
+                   base_dir: str | Path | None = None):
+    """The selector of a config; a relative model path is taken from ``base_dir`` (the config's folder)."""
     if spec["kind"] == "rules":
         inner: Any = RulesSelector.from_spec(spec, strategies)
     else:
         model = Path(spec["model"])
+        if not model.is_absolute() and base_dir is not None:
+            model = Path(base_dir) / model
         inner = LearnedSelector.load(model, spec.get("output"))
         missing = [s for s in strategies if s not in inner.strategies]
         if missing:
             raise VCBRError(f"{model}: the model knows no strategy {missing[0]!r}; fit it with this config")
         keep = [inner.strategies.index(s) for s in strategies]
         inner = LearnedSelector(list(strategies), inner.mean, inner.scale, inner.coef[keep],
-                                inner.intercept[keep], inner.output, inner.meta)
+                                inner.intercept[keep], inner.output, inner.meta,
+                                float(spec.get("power", 1.0)))
     return MemorySelector(inner, memory) if memory is not None else inner
 
 

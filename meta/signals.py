@@ -65,7 +65,7 @@ class SignalExtractor(StrategyBase):
     def change_signals(self, demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
         a = to_grey(to_working_size(demonstration.initial.image, size)).astype(np.float32)
         b = to_grey(to_working_size(demonstration.final.image, size)).astype(np.float32)
-        b = register_translation(a[None], b[None])[0]
+        b = register_translation(a[None], b[None], "shake")[0]
         diff = cv2.absdiff(cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0))
         mask = (diff > self.diff_threshold).astype(np.uint8)
         mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0  # registration border

@@ -165,19 +165,50 @@ def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[
     return out
 
 
-def register_translation(a: np.ndarray, b: np.ndarray, max_shift: float = 4.0) -> np.ndarray:
-    """``b`` shifted so that it lines up with ``a`` (camera shake between S_i and S_f).
+def shake_shift(ga: np.ndarray, gb: np.ndarray, max_shift: float = 4.0) -> tuple[float, float]:
+    """The camera shake (dx, dy) that maps ``ga`` onto ``gb``: the phase-correlation peak within
+    ``max_shift`` px of zero.
 
-    The shift is the phase correlation of the two grey images; what the skill changed is a small
-    part of a textured scene, so the static table dominates the estimate. A shift larger than
-    ``max_shift`` px is no camera shake but the motion of an object on a plain table: then ``b``
-    is returned unchanged.
+    Whole-image phase correlation finds the *dominant* displacement, which on a plain table is the
+    moved object, not the camera. Searching the correlation surface only near zero picks the
+    static background's peak; a parabola through the peak and its neighbours gives sub-pixel
+    precision.
     """
-    ga, gb = a.mean(axis=0), b.mean(axis=0)
+    window = cv2.createHanningWindow(ga.shape[::-1], cv2.CV_32F)
+    fa = np.fft.rfft2((ga - ga.mean()) * window)
+    fb = np.fft.rfft2((gb - gb.mean()) * window)
+    cross = fb * np.conj(fa)
+    cross /= np.maximum(np.abs(cross), 1e-9)
+    corr = np.fft.fftshift(np.fft.irfft2(cross, s=ga.shape))
+    cy, cx = ga.shape[0] // 2, ga.shape[1] // 2
+    r = int(math.ceil(max_shift))
+    win = corr[cy - r - 1:cy + r + 2, cx - r - 1:cx + r + 2]
+    inner = win[1:-1, 1:-1]
+    py, px = np.unravel_index(int(np.argmax(inner)), inner.shape)
+    py, px = py + 1, px + 1
+
+    def vertex(m1: float, c0: float, p1: float) -> float:
+        d = m1 - 2 * c0 + p1
+        return 0.0 if d >= 0 else 0.5 * (m1 - p1) / d
+
+    dx = px - (r + 1) + vertex(win[py, px - 1], win[py, px], win[py, px + 1])
+    dy = py - (r + 1) + vertex(win[py - 1, px], win[py, px], win[py + 1, px])
+    return float(dx), float(dy)
+
+
+def dominant_shift(ga: np.ndarray, gb: np.ndarray) -> tuple[float, float]:
+    """Whole-image phase correlation: the displacement of whatever dominates the change."""
     window = cv2.createHanningWindow(ga.shape[::-1], cv2.CV_32F)
     (dx, dy), _ = cv2.phaseCorrelate(ga.astype(np.float32), gb.astype(np.float32), window)
-    if math.hypot(dx, dy) > max_shift:
-        return b
+    return float(dx), float(dy)
+
+
+def register_translation(a: np.ndarray, b: np.ndarray, mode: str = "shake",
+                         max_shift: float = 2.0) -> np.ndarray:
+    """``b`` (C, H, W) shifted back by the camera shake (``shake``) or by the dominant
+    displacement (``dominant``) between the two images."""
+    ga, gb = a.mean(axis=0), b.mean(axis=0)
+    dx, dy = shake_shift(ga, gb, max_shift) if mode == "shake" else dominant_shift(ga, gb)
     m = np.float32([[1, 0, -dx], [0, 1, -dy]])
     return np.stack([cv2.warpAffine(ch, m, ch.shape[::-1], flags=cv2.INTER_LINEAR,
                                     borderMode=cv2.BORDER_REPLICATE) for ch in b])
@@ -402,6 +433,8 @@ class FractalStrategy(StrategyBase):
 
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "1"
+    score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
+                                               "salience")
 
     working_size: list = field(default_factory=lambda: [300, 180])
     levels: int = 7
@@ -423,7 +456,8 @@ class FractalStrategy(StrategyBase):
     tie_weight: float = 0.5
     dense_fraction: float = 0.1
     salience: str = "count"
-    register: str = "translation"
+    register: str = "none"
+    max_shake: float = 2.0
 
     def __post_init__(self) -> None:
         _choice("transforms", self.transforms, TRANSFORM_SETS)
@@ -432,7 +466,7 @@ class FractalStrategy(StrategyBase):
         _choice("shift_model", self.shift_model, ("mean", "contraction"))
         _choice("combine_levels", self.combine_levels, ("sum", "max"))
         _choice("salience", self.salience, ("count", "idf"))
-        _choice("register", self.register, ("none", "translation"))
+        _choice("register", self.register, ("none", "shake", "dominant"))
         if len(self.working_size) != 2 or min(self.working_size) < 16:
             raise ValueError("parameter 'working_size' must be [width, height], each >= 16")
         if self.levels < 1 or self.min_block < 2:
@@ -461,8 +495,8 @@ class FractalStrategy(StrategyBase):
 
     def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
         a, b = self.prepare_image(initial), self.prepare_image(final)
-        if self.register == "translation":
-            b = register_translation(a, b)
+        if self.register != "none":
+            b = register_translation(a, b, self.register, self.max_shake)
         gain = 1.0 if self.shift_model == "mean" else self.contraction
         transforms = TRANSFORM_SETS[self.transforms]
         rep: Representation = {"block_sizes": np.array(self.sizes(), dtype=np.int32)}

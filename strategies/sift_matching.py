@@ -67,7 +67,9 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
 
     name: ClassVar[str] = "sift-matching"
     version: ClassVar[str] = "1"
-    score: str = "count"
+    score_params: ClassVar[tuple[str, ...]] = ("matcher", "ratio", "ransac_threshold", "min_verify",
+                                               "score")
+    score: str = "normalised"
 
     def __post_init__(self) -> None:
         self._sift()

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from cbr.case import VCBRError
-from cbr.evaluation import (DEFAULT_PROTOCOLS, Outcome, Protocol, StrategyResult, rank_outcome,
+from cbr.evaluation import (Outcome, Protocol, StrategyResult, rank_outcome,
                             wilson)
 from cbr.library import load_library
 from cbr.tabletop import generate_library

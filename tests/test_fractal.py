@@ -146,3 +146,19 @@ def test_search_level_matches_a_brute_force_search():
                     for k in range(8) for m in range(len(db))))
         assert (codes[n, 4], tuple(codes[n, 2:4])) == (best[1], tuple(dp[best[2]]))
         assert codes[n, 5] == pytest.approx(best[0], rel=1e-3)
+
+
+def test_shake_estimate_ignores_the_moved_object():
+    from strategies.fractal import dominant_shift, shake_shift
+
+    bg = texture(30, lo=90, hi=130).astype(np.float32)
+    shaken = cv2.warpAffine(bg, np.float32([[1, 0, 1.4], [0, 1, -0.8]]), bg.shape[::-1],
+                            borderMode=cv2.BORDER_REFLECT)
+    before, after = bg.copy(), shaken.copy()
+    obj = texture(31, shape=(50, 70), lo=0, hi=255).astype(np.float32)
+    before[40:90, 30:100] = obj
+    after[60:110, 160:230] = obj                    # the skill moves it by (130, 20)
+    dx, dy = shake_shift(before, after)
+    assert abs(dx - 1.4) < 0.3 and abs(dy + 0.8) < 0.3
+    ddx, ddy = dominant_shift(before, after)        # whole-image correlation follows the object
+    assert abs(ddx - 130) < 2 and abs(ddy - 20) < 2

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from cbr import CaseMemory, Config, Demonstration
-from cbr.case import Case, ImageSource, VCBRError
+from cbr.case import Case, VCBRError
 from cbr.library import load_library
 from cbr.store import STORE_NAME
 from tests.conftest import TOY_CONFIG, scene
@@ -186,3 +186,11 @@ def test_retain_killed_midway_leaves_an_openable_memory(toy_library, tmp_path):
     assert {"new/0", "new/1"} <= ids and "new/2" not in ids and len(ids) == 8
     memory.retain(Case(scene(1, 100), scene(2, 150), id="new/2", label="new"))
     assert len(CaseMemory.open(toy_library, config=TOY)) == 9
+
+
+def test_score_only_parameters_keep_the_cache():
+    from cbr.registry import params_hash
+    from strategies.fractal import FractalStrategy
+
+    assert params_hash(FractalStrategy(alpha=0.5, combine_levels="max")) == params_hash(FractalStrategy())
+    assert params_hash(FractalStrategy(levels=3)) != params_hash(FractalStrategy())

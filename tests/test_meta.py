@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cbr import CaseMemory, Config, Demonstration
-from cbr.case import Case, VCBRError
+from cbr.case import VCBRError
 from meta.learn import OutcomeTable, best_two, fit_selector
 from meta.selectors import LearnedSelector, RulesSelector, validate_selector_spec
 from meta.signals import SIGNALS, SignalExtractor

@@ -1,0 +1,34 @@
+# The rules meta-selector: the paper's conclusions (sections 6-7) as thresholds on signals.
+# The first rule whose every condition holds gives the weights; see docs/meta.md for the signals.
+strategies:
+  fractal: {register: dominant}   # measured choice, docs/fractal.md; the paper: none
+  sift-matching: {}
+  sift-transformation: {}
+combine:
+  method: selector
+  normalise: rank
+selector:
+  kind: rules
+  output: weights
+  rules:
+    # "the feature-matching method is sensitive to clutter" / "the Fractal method is also
+    # applicable to demonstrations that include some clutter, such as the demonstrator's hand"
+    - name: hand-or-clutter-in-view
+      when: {border_change: [0.15, null]}
+      weights: {fractal: 1.0, sift-transformation: 0.5, sift-matching: 0.25}
+    # "feature transformation is less effective ... few features in the initial or final state,
+    # or ... poor correspondence": most initial features collapse onto few final ones
+    - name: correspondences-collapse
+      when: {collapse: [0.6, null]}
+      weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 0.0}
+    # "feature matching is best suited ... when enough visual features can be extracted ... and
+    # no clutter is present"; with good correspondences, feature transformation helps too
+    - name: plentiful-features-good-correspondence
+      when: {features_initial: [4.6, null], features_final: [4.6, null], ratio_share: [0.3, null]}
+      weights: {sift-matching: 1.0, sift-transformation: 0.5, fractal: 0.25}
+    - name: plentiful-features
+      when: {features_initial: [4.6, null], features_final: [4.6, null]}
+      weights: {sift-matching: 1.0, fractal: 0.5, sift-transformation: 0.25}
+  # "the Fractal method is most effective ... in which the visual transformation should be
+  # emphasised": otherwise
+  default: {weights: {fractal: 1.0, sift-matching: 0.5, sift-transformation: 0.5}}
