@@ -12,4 +12,5 @@ combine:
 selector:
   kind: learned
   output: weights       # weights | pick
+  power: 4              # weights = P(right) ** power; measured best of 1, 4 (docs/meta.md)
   model: models/tabletop-selector.json   # relative to this file

@@ -8,9 +8,9 @@ nearest-neighbour problem over mean-removed block vectors:
 
     ||k(s)' - d'||^2 = ||s'||^2 + ||d'||^2 - 2 k(s)' . d'
 
-so one level is one matrix product (all 8 transforms of all source blocks against all candidate
-blocks) followed by an argmin, with a tiny distance term that makes the nearest of equally good
-blocks win.
+so one level is one matrix product (every source block against all 8 transforms of every
+candidate block, the tie-break and colour terms folded in as extra columns) followed by one
+argmin, with a tiny squared-distance term that makes the nearest of equally good blocks win.
 
 Features: every code yields one hashed feature per chosen combination of its fields (source
 position S, destination position D, transform K, quantised colour shift C, translation T = D - S).
@@ -125,7 +125,6 @@ def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[
         d_blocks, d_pos = _grid_blocks(dst, b)
     n, c = s_blocks.shape[:2]
     m = d_blocks.shape[0]
-    nk = len(transforms)
     s_mean = s_blocks.mean(axis=(2, 3), dtype=np.float32)               # (N, C)
     d_mean = d_blocks.mean(axis=(2, 3), dtype=np.float32)               # (M, C)
     s_c = (s_blocks - s_mean[:, :, None, None]).reshape(n, -1)
@@ -133,28 +132,32 @@ def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[
     dim = s_c.shape[1]
     # k(s) . d == s . k^-1(d): transform the candidates, so that one contiguous argmin over
     # (N, K*M) finds transform and block at once; columns are transform-major, so exact ties
-    # go to the lower transform index (identity first)
-    d_all = np.concatenate([dihedral(d_c, INVERSE[k]).reshape(m, -1) for k in transforms])
-    cost = s_c @ d_all.T                                                 # (N, K*M)
-    cost *= -2.0
-    d_norm = np.einsum("ij,ij->i", d_all[:m], d_all[:m])
-    view = cost.reshape(n, nk, m)
-    view += d_norm[None, None, :]
-    # a contracted shift leaves b^2 (1-gamma)^2 ||mu_s - mu_d||^2 of the colour difference
-    if shift_gain != 1.0:
-        q = np.float32((b * b) * (1.0 - shift_gain) ** 2)
-        diff = s_mean[:, None, :] - d_mean[None, :, :]
-        view += (q * np.einsum("nmc,nmc->nm", diff, diff))[:, None, :]
-    # tie-break: the nearest of equally good blocks wins (at most tie_weight grey levels^2/value)
+    # go to the lower transform index (identity first).
+    # Every term of the cost is a dot product of a source row and a candidate row, so one matrix
+    # product computes all of it (row constants, which do not move the argmin, are left out):
+    #   -2 s'.d' + |d'|^2                      photometric error of mean-removed blocks
+    #   + lam |p_s - p_d|^2                    tie-break: the nearest of equal blocks wins
+    #   + q |mu_s - mu_d|^2                    colour left over by a contracted shift
+    # lam makes the tie-break at most tie_weight squared grey levels per value at the image
+    # diagonal; q = b^2 (1 - gamma)^2.
     sp, dp = s_pos.astype(np.float32), d_pos.astype(np.float32)
-    dist = np.hypot(sp[:, None, 0] - dp[None, :, 0], sp[:, None, 1] - dp[None, :, 1])
-    tie = dist * np.float32(tie_weight * dim / math.hypot(src.shape[2], src.shape[1]))
-    view += tie[:, None, :]
+    lam = np.float32(tie_weight * dim / (src.shape[2] ** 2 + src.shape[1] ** 2))
+    q = np.float32((b * b) * (1.0 - shift_gain) ** 2)
+    d_norm = np.einsum("ij,ij->i", d_c.reshape(m, -1), d_c.reshape(m, -1))
+    const = d_norm + lam * np.einsum("ij,ij->i", dp, dp) + q * np.einsum("ij,ij->i", d_mean, d_mean)
+    s_aug = np.concatenate([s_c, np.ones((n, 1), np.float32), sp, s_mean], axis=1)
+    d_tail = np.concatenate([const[:, None], -2 * lam * dp, -2 * q * d_mean], axis=1)
+    d_aug = np.concatenate([np.concatenate([-2 * dihedral(d_c, INVERSE[k]).reshape(m, -1), d_tail], axis=1)
+                            for k in transforms])
+    cost = s_aug @ d_aug.T                                                # (N, K*M)
     best = cost.argmin(axis=1)
     rows = np.arange(n)
     kk, j = np.divmod(best, m)
     k = np.asarray(transforms)[kk]
-    err = cost[rows, best] - tie[rows, j] + np.einsum("ij,ij->i", s_c, s_c)
+    tie = lam * np.einsum("ij,ij->i", sp - dp[j], sp - dp[j])
+    row_const = np.einsum("ij,ij->i", s_c, s_c) + lam * np.einsum("ij,ij->i", sp, sp) + \
+        q * np.einsum("ij,ij->i", s_mean, s_mean)
+    err = cost[rows, best] + row_const - tie
     shift = shift_gain * (d_mean[j] - s_mean)                            # (N, C)
     out = np.empty((n, 6 + c), dtype=np.float32)
     out[:, 0:2] = s_pos
@@ -288,16 +291,17 @@ class HashTable:
     """
 
     keys: np.ndarray
-    values: np.ndarray   # vocabulary id, -1 = empty slot
+    values: np.ndarray   # int32 vocabulary id, -1 = empty slot
     shift: np.uint64
     max_probe: int
 
     @classmethod
-    def build(cls, hashes: np.ndarray) -> "HashTable":
-        bits = max(4, int(np.ceil(np.log2(max(1, 2 * len(hashes))))))
+    def build(cls, hashes: np.ndarray, load: float = 0.7) -> "HashTable":
+        """A table of the next power of two holding ``hashes`` at no more than ``load``."""
+        bits = max(4, int(np.ceil(np.log2(max(1.0, len(hashes) / load)))))
         size = 1 << bits
         keys = np.zeros(size, dtype=np.int64)
-        values = np.full(size, -1, dtype=np.int64)
+        values = np.full(size, -1, dtype=np.int32)
         shift = np.uint64(64 - bits)
         pending = np.arange(len(hashes))
         slots = cls._slot(hashes, shift)
@@ -371,7 +375,7 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     owner = np.repeat(np.arange(n), lengths)
     vocab, inverse, df = np.unique(allh, return_inverse=True, return_counts=True)
     frequent = df >= max(2, math.ceil(dense_fraction * n))
-    dense_row = np.full(len(vocab), -1, dtype=np.int64)
+    dense_row = np.full(len(vocab), -1, dtype=np.int32)
     dense_row[frequent] = np.arange(int(frequent.sum()))
     dense = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
     sel = frequent[inverse]
@@ -379,15 +383,16 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     rare = ~sel
     order = np.argsort(inverse[rare], kind="stable")
     rare_ids = inverse[rare][order]
-    starts = np.searchsorted(rare_ids, np.arange(len(vocab) + 1))
+    starts = np.searchsorted(rare_ids, np.arange(len(vocab) + 1)).astype(np.int32)
+    rare_cases = owner[rare][order].astype(np.int32)
+    rare_counts = np.minimum(allc[rare][order], 65535).astype(np.uint16)
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
         sizes = np.bincount(owner, weights=allc * weights[inverse], minlength=n)
-        return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, owner[rare][order],
-                            allc[rare][order], sizes, weights, float(np.log(1.0 + n) + 1.0))
+        return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, rare_cases,
+                            rare_counts, sizes, weights, float(np.log(1.0 + n) + 1.0))
     sizes = np.array([c.sum() for c in counts], dtype=np.float64)
-    return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, owner[rare][order],
-                        allc[rare][order], sizes)
+    return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, rare_cases, rare_counts, sizes)
 
 
 def intersections(index: FractalIndex, hashes: np.ndarray,
@@ -414,13 +419,13 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
         else:
             inter += w[ids[dense]].astype(np.float32) @ block.astype(np.float32)
     ids, tc = ids[~dense], tc[~dense]
-    lo, hi = index.starts[ids], index.starts[ids + 1]
+    lo, hi = index.starts[ids].astype(np.int64), index.starts[ids + 1].astype(np.int64)
     lengths = hi - lo
     total = int(lengths.sum())
     if total:
         ends = np.cumsum(lengths)
         entries = np.repeat(lo - (ends - lengths), lengths) + np.arange(total)
-        contrib = np.minimum(index.rare_counts[entries], np.repeat(tc, lengths)).astype(np.float64)
+        contrib = np.minimum(index.rare_counts[entries].astype(np.int64), np.repeat(tc, lengths)).astype(np.float64)
         if w is not None:
             contrib *= np.repeat(w[ids], lengths)
         inter += np.bincount(index.rare_cases[entries], weights=contrib, minlength=n)
@@ -432,7 +437,7 @@ class FractalStrategy(StrategyBase):
     """The fractal strategy; every field is a YAML parameter (docs/fractal.md)."""
 
     name: ClassVar[str] = "fractal"
-    version: ClassVar[str] = "1"
+    version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
                                                "salience")
 
