@@ -224,7 +224,7 @@ class CaseMemory:
         idx = np.arange(len(self.cases)) if candidates is None else \
             np.array([self.index_of(c) for c in candidates], dtype=np.int64)
         sub = {name: s[idx] for name, s in raw.items()}
-        weights, signals = self.weights_for(target)
+        weights, signals = self.weights_for(target, sub, idx)
         combined = fuse(sub, self.config.combine, weights)
         order = np.lexsort((idx, -combined))[:k]  # ties: library order
         cands = [Candidate(self.cases[idx[j]], float(combined[j]),
@@ -235,11 +235,14 @@ class CaseMemory:
         return Retrieval(target, cands, best, weights or dict(self.config.combine.weights), reps,
                          signals)
 
-    def weights_for(self, target: Demonstration) -> tuple[dict[str, float] | None, dict[str, float]]:
-        """Per-target strategy weights from the meta-selector (None: the config's weights)."""
+    def weights_for(self, target: Demonstration, scores: dict[str, np.ndarray],
+                    candidates: np.ndarray) -> tuple[dict[str, float] | None, dict[str, float]]:
+        """Per-target strategy weights from the meta-selector (None: the config's weights), given
+        every strategy's scores over the candidates (case indices ``candidates``)."""
         if self.config.combine.method != "selector" or self.selector is None:
             return None, {}
-        return self.selector.weights(target)
+        labels = np.array([self.cases[i].label for i in candidates], dtype=object)
+        return self.selector.weights(target, scores, labels)
 
     # -- retain -----------------------------------------------------------------------------
     def retain(self, case: Case) -> Case:
@@ -350,9 +353,12 @@ class CaseMemory:
                             for n, cid in retrieval.strategy_best.items()}
         signals = retrieval.signals
         if not signals:  # the learned meta-selector trains on feedback: keep the target's signals
+            from meta.ranking import ranking_signals
             from meta.signals import signals_of
 
             signals = signals_of(self, target)
+            labels = np.array([c.label for c in self.cases], dtype=object)
+            signals.update(ranking_signals(self.scores(target), labels))
         record = {"strategy_best": retrieval.strategy_best, "strategy_correct": per_strategy,
                   "signals": signals, "retrieved_label": best.label}
         self.store.add_feedback(target.digest(), best.id, bool(correct), label, record)

@@ -1,10 +1,18 @@
-# The default configuration: the paper's three strategies and their weighted ensemble.
-# Every key is documented in docs/configuration.md; parameters left out take their defaults.
+# The default configuration: the paper's three strategies, combined by the learned meta-selector
+# (measured best, docs/meta.md). Every key is documented in docs/configuration.md.
 strategies:
-  fractal: {register: dominant}   # measured choice, docs/fractal.md; the paper: none
+  fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
   sift-matching: {}
   sift-transformation: {}
 combine:
-  method: weighted      # single | weighted | rrf | selector
-  normalise: rank       # minmax | rank | zscore (weighted only)
-  weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0}
+  method: selector
+  normalise: rank
+selector:
+  # Per target, P(each strategy's top-1 is right) from image and ranking signals weights the
+  # rank-normalised scores. `vcbr evaluate` trains it by nested leave-one-out within each
+  # protocol and ignores `model`; retrieval uses `model`, made with
+  #   vcbr meta fit cases/tabletop -o configs/models/tabletop-selector.json
+  kind: learned
+  output: weights       # weights | pick
+  power: 4              # weights = P(right) ** power (1 and 4 measured, docs/meta.md)
+  model: models/tabletop-selector.json   # relative to this file

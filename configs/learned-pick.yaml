@@ -1,9 +1,7 @@
-# The learned meta-selector: per target, the probability that each strategy's top-1 is right,
-# predicted from the target's signals, weights the rank-normalised scores (docs/meta.md).
-# `vcbr evaluate` trains it by nested leave-one-out and ignores `model`; retrieval uses `model`,
-# made with: vcbr meta fit cases/tabletop -o configs/models/tabletop-selector.json
+# The learned meta-selector in pick mode: per target, the strategy most likely to be right
+# decides alone (docs/meta.md). Otherwise as configs/default.yaml.
 strategies:
-  fractal: {register: dominant}   # measured choice, docs/fractal.md; the paper: none
+  fractal: {register: dominant}
   sift-matching: {}
   sift-transformation: {}
 combine:
@@ -11,5 +9,5 @@ combine:
   normalise: rank
 selector:
   kind: learned
-  output: pick          # weights | pick
-  model: models/tabletop-selector.json   # relative to this file
+  output: pick
+  model: models/tabletop-selector.json

@@ -1,7 +1,7 @@
 # The rules meta-selector: the paper's conclusions (sections 6-7) as thresholds on signals.
 # The first rule whose every condition holds gives the weights; see docs/meta.md for the signals.
 strategies:
-  fractal: {register: dominant}   # measured choice, docs/fractal.md; the paper: none
+  fractal: {register: dominant}
   sift-matching: {}
   sift-transformation: {}
 combine:

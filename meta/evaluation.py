@@ -7,7 +7,8 @@ from typing import Callable, Sequence
 import numpy as np
 
 from meta.learn import OutcomeTable, fit_selector
-from meta.selectors import RulesSelector
+from meta.ranking import ranking_signals
+from meta.selectors import RulesSelector, learned_features
 from meta.signals import SIGNALS, signal_matrix
 
 
@@ -33,10 +34,20 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
     """
     spec = memory.config.selector
     x = signal_matrix(memory)
+    labels_all = np.array([c.label for c in memory.cases], dtype=object)
+
+    def target_signals(protocol, t: int, cand: np.ndarray) -> dict[str, float]:
+        lab = np.array([str(memory.cases[i].attribute(protocol.label_field)) for i in cand], dtype=object) \
+            if protocol.label_field != "label" else labels_all[cand]
+        out = dict(zip(SIGNALS, x[t]))
+        out.update(ranking_signals({n: matrices[n][t, cand] for n in names}, lab))
+        return out
+
     if spec["kind"] == "rules":
         rules = RulesSelector.from_spec(spec, list(names))
-        return lambda protocol, t, cand: rules.weights_from_signals(dict(zip(SIGNALS, x[t])))
+        return lambda protocol, t, cand: rules.weights_from_signals(target_signals(protocol, t, cand))
     output = spec.get("output", "weights")
+    features = learned_features(list(names))
     tables: dict[str, OutcomeTable] = {}
     cache: dict[tuple[str, int], dict[str, float]] = {}
 
@@ -46,10 +57,13 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
             tables[protocol.name] = OutcomeTable({n: matrices[n] for n in names}, labels, mask, targets)
         key = (protocol.name, t)
         if key not in cache:
-            rows, y = tables[protocol.name].correct(exclude=t)
-            model = fit_selector(x[rows], y, list(names), output)
+            table = tables[protocol.name]
+            rows, y = table.correct(exclude=t)
+            train = np.concatenate([x[rows], table.ranking(exclude=t)], axis=1)
+            model = fit_selector(train, y, list(names), output)
             model.power = float(spec.get("power", 1.0))
-            cache[key] = model.weights_from_signals(dict(zip(SIGNALS, x[t])))
+            signals = target_signals(protocol, t, cand)
+            cache[key] = model.weights_from_signals({f: signals[f] for f in features})
         return cache[key]
 
     return weights
@@ -63,15 +77,17 @@ def fit_from_library(memory, names: Sequence[str], protocol: str = "loo", feedba
     memory.encode_all(names)
     matrices = score_matrices(memory, names)
     targets, mask, labels = training_rows(memory, protocol)
-    rows, y = OutcomeTable(matrices, labels, mask, targets).correct()
-    x = signal_matrix(memory)[rows]
+    table = OutcomeTable(matrices, labels, mask, targets)
+    rows, y = table.correct()
+    x = np.concatenate([signal_matrix(memory)[rows], table.ranking()], axis=1)
+    features = learned_features(list(names))
     used = 0
     if feedback:
         extra_x, extra_y = [], []
         for rec in memory.feedback():
             sig, ok = rec.get("signals") or {}, rec.get("strategy_correct") or {}
-            if all(s in sig for s in SIGNALS) and all(n in ok for n in names):
-                extra_x.append([sig[s] for s in SIGNALS])
+            if all(s in sig for s in features) and all(n in ok for n in names):
+                extra_x.append([sig[s] for s in features])
                 extra_y.append([ok[n] for n in names])
         if extra_x:
             x = np.vstack([x, np.array(extra_x)])

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from cbr.case import VCBRError
-from meta.selectors import LearnedSelector, logit
-from meta.signals import SIGNALS
+from meta.ranking import RankingTable
+from meta.selectors import LearnedSelector, learned_features, logit
 
 
 def best_two(matrix: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -37,9 +37,16 @@ class OutcomeTable:
         self.labels = labels
         self.rows = rows                               # training targets (case indices)
         self.best = {}
+        self.rankings = {}
         for n, m in matrices.items():
             b1, b2 = best_two(m[rows], mask[rows])
             self.best[n] = (b1, b2)
+            self.rankings[n] = RankingTable(m[rows], mask[rows], labels)
+
+    def ranking(self, exclude: int | None = None) -> np.ndarray:
+        """(rows, 3 x strategies) ranking signals, ``exclude`` removed as for ``correct``."""
+        keep = self.rows != exclude if exclude is not None else np.ones(len(self.rows), bool)
+        return np.concatenate([self.rankings[n].features(exclude)[keep] for n in self.names], axis=1)
 
     def correct(self, exclude: int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(rows used, (rows, strategies) bool): top-1 correctness with ``exclude`` removed
@@ -62,8 +69,9 @@ def fit_selector(x: np.ndarray, y: np.ndarray, strategies: list[str], output: st
     """One L2-regularised logistic regression per strategy on standardised signals."""
     from sklearn.linear_model import LogisticRegression
 
-    if x.ndim != 2 or x.shape[1] != len(SIGNALS) or len(x) != len(y):
-        raise VCBRError(f"training data must be (n, {len(SIGNALS)}) signals and (n, strategies) outcomes")
+    nf = len(learned_features(strategies))
+    if x.ndim != 2 or x.shape[1] != nf or len(x) != len(y):
+        raise VCBRError(f"training data must be (n, {nf}) signals and (n, strategies) outcomes")
     if len(x) < 4:
         raise VCBRError(f"too little training data: {len(x)} outcomes (4 at least)")
     mean = x.mean(axis=0)

@@ -26,6 +26,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from cbr.case import VCBRError
+from meta.ranking import ranking_names
 from meta.signals import SIGNALS
 
 MODEL_FORMAT = "visual-cbr/learned-selector"
@@ -66,9 +67,10 @@ def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bo
     when = rule.get("when", {})
     if needs_when and not when:
         raise VCBRError(f"{where}: a rule needs 'when' conditions")
+    valid = list(SIGNALS) + ranking_names(strategies)
     for sig, bounds in (when or {}).items():
-        if sig not in SIGNALS:
-            raise VCBRError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(SIGNALS)}")
+        if sig not in valid:
+            raise VCBRError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(valid)}")
         if not (isinstance(bounds, list) and len(bounds) == 2 and
                 all(b is None or isinstance(b, (int, float)) for b in bounds)):
             raise VCBRError(f"{where}.when.{sig} must be [low, high] (null for unbounded)")
@@ -129,6 +131,11 @@ def _output(weights: Mapping[str, float], output: str) -> dict[str, float]:
     return dict(weights)
 
 
+def learned_features(strategies: Sequence[str]) -> list[str]:
+    """What the learned selector reads: the image signals, then each strategy's ranking signals."""
+    return list(SIGNALS) + ranking_names(strategies)
+
+
 @dataclass
 class LearnedSelector:
     """Per strategy, a logistic model of P(its top-1 is right | the target's signals)."""
@@ -136,24 +143,28 @@ class LearnedSelector:
     strategies: list[str]
     mean: np.ndarray
     scale: np.ndarray
-    coef: np.ndarray          # (strategies, signals)
+    coef: np.ndarray          # (strategies, features)
     intercept: np.ndarray     # (strategies,)
     output: str = "weights"
     meta: dict[str, Any] = field(default_factory=dict)
     power: float = 1.0        # weights = p ** power: 1 keeps the probabilities, large ~ pick
 
+    @property
+    def features(self) -> list[str]:
+        return learned_features(self.strategies)
+
     def probabilities(self, x: np.ndarray) -> np.ndarray:
-        """(n, strategies) probabilities for an (n, signals) matrix."""
+        """(n, strategies) probabilities for an (n, features) matrix."""
         z = ((np.atleast_2d(x) - self.mean) / self.scale) @ self.coef.T + self.intercept
         return 1.0 / (1.0 + np.exp(-z))
 
     def weights_from_signals(self, signals: Mapping[str, float]) -> dict[str, float]:
-        p = self.probabilities(np.array([[signals[s] for s in SIGNALS]]))[0] ** self.power
+        p = self.probabilities(np.array([[signals[s] for s in self.features]]))[0] ** self.power
         return _output(dict(zip(self.strategies, p.tolist())), self.output)
 
     # -- the model file: JSON with a checksum, never pickle ------------------------------------
     def to_json(self) -> str:
-        payload = {"format": MODEL_FORMAT, "version": 1, "signals": list(SIGNALS),
+        payload = {"format": MODEL_FORMAT, "version": 1, "features": self.features,
                    "strategies": self.strategies, "output": self.output,
                    "scaler": {"mean": self.mean.tolist(), "scale": self.scale.tolist()},
                    "models": {s: {"coef": self.coef[i].tolist(), "intercept": float(self.intercept[i])}
@@ -182,14 +193,15 @@ class LearnedSelector:
                 raise VCBRError(f"{path}: the model file is corrupted (checksum mismatch)")
             if payload["format"] != MODEL_FORMAT or payload["version"] != 1:
                 raise VCBRError(f"{path}: not a visual-cbr selector model (format {payload.get('format')!r})")
-            if payload["signals"] != list(SIGNALS):
-                raise VCBRError(f"{path}: the model was trained on other signals; fit it again")
             strategies = list(payload["strategies"])
+            if payload["features"] != learned_features(strategies):
+                raise VCBRError(f"{path}: the model was trained on other signals; fit it again")
             coef = np.array([payload["models"][s]["coef"] for s in strategies], dtype=np.float64)
             intercept = np.array([payload["models"][s]["intercept"] for s in strategies], dtype=np.float64)
             mean = np.array(payload["scaler"]["mean"], dtype=np.float64)
             scale = np.array(payload["scaler"]["scale"], dtype=np.float64)
-            if coef.shape != (len(strategies), len(SIGNALS)) or mean.shape != scale.shape != (len(SIGNALS),):
+            nf = len(payload["features"])
+            if coef.shape != (len(strategies), nf) or mean.shape != (nf,) or scale.shape != (nf,):
                 raise VCBRError(f"{path}: the model file has arrays of the wrong shape")
         except (KeyError, TypeError, ValueError) as exc:
             raise VCBRError(f"{path}: the model file is incomplete or corrupted ({exc!r})") from None
@@ -197,14 +209,15 @@ class LearnedSelector:
                    dict(payload.get("meta") or {}))
 
     def describe(self) -> str:
-        lines = [f"learned selector: {len(self.strategies)} strategies, {len(SIGNALS)} signals, output {self.output}"]
+        lines = [f"learned selector: {len(self.strategies)} strategies, {len(self.features)} signals, "
+                 f"output {self.output}"]
         for k, v in self.meta.items():
             lines.append(f"  {k}: {v}")
         lines.append("  coefficients (standardised signals; positive = more likely right):")
-        lines.append("    " + " " * 22 + "".join(f"{s[:12]:>13}" for s in self.strategies))
-        for j, sig in enumerate(SIGNALS):
-            lines.append(f"    {sig:<22}" + "".join(f"{self.coef[i, j]:13.3f}" for i in range(len(self.strategies))))
-        lines.append(f"    {'intercept':<22}" + "".join(f"{b:13.3f}" for b in self.intercept))
+        lines.append("    " + " " * 32 + "".join(f"{s[:12]:>13}" for s in self.strategies))
+        for j, sig in enumerate(self.features):
+            lines.append(f"    {sig:<32}" + "".join(f"{self.coef[i, j]:13.3f}" for i in range(len(self.strategies))))
+        lines.append(f"    {'intercept':<32}" + "".join(f"{b:13.3f}" for b in self.intercept))
         return "\n".join(lines)
 
 
@@ -215,10 +228,15 @@ class MemorySelector:
         self.inner = inner
         self.memory = memory
 
-    def weights(self, target) -> tuple[dict[str, float], dict[str, float]]:
+    def weights(self, target, scores: Mapping[str, np.ndarray],
+                candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
+        """Weights for a target from its image signals and the strategies' rankings of the
+        candidates (``scores`` over the candidates whose labels are ``candidate_labels``)."""
+        from meta.ranking import ranking_signals
         from meta.signals import signals_of
 
         signals = signals_of(self.memory, target)
+        signals.update(ranking_signals(scores, candidate_labels))
         return self.inner.weights_from_signals(signals), signals
 
 
@@ -232,13 +250,10 @@ def build_selector(spec: Mapping[str, Any], strategies: Sequence[str], memory=No
         if not model.is_absolute() and base_dir is not None:
             model = Path(base_dir) / model
         inner = LearnedSelector.load(model, spec.get("output"))
-        missing = [s for s in strategies if s not in inner.strategies]
-        if missing:
-            raise VCBRError(f"{model}: the model knows no strategy {missing[0]!r}; fit it with this config")
-        keep = [inner.strategies.index(s) for s in strategies]
-        inner = LearnedSelector(list(strategies), inner.mean, inner.scale, inner.coef[keep],
-                                inner.intercept[keep], inner.output, inner.meta,
-                                float(spec.get("power", 1.0)))
+        if inner.strategies != list(strategies):
+            raise VCBRError(f"{model}: fitted for strategies {inner.strategies}, the config has "
+                            f"{list(strategies)}; fit it with this config")
+        inner.power = float(spec.get("power", 1.0))
     return MemorySelector(inner, memory) if memory is not None else inner
 
 

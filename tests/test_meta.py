@@ -136,8 +136,10 @@ def test_best_two_and_nested_outcomes_never_see_the_target():
 
 
 def _model():
+    from meta.selectors import learned_features
+
     rng = np.random.default_rng(1)
-    x = rng.random((40, len(SIGNALS)))
+    x = rng.random((40, len(learned_features(STRATS))))
     y = np.stack([x[:, 0] > 0.5, x[:, 1] > 0.3, np.ones(40, bool)], axis=1)
     return fit_selector(x, y, STRATS), x
 
@@ -181,7 +183,8 @@ def test_revise_feedback_becomes_training_data(toy_library):
         target = Demonstration(scene(seed, b0), scene(seed + 1, b1, shift=20))
         memory.revise(target, memory.retrieve(target), label="dark" if b0 > b1 else "bright")
     records = memory.feedback()
-    assert all(set(r["signals"]) == set(SIGNALS) for r in records)
+    assert all(set(r["signals"]) == set(SIGNALS) | {f"test-histogram:{k}" for k in ("purity", "margin", "gap")}
+               for r in records)
     assert fit_from_library(memory, ["test-histogram"], feedback=True).meta["feedback_records"] == 2
     assert fit_from_library(memory, ["test-histogram"]).meta["feedback_records"] == 0
 
@@ -192,4 +195,24 @@ def test_selector_weights_reach_retrieval(toy_library, tmp_path):
                                "selector": spec})
     memory = CaseMemory.open(toy_library, config=config)
     r = memory.retrieve(Demonstration(scene(1, 140), scene(2, 60, shift=20)))
-    assert r.weights == {"test-histogram": 1.0} and set(r.signals) == set(SIGNALS)
+    assert r.weights == {"test-histogram": 1.0} and set(SIGNALS) <= set(r.signals)
+    assert 0.0 <= r.signals["test-histogram:purity"] <= 1.0
+
+
+def test_ranking_signals_and_their_nested_recomputation():
+    from meta.ranking import RankingTable, ranking_signals
+
+    labels = np.array(["a", "a", "b", "b", "a", "b", "a", "b"], dtype=object)
+    scores = np.array([0.0, 9.0, 8.0, 1.0, 7.0, 2.0, 6.0, 3.0])
+    sig = ranking_signals({"s": scores}, labels)
+    # top 5 by score: cases 1 (a), 2 (b), 4 (a), 6 (a), 7 (b): 3 of 5 share the top-1's label
+    assert sig["s:purity"] == pytest.approx(0.6)
+    assert sig["s:margin"] == pytest.approx(1.0 / scores.std(), rel=1e-6)
+    # the table over several rows gives the same, and excluding a candidate equals dropping it
+    m = np.vstack([scores, scores[::-1]])
+    mask = np.ones_like(m, bool)
+    table = RankingTable(m, mask, labels)
+    assert np.allclose(table.features()[0], [sig["s:purity"], sig["s:margin"], sig["s:gap"]])
+    keep = np.arange(8) != 1
+    dropped = ranking_signals({"s": scores[keep]}, labels[keep])
+    assert np.allclose(table.features(exclude=1)[0], [dropped["s:purity"], dropped["s:margin"], dropped["s:gap"]])
