@@ -123,6 +123,8 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
     memory = _open(args)
     memory.encode_all()
     retrieval = memory.retrieve(target, k=args.k)
+    for note in retrieval.diagnostics:
+        print(f"note: {note}", file=sys.stderr)
     if args.json:
         print(json.dumps(retrieval.to_dict(), indent=2))
         return 0

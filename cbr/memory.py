@@ -48,6 +48,7 @@ class Retrieval:
     weights: dict[str, float]              # the weights fusion used for this target
     target_representations: dict[str, Representation] = field(repr=False, default_factory=dict)
     signals: dict[str, float] = field(default_factory=dict)
+    diagnostics: list[str] = field(default_factory=list)   # strategies' notes on the target
 
     @property
     def best(self) -> Candidate:
@@ -59,7 +60,7 @@ class Retrieval:
         return {"candidates": [{"rank": c.rank, "id": c.case.id, "label": c.case.label,
                                 "score": c.score, "scores": c.scores} for c in self.candidates],
                 "strategy_best": self.strategy_best, "weights": self.weights,
-                "signals": self.signals}
+                "signals": self.signals, "diagnostics": self.diagnostics}
 
 
 @dataclass
@@ -232,8 +233,10 @@ class CaseMemory:
                  for r, j in enumerate(order)]
         best = {n: self.cases[idx[int(np.argmax(s))]].id for n, s in sub.items() if len(s)}
         reps = {n: self.encode(target, n) for n in self.strategies}
+        notes = [note for n, s in self.strategies.items() if hasattr(s, "diagnose")
+                 for note in s.diagnose(reps[n])]
         return Retrieval(target, cands, best, weights or dict(self.config.combine.weights), reps,
-                         signals)
+                         signals, notes)
 
     def weights_for(self, target: Demonstration, scores: dict[str, np.ndarray],
                     candidates: np.ndarray) -> tuple[dict[str, float] | None, dict[str, float]]:

@@ -134,3 +134,16 @@ def test_empty_features_object():
     empty = SiftFeatures(np.zeros((0, 2), np.float32), np.zeros((0, 128), np.uint8))
     i, j = match_pair(empty, empty, "verified", 0.8, 8.0, 4)
     assert len(i) == len(j) == 0
+
+
+def test_retrieval_carries_the_diagnostics():
+    from cbr import CaseMemory, Config
+    from cbr.case import Case
+
+    config = Config.from_dict({"strategies": {"sift-matching": {}, "sift-transformation": {}}})
+    cases = [Case(d.initial.image, d.final.image, id=f"c{i}", label="x") for i, d in enumerate(_demos()[:3])]
+    memory = CaseMemory.from_cases(cases, config=config)
+    flat = np.full((180, 300, 3), 128, np.uint8)
+    r = memory.retrieve(Demonstration(flat, flat))
+    assert any("no SIFT features" in n for n in r.diagnostics)
+    assert memory.retrieve(_demos()[4]).diagnostics == []
