@@ -161,6 +161,8 @@ def figures_fractal(strategy, t_rep, c_rep, target: Demonstration, case: Case,
              "block of S_i to its best block of S_f, coloured by transform (legend); dots stay put.", counts)]
 
 
+THUMBNAILS = {"fractal": "fractal.png", "sift-transformation": "sift-transformation.png",
+              "sift-matching": "sift-matching-initial.png"}
 DRAWERS = {"sift-matching": figures_sift_matching, "sift-transformation": figures_sift_transformation,
            "fractal": figures_fractal}
 
@@ -193,15 +195,12 @@ def explain(memory, target: Demonstration, retrieval, out: Path, case_id: str | 
     cv2.imwrite(str(out / "scores.png"), chart)
     figures.append(Figure("scores.png", "Each strategy's score for the top candidates.", {}))
     if retrieval.signals:
-        sig = list(retrieval.signals)
-        vals = np.array([[retrieval.signals[s] for s in sig]])
         weights = retrieval.weights or {}
         wimg = bar_chart("Meta-selector: strategy weights for this target", ["weights"], list(weights),
                          np.array([[weights[n] for n in weights]]), vmax=max(1.0, max(weights.values(), default=1)),
                          percent=False, width=600, height=300)
         cv2.imwrite(str(out / "weights.png"), wimg)
         figures.append(Figure("weights.png", "Strategy weights the meta-selector gave this target.", {}))
-        del vals
     _write_index(out, case, retrieval, figures, notes)
     return figures
 
@@ -272,7 +271,7 @@ def failure_galleries(results: Sequence, memory, out: Path, per_strategy: int = 
                     f"<p>{len([o for o in r.outcomes if not o.correct])} of {len(r.outcomes)} targets wrong; "
                     f"the first {len(items)} explained.</p>"]
             for target, case, sub in items:
-                thumb = f"{sub}/{'fractal.png' if r.strategy == 'fractal' else 'sift-transformation.png' if r.strategy == 'sift-transformation' else 'sift-matching-initial.png' if r.strategy == 'sift-matching' else 'scores.png'}"
+                thumb = f"{sub}/{THUMBNAILS.get(r.strategy, 'scores.png')}"
                 if not (out / thumb).exists():
                     thumb = f"{sub}/scores.png"
                 page.append(f'<p><a href="{html.escape(sub)}/index.html">{html.escape(target.id)} '

@@ -34,7 +34,7 @@ class SignalExtractor(StrategyBase):
     """Computes the signals of one demonstration; cached like a strategy's representation."""
 
     name: ClassVar[str] = "meta-signals"
-    version: ClassVar[str] = "1"
+    version: ClassVar[str] = "2"   # 2: change measured after camera-shake registration only
     working_size: list = field(default_factory=lambda: [300, 180])
     nfeatures: int = 400
     ratio: float = 0.8
