@@ -12,7 +12,7 @@ import re
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Mapping, Sequence
 
 import cv2
 import numpy as np
@@ -192,13 +192,12 @@ class CaseMemory:
         return self.strategies[name]
 
     # -- retrieve ---------------------------------------------------------------------------
-    def scores(self, target: Demonstration) -> dict[str, np.ndarray]:
+    def scores(self, target: Demonstration,
+               reps: Mapping[str, Representation] | None = None) -> dict[str, np.ndarray]:
         """Every strategy's raw similarity of the target to every case (higher = closer)."""
-        out = {}
-        for name, strategy in self.strategies.items():
-            rep = self.encode(target, name)
-            out[name] = np.asarray(strategy.similarity(rep, self.prepared(name)), dtype=np.float64)
-        return out
+        reps = reps or {n: self.encode(target, n) for n in self.strategies}
+        return {name: np.asarray(strategy.similarity(reps[name], self.prepared(name)), dtype=np.float64)
+                for name, strategy in self.strategies.items()}
 
     @property
     def selector(self) -> Any:
@@ -221,7 +220,8 @@ class CaseMemory:
             raise VCBRError(f"k must be a positive integer, not {k!r}")
         if not self.cases:
             raise VCBRError(f"the case memory {self.name} is empty: retain a case first")
-        raw = self.scores(target)
+        reps = {n: self.encode(target, n) for n in self.strategies}
+        raw = self.scores(target, reps)
         idx = np.arange(len(self.cases)) if candidates is None else \
             np.array([self.index_of(c) for c in candidates], dtype=np.int64)
         sub = {name: s[idx] for name, s in raw.items()}
@@ -232,7 +232,6 @@ class CaseMemory:
                            {n: float(s[j]) for n, s in sub.items()}, r + 1)
                  for r, j in enumerate(order)]
         best = {n: self.cases[idx[int(np.argmax(s))]].id for n, s in sub.items() if len(s)}
-        reps = {n: self.encode(target, n) for n in self.strategies}
         notes = [note for n, s in self.strategies.items() if hasattr(s, "diagnose")
                  for note in s.diagnose(reps[n])]
         return Retrieval(target, cands, best, weights or dict(self.config.combine.weights), reps,

@@ -56,9 +56,15 @@ class Store:
         """Cached representations for (case_id, content_hash) keys; missing keys are absent."""
         wanted = set(keys)
         out: dict[tuple[str, str], Representation] = {}
-        rows = self.db.execute(
-            "SELECT case_id, content_hash, blob FROM representations "
-            "WHERE strategy = ? AND params_hash = ?", (strategy, params_hash))
+        if len(wanted) <= 64:  # a few keys (a target): primary-key look-ups, no scan
+            rows = [r for cid, content in wanted for r in self.db.execute(
+                "SELECT case_id, content_hash, blob FROM representations WHERE case_id = ? AND "
+                "strategy = ? AND params_hash = ? AND content_hash = ?",
+                (cid, strategy, params_hash, content))]
+        else:
+            rows = self.db.execute(
+                "SELECT case_id, content_hash, blob FROM representations "
+                "WHERE strategy = ? AND params_hash = ?", (strategy, params_hash))
         for case_id, content, blob in rows:
             if (case_id, content) in wanted:
                 try:
