@@ -82,11 +82,11 @@ def comparison_times(n_cases: int, repeat: int) -> dict[str, dict[str, float]]:
     if not (lib / "cases.yaml").exists():
         print(f"rendering a {participants}-participant library into {lib} (once)")
         generate_library(lib, seed=99, participants=participants)
-    memory = CaseMemory.open(lib, config=Config.default())
-    memory.cases = memory.cases[:n_cases]  # exactly n cases
-    memory._index = {c.id: i for i, c in enumerate(memory.cases)}
-    for name in memory.strategies:
-        memory._reprs[name] = memory._reprs[name][:n_cases]
+    from cbr.library import load_library
+    from cbr.store import STORE_NAME, Store
+
+    _, cases = load_library(lib)
+    memory = CaseMemory(cases[:n_cases], Config.default(), Store(lib / STORE_NAME), lib, "bench")
     memory.encode_all()
     out = {}
     rng = np.random.default_rng(0)
