@@ -373,22 +373,29 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     allh = np.concatenate(hashes) if n else np.empty(0, np.int64)
     allc = np.concatenate(counts).astype(np.int64) if n else np.empty(0, np.int64)
     owner = np.repeat(np.arange(n), lengths)
-    vocab, inverse, df = np.unique(allh, return_inverse=True, return_counts=True)
+    # one sort groups the postings by feature: vocabulary, ids and document frequencies follow
+    order = np.argsort(allh)
+    sorted_h = allh[order]
+    first = np.ones(len(sorted_h), bool)
+    first[1:] = sorted_h[1:] != sorted_h[:-1]
+    vocab = sorted_h[first]
+    ids_sorted = np.cumsum(first) - 1                     # vocabulary id of each sorted posting
+    bounds = np.append(np.nonzero(first)[0], len(sorted_h))
+    df = np.diff(bounds)
     frequent = df >= max(2, math.ceil(dense_fraction * n))
     dense_row = np.full(len(vocab), -1, dtype=np.int32)
     dense_row[frequent] = np.arange(int(frequent.sum()))
     dense = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
-    sel = frequent[inverse]
-    dense[dense_row[inverse[sel]], owner[sel]] = np.minimum(allc[sel], 65535)
+    sel = frequent[ids_sorted]
+    posted_owner, posted_count = owner[order], allc[order]
+    dense[dense_row[ids_sorted[sel]], posted_owner[sel]] = np.minimum(posted_count[sel], 65535)
     rare = ~sel
-    order = np.argsort(inverse[rare], kind="stable")
-    rare_ids = inverse[rare][order]
-    starts = np.searchsorted(rare_ids, np.arange(len(vocab) + 1)).astype(np.int32)
-    rare_cases = owner[rare][order].astype(np.int32)
-    rare_counts = np.minimum(allc[rare][order], 65535).astype(np.uint16)
+    starts = np.searchsorted(ids_sorted[rare], np.arange(len(vocab) + 1)).astype(np.int32)
+    rare_cases = posted_owner[rare].astype(np.int32)
+    rare_counts = np.minimum(posted_count[rare], 65535).astype(np.uint16)
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
-        sizes = np.bincount(owner, weights=allc * weights[inverse], minlength=n)
+        sizes = np.bincount(posted_owner, weights=posted_count * weights[ids_sorted], minlength=n)
         return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, rare_cases,
                             rare_counts, sizes, weights, float(np.log(1.0 + n) + 1.0))
     sizes = np.array([c.sum() for c in counts], dtype=np.float64)
@@ -524,10 +531,18 @@ class FractalStrategy(StrategyBase):
 
     # -- similarity -------------------------------------------------------------------------
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
-        return [build_index([r[f"L{lv}/hash"] for r in case_reprs],
-                            [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction,
-                            self.salience)
-                for lv in range(len(self.sizes()))]
+        """One index per level; levels are built on two threads (numpy's sorts release the GIL)."""
+        from concurrent.futures import ThreadPoolExecutor
+
+        def level(lv: int) -> FractalIndex:
+            return build_index([r[f"L{lv}/hash"] for r in case_reprs],
+                               [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction,
+                               self.salience)
+
+        order = sorted(range(len(self.sizes())), reverse=True)  # the finest, largest level first
+        with ThreadPoolExecutor(max_workers=2) as pool:
+            built = dict(zip(order, pool.map(level, order)))
+        return [built[lv] for lv in range(len(self.sizes()))]
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
         """Tversky ratio-model similarity per level: (levels, n_cases)."""

@@ -162,3 +162,18 @@ def test_shake_estimate_ignores_the_moved_object():
     assert abs(dx - 1.4) < 0.3 and abs(dy + 0.8) < 0.3
     ddx, ddy = dominant_shift(before, after)        # whole-image correlation follows the object
     assert abs(ddx - 130) < 2 and abs(ddy - 20) < 2
+
+
+def test_idf_salience_equals_weighted_multiset_tversky():
+    s = FractalStrategy(levels=2, min_block=30, salience="idf")
+    reps = [s.encode(_demo(texture(i), np.roll(texture(i), 7 * i, axis=1))) for i in range(5)]
+    got = s.level_similarities(reps[0], s.prepare(reps))
+    n = len(reps)
+    for level in range(2):
+        counters = [Counter(dict(zip(r[f"L{level}/hash"].tolist(), r[f"L{level}/count"].tolist()))) for r in reps]
+        df = Counter(h for c in counters for h in c)
+        w = {h: np.log((1 + n) / (1 + d)) + 1 for h, d in df.items()}
+        f = lambda c: sum(w[h] * k for h, k in c.items())  # noqa: E731
+        for j, y in enumerate(counters):
+            inter = f(counters[0] & y)
+            assert got[level, j] == pytest.approx(inter / (f(counters[0]) + f(y) - inter))
