@@ -323,7 +323,7 @@ def run_cli(args) -> int:
     memory.encode_all(names)
     matrices = score_matrices(memory, names)
     weights_fn = None
-    if memory.config.combine.method == "selector" and not args.no_ensemble:
+    if memory.config.combine.method == "selector" and not args.no_ensemble and len(names) > 1:
         from meta.evaluation import selector_weights_fn
 
         weights_fn = selector_weights_fn(memory, matrices, names)
