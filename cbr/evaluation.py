@@ -215,9 +215,7 @@ def score_matrices(memory, names: Sequence[str]) -> dict[str, np.ndarray]:
     out = {}
     for name in names:
         reps = memory.representations(name)
-        prepared = memory.prepared(name)
-        strategy = memory.strategies[name]
-        rows = [np.asarray(strategy.similarity(r, prepared), dtype=np.float64)
+        rows = [memory.similarity(name, r)
                 for r in progress(reps, len(reps), f"compare {name}", enabled=memory.show_progress)]
         out[name] = np.vstack(rows) if rows else np.zeros((0, 0))
     return out

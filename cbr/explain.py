@@ -260,8 +260,7 @@ def failure_galleries(results: Sequence, memory, out: Path, per_strategy: int = 
                 case = memory.case(o.retrieved)
                 reps = {n: memory.representations(n)[memory.index_of(target.id)] for n in memory.strategies}
                 i = memory.index_of(case.id)
-                scores = {n: float(memory.strategies[n].similarity(reps[n], memory.prepared(n))[i])
-                          for n in memory.strategies}
+                scores = {n: float(memory.similarity(n, reps[n])[i]) for n in memory.strategies}
                 ret = Retrieval(target, [Candidate(case, scores.get(r.strategy, 0.0), scores, 1)],
                                 {}, {}, reps)
                 sub = f"{slug}/{target.id.replace('/', '_')}"

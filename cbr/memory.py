@@ -91,7 +91,9 @@ class CaseMemory:
         self.cases: list[Case] = []
         self._index: dict[str, int] = {}
         self._reprs: dict[str, list[Representation | None]] = {n: [] for n in self.strategies}
-        self._prepared: dict[str, Any] = {}
+        # per strategy, indexes over consecutive ranges of cases: (start, end, prepared); a retain
+        # indexes only the new cases (a small second range) until that range outgrows 10 % of the first
+        self._segments: dict[str, list[tuple[int, int, Any]]] = {}
         self._selector: Any = None
         for case in cases:
             self._add(case)
@@ -116,7 +118,6 @@ class CaseMemory:
         self.cases.append(case)
         for name in self.strategies:
             self._reprs[name].append(None)
-        self._prepared.clear()
         return len(self.cases) - 1
 
     def __len__(self) -> int:
@@ -162,14 +163,38 @@ class CaseMemory:
                     batch = []
             if batch:
                 self.store.put_many(name, ph, batch)
-            self._prepared.pop(name, None)
         return reprs  # type: ignore[return-value]
 
+    def _index_segments(self, name: str) -> list[tuple[int, int, Any]]:
+        strategy = self._strategy(name)
+        reps = self.representations(name)
+        n = len(reps)
+        segments = self._segments.get(name)
+        if segments and segments[-1][1] == n:
+            return segments
+        if segments and getattr(strategy, "decomposable", True):
+            base = segments[0][1]
+            if n - base <= max(32, base // 10):
+                self._segments[name] = [segments[0], (base, n, strategy.prepare(reps[base:n]))]
+                return self._segments[name]
+        self._segments[name] = [(0, n, strategy.prepare(reps))]
+        return self._segments[name]
+
     def prepared(self, name: str) -> Any:
-        """The strategy's index over all case representations, built once per change."""
-        if name not in self._prepared:
-            self._prepared[name] = self._strategy(name).prepare(self.representations(name))
-        return self._prepared[name]
+        """The strategy's index over all case representations, as one object (merged if a
+        retain left a second range)."""
+        segments = self._index_segments(name)
+        if len(segments) > 1:
+            reps = self.representations(name)
+            self._segments[name] = segments = [(0, len(reps), self._strategy(name).prepare(reps))]
+        return segments[0][2]
+
+    def similarity(self, name: str, representation: Representation) -> np.ndarray:
+        """One strategy's scores of a representation against every case, in case order."""
+        strategy = self._strategy(name)
+        parts = [np.asarray(strategy.similarity(representation, prep), dtype=np.float64)
+                 for start, end, prep in self._index_segments(name) if end > start]
+        return np.concatenate(parts) if parts else np.zeros(0)
 
     def encode(self, demonstration: Demonstration, name: str) -> Representation:
         """One demonstration's representation, cached by image content."""
@@ -196,8 +221,7 @@ class CaseMemory:
                reps: Mapping[str, Representation] | None = None) -> dict[str, np.ndarray]:
         """Every strategy's raw similarity of the target to every case (higher = closer)."""
         reps = reps or {n: self.encode(target, n) for n in self.strategies}
-        return {name: np.asarray(strategy.similarity(reps[name], self.prepared(name)), dtype=np.float64)
-                for name, strategy in self.strategies.items()}
+        return {name: self.similarity(name, reps[name]) for name in self.strategies}
 
     @property
     def selector(self) -> Any:

@@ -490,6 +490,12 @@ class FractalStrategy(StrategyBase):
         self._subsets = feature_subsets(self.features)
 
     # -- encoding ---------------------------------------------------------------------------
+    @property
+    def decomposable(self) -> bool:
+        """Scores against a set of cases equal the scores against its parts, so a memory may
+        index retained cases separately; not so with idf salience (weights use every case)."""
+        return self.salience == "count"
+
     def sizes(self) -> list[int]:
         if self.block_sizes:
             return [int(b) for b in self.block_sizes]

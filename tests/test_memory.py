@@ -194,3 +194,31 @@ def test_score_only_parameters_keep_the_cache():
 
     assert params_hash(FractalStrategy(alpha=0.5, combine_levels="max")) == params_hash(FractalStrategy())
     assert params_hash(FractalStrategy(levels=3)) != params_hash(FractalStrategy())
+
+
+def test_retained_cases_are_indexed_incrementally_with_identical_scores(tmp_path):
+    from cbr.tabletop import generate_library
+
+    lib = generate_library(tmp_path / "lib", participants=1, orientations=1,
+                           skills=["box-closing", "pouring"], show_progress=False)
+    extra = generate_library(tmp_path / "extra", seed=3, participants=1, orientations=1,
+                             skills=["box-closing", "pouring"], show_progress=False)
+    config = Config.from_dict({"strategies": {"fractal": {"levels": 3, "min_block": 20},
+                                              "sift-matching": {}, "sift-transformation": {"blur_levels": 2}}})
+    memory = CaseMemory.open(lib, config=config)
+    target = Demonstration.from_paths(extra / "pouring/p1/a-1-initial.jpg", extra / "pouring/p1/a-1-final.jpg")
+    memory.retrieve(target)                                   # builds the index over 6 cases
+    base = memory._segments["fractal"][0]
+    for case in load_library(extra)[1][:2]:
+        memory.retain(Case(case.initial, case.final, id=f"new/{case.id}", label=case.label))
+        got = memory.scores(target)
+        fresh = CaseMemory.from_cases(memory.cases, config=config).scores(target)
+        for name in got:
+            np.testing.assert_allclose(got[name], fresh[name], rtol=1e-9)
+    assert memory._segments["fractal"][0] is base and len(memory._segments["fractal"]) == 2
+    idf = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"fractal": {"levels": 2, "min_block": 30,
+                                                                                   "salience": "idf"}}}))
+    idf.retrieve(target)
+    idf.retain(Case(target.initial, target.final, id="t", label="pouring"))
+    idf.retrieve(target)
+    assert len(idf._segments["fractal"]) == 1                 # idf weights need every case: rebuilt
