@@ -127,7 +127,7 @@ def figures_sift_transformation(strategy, t_rep, c_rep, target: Demonstration, c
                                       else "no transformation survived matching")
         colours = [PALETTE[k % len(PALETTE)] for k in range(len(src))]
         panels.append(draw_arrows(_bgr(demo.initial.image, size), src, dst, colours,
-                                  f"{who}: {len(src)} transformations (blur level {level})", note))
+                                  f"{who}: {len(src)} transformations", note))
         counts["target_arrows" if who == "target" else "case_arrows"] = int(len(src))
     return [("sift-transformation.png", _side_by_side(*panels),
              f"Feature transformations S_i -> S_f at blur level {level} (kernel {2 ** level} px), "
@@ -147,7 +147,7 @@ def figures_fractal(strategy, t_rep, c_rep, target: Demonstration, case: Case,
         colours = [TRANSFORM_COLOURS[int(k)] for k in codes[:, 4]]
         moved = int(np.sum(np.any(codes[:, 0:2] != codes[:, 2:4], axis=1)))
         panels.append(draw_arrows(_bgr(demo.initial.image, size), src, dst, colours,
-                                  f"{who}: {len(codes)} codes, {moved} move (block {b} px)"))
+                                  f"{who}: {moved} of {len(codes)} codes move"))
         counts["target_codes" if who == "target" else "case_codes"] = int(len(codes))
     legend = np.full((22, 300 * 2 + 10, 3), 255, np.uint8)
     from strategies.fractal import TRANSFORM_NAMES
