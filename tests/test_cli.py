@@ -89,3 +89,16 @@ def test_bad_input_is_one_line_exit_2(toy_library, tmp_path):
         assert out.returncode == 2, (args, out.stderr)
         lines = out.stderr.strip().splitlines()
         assert len(lines) == 1 and "error" in lines[0] and "Traceback" not in out.stderr, (args, out.stderr)
+
+
+def test_meta_fit_and_show(toy_library, tmp_path):
+    cfg = _toy_config(tmp_path)
+    model = tmp_path / "m.json"
+    out = vcbr("meta", "fit", toy_library, "-o", model, "--config", cfg)
+    assert out.returncode == 0, out.stderr
+    assert model.is_file() and "training_outcomes: 6" in out.stdout
+    shown = vcbr("meta", "show", model)
+    assert shown.returncode == 0 and "test-histogram:purity" in shown.stdout
+    model.write_text(model.read_text().replace('"intercept": ', '"intercept": 1'))
+    bad = vcbr("meta", "show", model)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "corrupt" in bad.stderr
