@@ -57,12 +57,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("evaluate", help="leave-one-out evaluation under the paper's protocols")
     p.add_argument("library")
     _config_arg(p)
-    p.add_argument("--protocol", action="append", help="protocol YAML (repeatable; default: "
-                   "loo, aggregate, individual, analogical from configs/protocols)")
-    p.add_argument("--strategy", action="append", help="evaluate only this strategy (repeatable)")
+    p.add_argument("--protocol", action="extend", nargs="+", help="protocol YAML files or built-in "
+                   "names (default: loo, aggregate, individual, analogical from configs/protocols)")
+    p.add_argument("--strategy", action="extend", nargs="+", help="evaluate only these strategies")
     p.add_argument("--label-field", help="field that counts as correct (builds a protocol)")
-    p.add_argument("--same", action="append", default=[], help="field a candidate must share")
-    p.add_argument("--differ", action="append", default=[], help="field a candidate must differ on")
+    p.add_argument("--same", action="extend", nargs="+", default=[], help="fields a candidate must share")
+    p.add_argument("--differ", action="extend", nargs="+", default=[], help="fields a candidate must differ on")
     p.add_argument("--json", dest="json_out", help="write results as JSON to this file")
     p.add_argument("--report", help="write PNG plots and index.html to this folder")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
