@@ -209,7 +209,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def cmd_explain(args: argparse.Namespace) -> int:
     from cbr.explain import explain_cli
 
-    return explain_cli(args)
+    return explain_cli(args, _target(args))
 
 
 def cmd_meta(args: argparse.Namespace) -> int:

@@ -24,7 +24,7 @@ from typing import Sequence
 import cv2
 import numpy as np
 
-from cbr.case import Case, Demonstration, ImageSource, VCBRError, to_working_size
+from cbr.case import Case, Demonstration, to_working_size
 from cbr.fusion import normalise
 from cbr.plots import PALETTE, bar_chart, text
 
@@ -227,14 +227,9 @@ def _write_index(out: Path, case: Case, retrieval, figures: list[Figure], notes:
                                     + "\n".join(parts), encoding="utf-8")
 
 
-def explain_cli(args) -> int:
+def explain_cli(args, target: Demonstration) -> int:
     from cbr.memory import CaseMemory
 
-    for key in ("initial", "final"):
-        if not Path(getattr(args, key)).is_file():
-            raise VCBRError(f"--{key}: image not found: {getattr(args, key)}")
-    target = Demonstration(ImageSource(args.initial), ImageSource(args.final))
-    target.load()
     memory = CaseMemory.open(args.library, config=args.config)
     retrieval = memory.retrieve(target, k=5)
     figures = explain(memory, target, retrieval, Path(args.out), args.case)

@@ -144,26 +144,33 @@ class CaseMemory:
         reprs = self._reprs[name]
         missing = [i for i, r in enumerate(reprs) if r is None]
         if missing:
-            ph = params_hash(strategy)
-            keys = [(self.cases[i].id, self.cases[i].digest()) for i in missing]
-            cached = self.store.get_many(name, ph, keys)
-            todo = []
-            for i, key in zip(missing, keys):
-                if key in cached:
-                    reprs[i] = cached[key]
-                else:
-                    todo.append((i, key))
-            batch: list[tuple[str, str, Representation]] = []
-            for i, key in progress(todo, len(todo), f"encode {name}",
-                                   enabled=self.show_progress and len(todo) > 1):
-                reprs[i] = strategy.encode(self.cases[i])
-                batch.append((key[0], key[1], reprs[i]))
-                if len(batch) >= 50:
-                    self.store.put_many(name, ph, batch)
-                    batch = []
-            if batch:
-                self.store.put_many(name, ph, batch)
+            found = self.cached_encode(strategy, [self.cases[i] for i in missing])
+            for i, rep in zip(missing, found):
+                reprs[i] = rep
         return reprs  # type: ignore[return-value]
+
+    def cached_encode(self, encoder: Any, demonstrations: Sequence[Demonstration]) -> list[Representation]:
+        """``encoder.encode`` of each demonstration through the store, for any object with a
+        name, parameters and ``encode`` (a strategy, the meta-selector's signal extractor).
+
+        A case of this memory is stored under its id, any other demonstration as a target; both
+        under the image content and the encoder's parameter hash. Misses are encoded with a
+        progress bar and written in batches."""
+        ph = params_hash(encoder)
+        keys = [(d.id if isinstance(d, Case) and d.id in self._index else TARGET_KEY, d.digest())
+                for d in demonstrations]
+        cached = self.store.get_many(encoder.name, ph, keys)
+        out: list[Representation | None] = [cached.get(k) for k in keys]
+        todo = [i for i, r in enumerate(out) if r is None]
+        batch: list[tuple[str, str, Representation]] = []
+        for i in progress(todo, len(todo), f"encode {encoder.name}",
+                          enabled=self.show_progress and len(todo) > 1):
+            out[i] = encoder.encode(demonstrations[i])
+            batch.append((keys[i][0], keys[i][1], out[i]))
+            if len(batch) >= 50 or i == todo[-1]:
+                self.store.put_many(encoder.name, ph, batch)
+                batch = []
+        return out  # type: ignore[return-value]
 
     def _index_segments(self, name: str) -> list[tuple[int, int, Any]]:
         strategy = self._strategy(name)
@@ -201,14 +208,7 @@ class CaseMemory:
         if isinstance(demonstration, Case) and demonstration.id in self._index \
                 and self.cases[self._index[demonstration.id]] is demonstration:
             return self.representations(name)[self._index[demonstration.id]]
-        strategy = self._strategy(name)
-        ph = params_hash(strategy)
-        key = (TARGET_KEY, demonstration.digest())
-        hit = self.store.get_many(name, ph, [key]).get(key)
-        if hit is None:
-            hit = strategy.encode(demonstration)
-            self.store.put_many(name, ph, [(key[0], key[1], hit)])
-        return hit
+        return self.cached_encode(self._strategy(name), [demonstration])[0]
 
     def _strategy(self, name: str) -> Strategy:
         if name not in self.strategies:

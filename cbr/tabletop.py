@@ -116,7 +116,6 @@ def beans(rng: np.random.Generator, sprite: np.ndarray, mask: np.ndarray, kind: 
             cv2.line(sprite, (int(x - dx), int(y - dy)), (int(x + dx), int(y + dy)),
                      (base * 0.45).tolist(), 1, cv2.LINE_AA)
             cv2.circle(sprite, (int(x - 2), int(y - 2)), 1, (base * 1.8).clip(0, 255).tolist(), -1)
-    sprite[~mask] = sprite[~mask]
 
 
 def vessel(rng: np.random.Generator, d: int, rim: tuple, inner: tuple, fill: str | None,

@@ -15,7 +15,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import Any, ClassVar
 
 import cv2
 import numpy as np
@@ -40,6 +40,14 @@ class SignalExtractor(StrategyBase):
     ratio: float = 0.8
     diff_threshold: int = 20
     min_region: int = 20
+    #: optional (demonstration -> (S_i features, S_f features)) to reuse features extracted
+    #: elsewhere with the same settings; not a parameter (it cannot change the result)
+    feature_source: Any = field(default=None, repr=False, compare=False)
+
+    def get_params(self) -> dict[str, Any]:
+        params = super().get_params()
+        params.pop("feature_source")
+        return params
 
     def encode(self, demonstration: Demonstration) -> Representation:
         return {"values": np.array([self.compute(demonstration)[s] for s in SIGNALS], dtype=np.float64)}
@@ -49,9 +57,12 @@ class SignalExtractor(StrategyBase):
 
     def compute(self, demonstration: Demonstration) -> dict[str, float]:
         size = (int(self.working_size[0]), int(self.working_size[1]))
-        sift = make_sift(self.nfeatures, 3, 0.04, 10.0, 1.6)
-        fi = extract(sift, demonstration.initial.image, size)
-        ff = extract(sift, demonstration.final.image, size)
+        if self.feature_source is not None:
+            fi, ff = self.feature_source(demonstration)
+        else:
+            sift = make_sift(self.nfeatures, 3, 0.04, 10.0, 1.6)
+            fi = extract(sift, demonstration.initial.image, size)
+            ff = extract(sift, demonstration.final.image, size)
         qi, bj = match_pair(fi, ff, "ratio", self.ratio, 8.0, 4)
         queries, hit = nearest_collapse(fi, ff)
         inliers = verify(fi.points[qi], ff.points[bj], 3.0, 4).sum() if len(qi) else 0
@@ -85,39 +96,33 @@ class SignalExtractor(StrategyBase):
                 "border_change": float(kept[edge].sum()) / total, "outside_change": float(total - top2) / total}
 
 
+def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor:
+    """The signal extractor, fed the SIFT features the memory's sift-matching strategy already
+    cached when its SIFT settings are the extractor's (same features, extracted once)."""
+    extractor = extractor or SignalExtractor()
+    sm = memory.strategies.get("sift-matching")
+    same = sm is not None and list(sm.working_size) == list(extractor.working_size) and \
+        (sm.nfeatures, sm.n_octave_layers, sm.contrast_threshold, sm.edge_threshold, sm.sigma) == \
+        (extractor.nfeatures, 3, 0.04, 10.0, 1.6)
+    if same:
+        from strategies.sift_matching import SiftMatchingStrategy
+
+        def features(demonstration: Demonstration):
+            rep = memory.encode(demonstration, "sift-matching")
+            return (SiftMatchingStrategy.state_features(rep, "initial"),
+                    SiftMatchingStrategy.state_features(rep, "final"))
+
+        extractor.feature_source = features
+    return extractor
+
+
 def signals_of(memory, demonstration: Demonstration, extractor: SignalExtractor | None = None) -> dict[str, float]:
     """A demonstration's signals through the memory's cache (by image content)."""
-    from cbr.registry import params_hash
-
-    extractor = extractor or SignalExtractor()
-    ph = params_hash(extractor)
-    case_id = getattr(demonstration, "id", None) or "@target"
-    key = (case_id, demonstration.digest())
-    hit = memory.store.get_many(extractor.name, ph, [key]).get(key)
-    if hit is None:
-        hit = extractor.encode(demonstration)
-        memory.store.put_many(extractor.name, ph, [(key[0], key[1], hit)])
-    return dict(zip(SIGNALS, hit["values"].tolist()))
+    rep = memory.cached_encode(_extractor_for(memory, extractor), [demonstration])[0]
+    return dict(zip(SIGNALS, rep["values"].tolist()))
 
 
 def signal_matrix(memory, extractor: SignalExtractor | None = None) -> np.ndarray:
     """(cases, signals) for every case of a memory, computed once and cached."""
-    from cbr.progress import progress
-    from cbr.registry import params_hash
-
-    extractor = extractor or SignalExtractor()
-    ph = params_hash(extractor)
-    keys = [(c.id, c.digest()) for c in memory.cases]
-    cached = memory.store.get_many(extractor.name, ph, keys)
-    todo = [i for i, k in enumerate(keys) if k not in cached]
-    batch = []
-    for i in progress(todo, len(todo), "signals", enabled=memory.show_progress and len(todo) > 1):
-        rep = extractor.encode(memory.cases[i])
-        cached[keys[i]] = rep
-        batch.append((keys[i][0], keys[i][1], rep))
-        if len(batch) >= 50:
-            memory.store.put_many(extractor.name, ph, batch)
-            batch = []
-    if batch:
-        memory.store.put_many(extractor.name, ph, batch)
-    return np.array([cached[k]["values"] for k in keys]).reshape(len(keys), len(SIGNALS))
+    reps = memory.cached_encode(_extractor_for(memory, extractor), memory.cases)
+    return np.array([r["values"] for r in reps]).reshape(len(memory.cases), len(SIGNALS))

@@ -216,3 +216,18 @@ def test_ranking_signals_and_their_nested_recomputation():
     keep = np.arange(8) != 1
     dropped = ranking_signals({"s": scores[keep]}, labels[keep])
     assert np.allclose(table.features(exclude=1)[0], [dropped["s:purity"], dropped["s:margin"], dropped["s:gap"]])
+
+
+def test_signals_reuse_the_cached_sift_features_with_identical_results(tmp_path):
+    from cbr.tabletop import generate_library
+    from meta.signals import _extractor_for, signal_matrix
+
+    lib = generate_library(tmp_path / "lib", participants=1, orientations=1, skills=["pouring"],
+                           show_progress=False)
+    memory = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"sift-matching": {}}}))
+    assert _extractor_for(memory, None).feature_source is not None
+    reused = signal_matrix(memory)
+    plain = np.array([[SignalExtractor().compute(c)[s] for s in SIGNALS] for c in memory.cases])
+    np.testing.assert_allclose(reused, plain)
+    other = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"sift-matching": {"nfeatures": 50}}}))
+    assert _extractor_for(other, None).feature_source is None
