@@ -115,3 +115,8 @@ def test_third_party_strategy_found_by_entry_point(tmp_path):
 def test_builtin_strategies_reject_bad_parameters():
     with pytest.raises(VCBRError, match="strategy sift-transformation: unknown parameter"):
         make_strategy("sift-transformation", {"blur": 3})
+
+
+def test_zscore_normalisation():
+    z = normalise(np.array([1.0, 2.0, 3.0]), "zscore")
+    assert np.allclose(z, [-1.2247449, 0.0, 1.2247449]) and np.allclose(normalise(np.ones(3), "zscore"), 0)

@@ -138,3 +138,14 @@ def test_evaluate_cli_json_and_report(tmp_path):
     for src in re.findall(r'(?:src|href)="([^"]+)"', index):
         assert (tmp_path / "rep" / src).is_file(), src
     assert (tmp_path / "rep" / "accuracy.png").stat().st_size > 1000
+
+
+def test_generate_cli_writes_a_contact_sheet(tmp_path):
+    import cv2
+
+    out = subprocess.run([sys.executable, "-m", "cbr.cli", "generate", "tabletop", str(tmp_path / "lib"),
+                          "--participants", "1", "--orientations", "1", "--skills", "pouring",
+                          "--sheet", str(tmp_path / "sheet.png")], capture_output=True, text=True, cwd=REPO)
+    assert out.returncode == 0, out.stderr
+    sheet = cv2.imread(str(tmp_path / "sheet.png"))
+    assert sheet.shape[1] == 120 + 300 + 4 + 300 and sheet.shape[0] > 3 * 180   # 3 object sets

@@ -177,3 +177,29 @@ def test_idf_salience_equals_weighted_multiset_tversky():
         for j, y in enumerate(counters):
             inter = f(counters[0] & y)
             assert got[level, j] == pytest.approx(inter / (f(counters[0]) + f(y) - inter))
+
+
+def test_dense_search_finds_an_off_grid_translation():
+    img = texture(40)
+    moved = np.roll(img, 3, axis=1)                  # 3 px: not a multiple of any block size
+    grid = FractalStrategy(block_sizes=[12]).encode_images(img, moved)["L0/codes"]
+    dense = FractalStrategy(block_sizes=[12], search="dense", stride=3).encode_images(img, moved)["L0/codes"]
+    inner = (dense[:, 0] >= 12) & (dense[:, 0] < 300 - 24)
+    assert np.all(dense[inner, 2] - dense[inner, 0] == 3) and np.all(dense[inner, 3] == dense[inner, 1])
+    assert not np.all(grid[inner, 2] - grid[inner, 0] == 3)
+
+
+def test_per_channel_colour_shift():
+    bgr = np.stack([texture(41), texture(42), texture(43)], axis=2)
+    redder = bgr.copy()
+    redder[:, :, 2] = (bgr[:, :, 2].astype(np.int16) + 24).clip(0, 255).astype(np.uint8)
+    c = FractalStrategy(colour="channels", block_sizes=[20]).encode_images(bgr, redder)["L0/codes"]
+    assert np.all(c[:, 4] == 0)
+    np.testing.assert_allclose(np.median(c[:, 6:9], axis=0), [0, 0, 24], atol=0.5)
+
+
+def test_max_over_levels_stays_within_one():
+    s = FractalStrategy(combine_levels="max", levels=3, min_block=20)
+    reps = [s.encode(_demo(texture(i), np.roll(texture(i), 9, axis=1))) for i in (50, 51)]
+    sims = s.similarity(reps[0], s.prepare(reps))
+    assert sims[0] == pytest.approx(1.0) and 0 <= sims[1] <= 1
