@@ -13,17 +13,18 @@ from typing import Any
 import cv2
 import numpy as np
 
+from cbr.errors import InputError, VCBRError
 
-class VCBRError(Exception):
-    """A user-facing error: bad input, bad library, bad configuration. One clear line."""
+__all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "read_image", "to_grey",
+           "to_working_size"]
 
 
 class ImageSource:
     """An image given by a file path or a numpy array, decoded on first use.
 
-    >>> src = ImageSource(np.zeros((4, 4, 3), np.uint8))
+    >>> src = ImageSource(np.zeros((8, 8, 3), np.uint8))
     >>> src.image.shape
-    (4, 4, 3)
+    (8, 8, 3)
     """
 
     __slots__ = ("path", "_array", "_digest")
@@ -36,7 +37,7 @@ class ImageSource:
             self.path = Path(image)
             self._array = None
         else:
-            raise VCBRError(f"an image must be a path or a numpy array, not {type(image).__name__}")
+            raise InputError(f"an image must be a path or a numpy array, not {type(image).__name__}")
         self._digest: str | None = None
 
     @property
@@ -54,7 +55,7 @@ class ImageSource:
                 try:
                     h.update(self.path.read_bytes())
                 except OSError as exc:
-                    raise VCBRError(f"cannot read image {self.path}: {exc.strerror}") from None
+                    raise InputError(f"cannot read image {self.path}: {exc.strerror}") from None
             else:
                 arr = self.image
                 h.update(str(arr.shape).encode())
@@ -68,26 +69,26 @@ class ImageSource:
 
 def _check_array(arr: np.ndarray) -> np.ndarray:
     if arr.dtype != np.uint8:
-        raise VCBRError(f"image arrays must be uint8, not {arr.dtype}")
+        raise InputError(f"image arrays must be uint8, not {arr.dtype}")
     if arr.ndim == 3 and arr.shape[2] == 1:
         arr = arr[:, :, 0]
     if arr.ndim not in (2, 3) or (arr.ndim == 3 and arr.shape[2] not in (3, 4)):
-        raise VCBRError(f"image arrays must be HxW or HxWx3, not shape {arr.shape}")
+        raise InputError(f"image arrays must be HxW or HxWx3, not shape {arr.shape}")
     if arr.ndim == 3 and arr.shape[2] == 4:
         arr = cv2.cvtColor(arr, cv2.COLOR_BGRA2BGR)
     if min(arr.shape[:2]) < 8:
-        raise VCBRError(f"image of {arr.shape[1]}x{arr.shape[0]} px is too small (8 px at least)")
+        raise InputError(f"image of {arr.shape[1]}x{arr.shape[0]} px is too small (8 px at least)")
     return arr
 
 
 def read_image(path: Path) -> np.ndarray:
     """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot."""
     if not path.is_file():
-        raise VCBRError(f"image not found: {path}")
+        raise InputError(f"image not found: {path}")
     data = np.fromfile(str(path), dtype=np.uint8)
     img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
     if img is None:
-        raise VCBRError(f"cannot decode image: {path}")
+        raise InputError(f"cannot decode image: {path}")
     if img.dtype != np.uint8:
         img = cv2.convertScaleAbs(img, alpha=255.0 / max(1, int(img.max())))
     return _check_array(img)
@@ -139,7 +140,7 @@ class Demonstration:
         if self.trajectory is not None:
             traj = np.asarray(self.trajectory, dtype=np.float64)
             if traj.ndim != 2 or traj.shape[1] < 2:
-                raise VCBRError(f"a trajectory must be an N x k array with k >= 2, not {traj.shape}")
+                raise InputError(f"a trajectory must be an N x k array with k >= 2, not {traj.shape}")
             self.trajectory = traj
 
     @classmethod
@@ -169,9 +170,9 @@ class Case(Demonstration):
     def __post_init__(self) -> None:
         super().__post_init__()
         if not isinstance(self.id, str) or not self.id:
-            raise VCBRError("a case needs a non-empty string id")
+            raise InputError("a case needs a non-empty string id")
         if not isinstance(self.label, str) or not self.label:
-            raise VCBRError(f"case {self.id}: a case needs a non-empty string label")
+            raise InputError(f"case {self.id}: a case needs a non-empty string label")
 
     def attribute(self, name: str) -> Any:
         """A field by name, for protocols: id, label, group, objects, or any metadata key."""

@@ -1,39 +1,51 @@
-"""YAML configuration: which strategies run with which parameters, and how scores combine.
+"""YAML configuration: which strategies run with which parameters, how scores combine, which
+selector and reuse step the memory is handed.
 
-Every key is checked: an unknown key, strategy or parameter is an error that lists the valid
-choices. ``yaml.safe_load`` only. See docs/configuration.md for every key.
+Every key is checked: an unknown key, plugin or parameter is an error that lists the valid
+choices. ``yaml.safe_load`` only. See docs/configuration.md for every key. The shipped configs
+(``default``, the ensembles, the evaluation protocols, the selector model) are package data of
+the ``configs`` package, read through ``importlib.resources``, so an installed wheel finds them.
+
+>>> Config.default().combine.method in ("single", "weighted", "rrf", "selector")
+True
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from importlib.resources import files
 from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
 
-from cbr.case import VCBRError
-from cbr.registry import Strategy, available, make_strategy
+from cbr.errors import ConfigError
+from cbr.protocols import Reuser, Strategy
+from cbr.registry import SELECTORS, STRATEGIES, available, make_reuser, make_strategy, plugin
 
 COMBINE_METHODS = ("single", "weighted", "rrf", "selector")
 NORMALISATIONS = ("minmax", "rank", "zscore")
-DEFAULT_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "default.yaml"
+
+
+def shipped(*parts: str) -> Path:
+    """A file shipped in the ``configs`` package (e.g. ``shipped("protocols", "loo.yaml")``)."""
+    return Path(str(files("configs").joinpath(*parts)))
 
 
 def read_yaml(path: Path, what: str) -> Any:
     """``yaml.safe_load`` of a file, with one-line errors naming it."""
     if not path.is_file():
-        raise VCBRError(f"{what} not found: {path}")
+        raise ConfigError(f"{what} not found: {path}")
     try:
         return yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as exc:
-        raise VCBRError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+        raise ConfigError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
 
 
 def _check_keys(where: str, got: Mapping[str, Any], valid: set[str]) -> None:
     unknown = set(got) - valid
     if unknown:
-        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
+        raise ConfigError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
 
 
 @dataclass(frozen=True)
@@ -60,11 +72,17 @@ class Config:
     strategies: dict[str, dict[str, Any]]
     combine: CombineSpec = CombineSpec()
     selector: dict[str, Any] = field(default_factory=dict)
-    source: str = "<dict>"
+    reuse: dict[str, Any] = field(default_factory=dict)
+    source: str | None = None      # the file it was read from; relative paths start there
 
     @classmethod
     def default(cls) -> "Config":
-        return cls.load(DEFAULT_CONFIG)
+        """``configs/default.yaml`` as shipped with the package."""
+        return cls.load(shipped("default.yaml"))
+
+    @property
+    def base_dir(self) -> str | None:
+        return str(Path(self.source).parent) if self.source else None
 
     @classmethod
     def load(cls, path: str | Path) -> "Config":
@@ -72,80 +90,102 @@ class Config:
         return cls.from_dict(read_yaml(path, "config file"), source=str(path))
 
     @classmethod
-    def from_dict(cls, doc: Any, source: str = "<dict>") -> "Config":
+    def from_dict(cls, doc: Any, source: str | None = None) -> "Config":
+        where = source or "config"
         if not isinstance(doc, dict):
-            raise VCBRError(f"{source}: a config must be a mapping")
-        _check_keys(source, doc, {"strategies", "combine", "selector"})
+            raise ConfigError(f"{where}: a config must be a mapping")
+        _check_keys(where, doc, {"strategies", "combine", "selector", "reuse"})
         strategies = doc.get("strategies")
         if not isinstance(strategies, dict) or not strategies:
-            raise VCBRError(f"{source}: 'strategies' must map at least one strategy name to its "
-                            f"parameters; valid names: {', '.join(sorted(available()))}")
+            raise ConfigError(f"{where}: 'strategies' must map at least one strategy name to its "
+                              f"parameters; valid names: {', '.join(sorted(available(STRATEGIES)))}")
         parsed: dict[str, dict[str, Any]] = {}
         for name, params in strategies.items():
             params = {} if params is None else params
             if not isinstance(params, dict):
-                raise VCBRError(f"{source}: strategies.{name}: parameters must be a mapping")
-            make_strategy(name, params)  # validates the name and every parameter
+                raise ConfigError(f"{where}: strategies.{name}: parameters must be a mapping")
+            try:
+                make_strategy(name, params)  # validates the name and every parameter
+            except ConfigError as exc:
+                raise ConfigError(f"{where}: {exc}") from None
             parsed[name] = dict(params)
-        combine = _parse_combine(source, doc.get("combine") or {}, list(parsed))
+        combine = _parse_combine(where, doc.get("combine") or {}, list(parsed))
         selector = doc.get("selector") or {}
         if not isinstance(selector, dict):
-            raise VCBRError(f"{source}: 'selector' must be a mapping")
+            raise ConfigError(f"{where}: 'selector' must be a mapping")
         if combine.method == "selector" and not selector:
-            raise VCBRError(f"{source}: combine.method 'selector' needs a 'selector' section")
+            raise ConfigError(f"{where}: combine.method 'selector' needs a 'selector' section")
         if selector:
-            from meta.selectors import validate_selector_spec  # meta depends on cbr, not back
-
-            validate_selector_spec(selector, list(parsed), source)
-        return cls(strategies=parsed, combine=combine, selector=dict(selector), source=source)
+            plugin(SELECTORS, selector.get("kind")).validate(selector, list(parsed), where)
+        reuse = doc.get("reuse") or {}
+        if not isinstance(reuse, dict):
+            raise ConfigError(f"{where}: 'reuse' must be a mapping with 'method' and its parameters")
+        if reuse:
+            make_reuser(reuse.get("method"), {k: v for k, v in reuse.items() if k != "method"})
+        return cls(strategies=parsed, combine=combine, selector=dict(selector), reuse=dict(reuse),
+                   source=source)
 
     def build(self) -> dict[str, Strategy]:
         """Fresh strategy objects, in config order."""
         return {name: make_strategy(name, params) for name, params in self.strategies.items()}
 
+    def build_selector(self) -> Any:
+        """The configured selector (``SelectorFactory.build``), or None."""
+        if not self.selector:
+            return None
+        return plugin(SELECTORS, self.selector["kind"]).build(self.selector, list(self.strategies),
+                                                              self.base_dir)
+
+    def build_reuser(self) -> Reuser | None:
+        """The configured reuse step, or None."""
+        if not self.reuse:
+            return None
+        return make_reuser(self.reuse["method"], {k: v for k, v in self.reuse.items() if k != "method"})
+
     def with_strategies(self, names: list[str]) -> "Config":
         """A copy restricted to ``names`` (each must be configured)."""
         missing = [n for n in names if n not in self.strategies]
         if missing:
-            raise VCBRError(f"strategy {missing[0]!r} is not in {self.source}; "
-                            f"configured: {', '.join(self.strategies)}")
+            raise ConfigError(f"strategy {missing[0]!r} is not in {self.source or 'the config'}; "
+                              f"configured: {', '.join(self.strategies)}")
         combine = self.combine
         if combine.method == "single" and combine.strategy not in names:
             combine = CombineSpec(method="single", strategy=names[0])
         weights = {k: v for k, v in combine.weights.items() if k in names}
         combine = CombineSpec(combine.method, combine.strategy, weights, combine.normalise,
                               combine.rrf_k)
-        return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.source)
+        return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.reuse,
+                      self.source)
 
 
 def _parse_combine(source: str, doc: Any, names: list[str]) -> CombineSpec:
     if not isinstance(doc, dict):
-        raise VCBRError(f"{source}: 'combine' must be a mapping")
+        raise ConfigError(f"{source}: 'combine' must be a mapping")
     _check_keys(f"{source}: combine", doc, {"method", "strategy", "weights", "normalise", "rrf_k"})
     method = doc.get("method", "weighted" if len(names) > 1 else "single")
     if method not in COMBINE_METHODS:
-        raise VCBRError(f"{source}: combine.method {method!r} is unknown; valid: {', '.join(COMBINE_METHODS)}")
+        raise ConfigError(f"{source}: combine.method {method!r} is unknown; valid: {', '.join(COMBINE_METHODS)}")
     strategy = doc.get("strategy")
     if method == "single":
         strategy = strategy or names[0]
         if strategy not in names:
-            raise VCBRError(f"{source}: combine.strategy {strategy!r} is not configured; "
+            raise ConfigError(f"{source}: combine.strategy {strategy!r} is not configured; "
                             f"configured: {', '.join(names)}")
     weights = doc.get("weights") or {}
     if not isinstance(weights, dict):
-        raise VCBRError(f"{source}: combine.weights must map strategy names to numbers")
+        raise ConfigError(f"{source}: combine.weights must map strategy names to numbers")
     for key, w in weights.items():
         if key not in names:
-            raise VCBRError(f"{source}: combine.weights: {key!r} is not configured; "
+            raise ConfigError(f"{source}: combine.weights: {key!r} is not configured; "
                             f"configured: {', '.join(names)}")
         if isinstance(w, bool) or not isinstance(w, (int, float)) or w < 0:
-            raise VCBRError(f"{source}: combine.weights.{key} must be a number >= 0")
+            raise ConfigError(f"{source}: combine.weights.{key} must be a number >= 0")
     normalise = doc.get("normalise", "minmax")
     if normalise not in NORMALISATIONS:
-        raise VCBRError(f"{source}: combine.normalise {normalise!r} is unknown; "
+        raise ConfigError(f"{source}: combine.normalise {normalise!r} is unknown; "
                         f"valid: {', '.join(NORMALISATIONS)}")
     rrf_k = doc.get("rrf_k", 10.0)
     if isinstance(rrf_k, bool) or not isinstance(rrf_k, (int, float)) or rrf_k <= 0:
-        raise VCBRError(f"{source}: combine.rrf_k must be a number > 0")
+        raise ConfigError(f"{source}: combine.rrf_k must be a number > 0")
     return CombineSpec(method, strategy, {k: float(v) for k, v in weights.items()}, normalise,
                        float(rrf_k))

@@ -16,21 +16,18 @@ from __future__ import annotations
 from typing import Mapping
 
 import numpy as np
+from scipy.stats import rankdata
 
 from cbr.config import CombineSpec
 
 
 def ranks(scores: np.ndarray) -> np.ndarray:
-    """1-based ranks, best (highest) first, ties sharing their mean rank."""
-    s = np.asarray(scores, dtype=np.float64)
-    order = np.argsort(-s, kind="stable")
-    r = np.empty(len(s), dtype=np.float64)
-    r[order] = np.arange(1, len(s) + 1)
-    # average ranks over ties
-    uniq, inverse = np.unique(-s, return_inverse=True)
-    sums = np.bincount(inverse, weights=r)
-    counts = np.bincount(inverse)
-    return (sums / counts)[inverse]
+    """1-based ranks, best (highest) first, ties sharing their mean rank (scipy's rankdata).
+
+    >>> ranks(np.array([0.2, 0.9, 0.2])).tolist()
+    [2.5, 1.0, 2.5]
+    """
+    return rankdata(-np.asarray(scores, dtype=np.float64), method="average")
 
 
 def normalise(scores: np.ndarray, method: str) -> np.ndarray:

@@ -2,10 +2,10 @@
 
 Manifest format (paths relative to the manifest's folder)::
 
-    name: tabletop
+    name: kitchen
     cases:
       - id: box/p1/003
-        label: box-closing
+        label: close-box
         initial: box/p1/003/initial.jpg
         final: box/p1/003/final.jpg
         trajectory: box/p1/003/trajectory.csv   # optional
@@ -24,7 +24,8 @@ from typing import Any, Iterable
 import numpy as np
 import yaml
 
-from cbr.case import Case, ImageSource, VCBRError, read_image
+from cbr.case import Case, ImageSource, read_image
+from cbr.errors import InputError
 
 MANIFEST = "cases.yaml"
 _RESERVED = {"id", "label", "initial", "final", "trajectory", "group", "objects",
@@ -42,7 +43,7 @@ def read_trajectory(path: Path) -> np.ndarray:
     try:
         arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     except (OSError, ValueError) as exc:
-        raise VCBRError(f"cannot read trajectory {path}: {exc}") from None
+        raise InputError(f"cannot read trajectory {path}: {exc}") from None
     return arr
 
 
@@ -54,56 +55,56 @@ def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None
 
 def _inside(root: Path, rel: Any, where: str) -> Path:
     if not isinstance(rel, str) or not rel:
-        raise VCBRError(f"{where}: must be a relative path string")
+        raise InputError(f"{where}: must be a relative path string")
     if os.path.isabs(rel):
-        raise VCBRError(f"{where}: path {rel!r} must be relative to the library folder")
+        raise InputError(f"{where}: path {rel!r} must be relative to the library folder")
     path = (root / rel).resolve()
     if not path.is_relative_to(root.resolve()):
-        raise VCBRError(f"{where}: path {rel!r} leaves the library folder")
+        raise InputError(f"{where}: path {rel!r} leaves the library folder")
     return path
 
 
 def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> Case:
     if not isinstance(entry, dict):
-        raise VCBRError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
+        raise InputError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
     cid = entry.get("id")
     if not isinstance(cid, str) or not cid:
-        raise VCBRError(f"{MANIFEST}: case #{index + 1}: field 'id' must be a non-empty string")
+        raise InputError(f"{MANIFEST}: case #{index + 1}: field 'id' must be a non-empty string")
     where = f"case {cid}"
     for key in ("label", "initial", "final"):
         if key not in entry:
-            raise VCBRError(f"{where}: field '{key}' is missing")
+            raise InputError(f"{where}: field '{key}' is missing")
     if not isinstance(entry["label"], str) or not entry["label"]:
-        raise VCBRError(f"{where}: field 'label' must be a non-empty string")
+        raise InputError(f"{where}: field 'label' must be a non-empty string")
     group = entry.get("group")
     if group is not None and not isinstance(group, (str, int)):
-        raise VCBRError(f"{where}: field 'group' must be a string")
+        raise InputError(f"{where}: field 'group' must be a string")
     objects = entry.get("objects", [])
     if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
-        raise VCBRError(f"{where}: field 'objects' must be a list of strings")
+        raise InputError(f"{where}: field 'objects' must be a list of strings")
     for key in ("object_features", "parameters"):
         if not isinstance(entry.get(key, {}), dict):
-            raise VCBRError(f"{where}: field '{key}' must be a mapping")
+            raise InputError(f"{where}: field '{key}' must be a mapping")
     images = {}
     for key in ("initial", "final"):
         path = _inside(root, entry[key], f"{where}: field '{key}'")
         if not path.is_file():
-            raise VCBRError(f"{where}: field '{key}': image {entry[key]} not found")
+            raise InputError(f"{where}: field '{key}': image {entry[key]} not found")
         if check_images:
             try:
                 read_image(path)
-            except VCBRError:
-                raise VCBRError(f"{where}: field '{key}': cannot decode image {entry[key]}") from None
+            except InputError:
+                raise InputError(f"{where}: field '{key}': cannot decode image {entry[key]}") from None
         images[key] = ImageSource(path)
     traj = None
     if entry.get("trajectory") is not None:
         tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'")
         if not tpath.is_file():
-            raise VCBRError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
+            raise InputError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
         try:
             traj = read_trajectory(tpath)
-        except VCBRError as exc:
-            raise VCBRError(f"{where}: field 'trajectory': {exc}") from None
+        except InputError as exc:
+            raise InputError(f"{where}: field 'trajectory': {exc}") from None
     metadata = {k: v for k, v in entry.items() if k not in _RESERVED}
     if traj is not None:
         metadata["_trajectory_path"] = entry["trajectory"]
@@ -113,42 +114,42 @@ def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> 
                     parameters=dict(entry.get("parameters", {})), trajectory=traj,
                     id=cid, label=entry["label"], group=None if group is None else str(group),
                     metadata=metadata)
-    except VCBRError as exc:
-        raise VCBRError(f"{where}: {exc}") from None
+    except InputError as exc:
+        raise InputError(f"{where}: {exc}") from None
 
 
 def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[str, list[Case]]:
     """Read and validate a library folder; returns (name, cases).
 
-    Every problem raises ``VCBRError`` naming the case and the field. ``check_images`` decodes
+    Every problem raises ``InputError`` naming the case and the field. ``check_images`` decodes
     each image once (an undecodable file is caught at load rather than at first retrieval).
     """
     root = Path(library_dir)
     manifest = root / MANIFEST
     if not root.is_dir():
-        raise VCBRError(f"library folder not found: {root}")
+        raise InputError(f"library folder not found: {root}")
     if not manifest.is_file():
-        raise VCBRError(f"{root} is not a case library: {MANIFEST} is missing")
+        raise InputError(f"{root} is not a case library: {MANIFEST} is missing")
     try:
         doc = yaml.load(manifest.read_text(encoding="utf-8"), Loader=_Loader)
     except yaml.YAMLError as exc:
-        raise VCBRError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
+        raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):
-        raise VCBRError(f"{manifest}: must be a mapping with 'name' and 'cases'")
+        raise InputError(f"{manifest}: must be a mapping with 'name' and 'cases'")
     unknown = set(doc) - {"name", "cases", "description"}
     if unknown:
-        raise VCBRError(f"{manifest}: unknown key(s) {sorted(unknown)}; valid: cases, description, name")
+        raise InputError(f"{manifest}: unknown key(s) {sorted(unknown)}; valid: cases, description, name")
     entries = doc.get("cases") or []
     if not isinstance(entries, list):
-        raise VCBRError(f"{manifest}: 'cases' must be a list")
+        raise InputError(f"{manifest}: 'cases' must be a list")
     cases: list[Case] = []
     seen: set[str] = set()
     for i, entry in enumerate(entries):
         case = _case_from_entry(root, entry, i, check_images)
         if case.id in seen:
-            raise VCBRError(f"case {case.id}: field 'id' is a duplicate")
+            raise InputError(f"case {case.id}: field 'id' is a duplicate")
         seen.add(case.id)
         cases.append(case)
     return str(doc.get("name") or root.name), cases
@@ -158,7 +159,7 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
     """The manifest entry of a case whose files lie inside ``root``."""
     def rel(src: ImageSource, key: str) -> str:
         if src.path is None:
-            raise VCBRError(f"case {case.id}: field '{key}': an in-memory image must be written "
+            raise InputError(f"case {case.id}: field '{key}': an in-memory image must be written "
                             "to the library before the manifest can be saved")
         return Path(os.path.relpath(src.path.resolve(), root.resolve())).as_posix()
 
@@ -168,7 +169,7 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
     if case.metadata.get("_trajectory_path"):
         entry["trajectory"] = case.metadata["_trajectory_path"]
     elif case.trajectory is not None:
-        raise VCBRError(f"case {case.id}: field 'trajectory': an in-memory action model must be "
+        raise InputError(f"case {case.id}: field 'trajectory': an in-memory action model must be "
                         "written to the library before the manifest can be saved")
     if case.group is not None:
         entry["group"] = case.group

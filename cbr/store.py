@@ -1,20 +1,26 @@
-"""The SQLite store beside a library: representation cache, revise() feedback, memory metadata.
+"""The representation cache beside a library: one SQLite file, safe to delete.
 
-Representations are keyed by (case, strategy, parameter hash, image-content hash), so a changed
-parameter or image never serves a stale entry. WAL journaling plus one transaction per write
-keep the file openable after a crash at any point.
+Representations are keyed by (case, encoder, parameter hash, image-content hash), so a changed
+parameter or image never serves a stale entry, and each is checked against the encoder's
+declared layout when read: a blob of another layout (an older version, a damaged entry) is a
+miss and is recomputed. WAL journaling plus one transaction per write keep the file openable
+after a crash at any point. What cannot be recomputed (feedback) lives elsewhere
+(cbr/feedback.py).
 """
 
 from __future__ import annotations
 
-import json
+import io
 import sqlite3
 import time
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Iterable, Mapping
 
-from cbr.case import VCBRError
-from cbr.registry import Representation, dumps_representation, loads_representation
+import numpy as np
+
+from cbr.errors import StoreError
+from cbr.protocols import Encoder, Representation, check_layout
+from cbr.registry import params_hash
 
 STORE_NAME = ".vcbr-cache.sqlite"
 SCHEMA_VERSION = "1"
@@ -25,14 +31,33 @@ CREATE TABLE IF NOT EXISTS representations (
     case_id TEXT NOT NULL, strategy TEXT NOT NULL, params_hash TEXT NOT NULL,
     content_hash TEXT NOT NULL, blob BLOB NOT NULL, created REAL NOT NULL,
     PRIMARY KEY (case_id, strategy, params_hash, content_hash));
-CREATE TABLE IF NOT EXISTS feedback (
-    id INTEGER PRIMARY KEY AUTOINCREMENT, created REAL NOT NULL, target_hash TEXT NOT NULL,
-    retrieved TEXT, correct INTEGER NOT NULL, label TEXT, record TEXT NOT NULL);
 """
 
 
+def dumps_representation(rep: Mapping[str, np.ndarray]) -> bytes:
+    """Serialise a representation as an .npz archive (numeric arrays only, never pickle)."""
+    buf = io.BytesIO()
+    arrays = {}
+    for key, arr in rep.items():
+        a = np.asarray(arr)
+        if a.dtype == object:
+            raise StoreError(f"representation field {key!r} is an object array; use numeric arrays")
+        arrays[key] = a
+    np.savez(buf, **arrays)
+    return buf.getvalue()
+
+
+def loads_representation(blob: bytes) -> Representation:
+    """Inverse of ``dumps_representation``; refuses pickled content."""
+    try:
+        with np.load(io.BytesIO(blob), allow_pickle=False) as npz:
+            return {k: npz[k] for k in npz.files}
+    except (ValueError, OSError, EOFError) as exc:
+        raise StoreError(f"corrupt cached representation: {exc}") from None
+
+
 class Store:
-    """One SQLite file (or ``:memory:``) holding what a CaseMemory learns and caches."""
+    """One SQLite file (or ``:memory:``) caching representations."""
 
     def __init__(self, path: str | Path | None = None):
         self.path = str(path) if path is not None else ":memory:"
@@ -45,37 +70,41 @@ class Store:
                 self.db.executescript(_SCHEMA)
                 self.db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
         except sqlite3.DatabaseError as exc:
-            raise VCBRError(f"cannot open the memory store {self.path}: {exc}") from None
+            raise StoreError(f"cannot open the representation cache {self.path}: {exc}") from None
 
     def close(self) -> None:
         self.db.close()
 
-    # -- representations -------------------------------------------------------------------
-    def get_many(self, strategy: str, params_hash: str,
+    def get_many(self, encoder: Encoder,
                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
-        """Cached representations for (case_id, content_hash) keys; missing keys are absent."""
+        """Cached representations for (case_id, content_hash) keys; missing keys are absent, and
+        so is an entry that does not decode or has another layout than the encoder declares."""
         wanted = set(keys)
+        name, ph = encoder.name, params_hash(encoder)
         out: dict[tuple[str, str], Representation] = {}
         if len(wanted) <= 64:  # a few keys (a target): primary-key look-ups, no scan
             rows = [r for cid, content in wanted for r in self.db.execute(
                 "SELECT case_id, content_hash, blob FROM representations WHERE case_id = ? AND "
                 "strategy = ? AND params_hash = ? AND content_hash = ?",
-                (cid, strategy, params_hash, content))]
+                (cid, name, ph, content))]
         else:
             rows = self.db.execute(
                 "SELECT case_id, content_hash, blob FROM representations "
-                "WHERE strategy = ? AND params_hash = ?", (strategy, params_hash))
+                "WHERE strategy = ? AND params_hash = ?", (name, ph))
+        layout = encoder.layout()
         for case_id, content, blob in rows:
             if (case_id, content) in wanted:
                 try:
-                    out[(case_id, content)] = loads_representation(blob)
-                except VCBRError:
+                    rep = loads_representation(blob)
+                except StoreError:
                     continue  # a corrupt entry is recomputed
+                if check_layout(rep, layout) is None:
+                    out[(case_id, content)] = rep
         return out
 
-    def put_many(self, strategy: str, params_hash: str,
-                 items: Iterable[tuple[str, str, Representation]]) -> None:
-        rows = [(cid, strategy, params_hash, content, dumps_representation(rep), time.time())
+    def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
+        ph = params_hash(encoder)
+        rows = [(cid, encoder.name, ph, content, dumps_representation(rep), time.time())
                 for cid, content, rep in items]
         with self.db:
             self.db.executemany("INSERT OR REPLACE INTO representations VALUES (?,?,?,?,?,?)", rows)
@@ -85,19 +114,3 @@ class Store:
             return self.db.execute("SELECT COUNT(*) FROM representations").fetchone()[0]
         return self.db.execute("SELECT COUNT(*) FROM representations WHERE strategy = ?",
                                (strategy,)).fetchone()[0]
-
-    # -- feedback ---------------------------------------------------------------------------
-    def add_feedback(self, target_hash: str, retrieved: str | None, correct: bool,
-                     label: str | None, record: dict[str, Any]) -> int:
-        with self.db:
-            cur = self.db.execute(
-                "INSERT INTO feedback (created, target_hash, retrieved, correct, label, record) "
-                "VALUES (?,?,?,?,?,?)",
-                (time.time(), target_hash, retrieved, int(correct), label, json.dumps(record)))
-        return int(cur.lastrowid)
-
-    def feedback(self) -> list[dict[str, Any]]:
-        rows = self.db.execute("SELECT id, created, target_hash, retrieved, correct, label, record "
-                               "FROM feedback ORDER BY id")
-        return [{"id": r[0], "created": r[1], "target_hash": r[2], "retrieved": r[3],
-                 "correct": bool(r[4]), "label": r[5], **json.loads(r[6])} for r in rows]

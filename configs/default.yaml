@@ -16,3 +16,4 @@ selector:
   output: weights       # weights | pick
   power: 4              # weights = P(right) ** power (1 and 4 measured, docs/meta.md)
   model: models/tabletop-selector.json   # relative to this file
+reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

@@ -7,3 +7,4 @@ combine:
   method: weighted
   normalise: rank
   weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0}
+reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

@@ -11,3 +11,4 @@ selector:
   kind: learned
   output: pick
   model: models/tabletop-selector.json
+reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

@@ -8,3 +8,4 @@ strategies:
 combine:
   method: weighted
   normalise: rank
+reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

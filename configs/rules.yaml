@@ -32,3 +32,4 @@ selector:
   # "the Fractal method is most effective ... in which the visual transformation should be
   # emphasised": otherwise
   default: {weights: {fractal: 1.0, sift-matching: 0.5, sift-transformation: 0.5}}
+reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

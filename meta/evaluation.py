@@ -6,6 +6,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from cbr.evaluation import Protocol, score_matrices
 from meta.learn import OutcomeTable, fit_selector
 from meta.ranking import ranking_signals
 from meta.selectors import RulesSelector, learned_features
@@ -14,8 +15,6 @@ from meta.signals import SIGNALS, signal_matrix
 
 def training_rows(memory, protocol) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(targets, candidate mask (N, N), labels) of a protocol (a Protocol or a built-in name)."""
-    from cbr.evaluation import Protocol
-
     p = Protocol.load(protocol) if isinstance(protocol, str) else protocol
     targets = p.target_indices(memory.cases)
     mask = np.zeros((len(memory.cases), len(memory.cases)), bool)
@@ -24,7 +23,8 @@ def training_rows(memory, protocol) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return targets, mask, labels
 
 
-def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence[str]) -> Callable:
+def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence[str],
+                        spec: dict | None = None) -> Callable:
     """weights_fn(protocol, target index, candidates) for ``cbr.evaluation.evaluate``.
 
     ``rules``: the rules on the target's signals. ``learned``: nested leave-one-out within the
@@ -32,7 +32,7 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
     other targets, each computed with t removed from its candidates (the config's model file is
     not used), then asked about t's signals.
     """
-    spec = memory.config.selector
+    spec = spec or memory.config.selector
     x = signal_matrix(memory)
     labels_all = np.array([c.label for c in memory.cases], dtype=object)
 
@@ -72,8 +72,6 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
 def fit_from_library(memory, names: Sequence[str], protocol: str = "loo", feedback: bool = False,
                      output: str = "weights"):
     """Fit the learned selector on a library's outcomes (and, optionally, revise() feedback)."""
-    from cbr.evaluation import score_matrices
-
     memory.encode_all(names)
     matrices = score_matrices(memory, names)
     targets, mask, labels = training_rows(memory, protocol)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbr.case import VCBRError
+from cbr.errors import ConfigError
 from meta.ranking import RankingTable
 from meta.selectors import LearnedSelector, learned_features, logit
 
@@ -71,9 +71,9 @@ def fit_selector(x: np.ndarray, y: np.ndarray, strategies: list[str], output: st
 
     nf = len(learned_features(strategies))
     if x.ndim != 2 or x.shape[1] != nf or len(x) != len(y):
-        raise VCBRError(f"training data must be (n, {nf}) signals and (n, strategies) outcomes")
+        raise ConfigError(f"training data must be (n, {nf}) signals and (n, strategies) outcomes")
     if len(x) < 4:
-        raise VCBRError(f"too little training data: {len(x)} outcomes (4 at least)")
+        raise ConfigError(f"too little training data: {len(x)} outcomes (4 at least)")
     mean = x.mean(axis=0)
     scale = x.std(axis=0)
     scale[scale == 0] = 1.0

@@ -25,7 +25,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from cbr.case import VCBRError
+from cbr.errors import ConfigError
 from meta.ranking import ranking_names
 from meta.signals import SIGNALS
 
@@ -36,50 +36,50 @@ def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], s
     where = f"{source}: selector"
     kind = spec.get("kind")
     if kind not in ("rules", "learned"):
-        raise VCBRError(f"{where}.kind must be rules or learned, not {kind!r}")
+        raise ConfigError(f"{where}.kind must be rules or learned, not {kind!r}")
     valid = {"kind", "output", "rules", "default"} if kind == "rules" else {"kind", "output", "model", "power"}
     unknown = set(spec) - valid
     if unknown:
-        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
+        raise ConfigError(f"{where}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
     if spec.get("output", "weights") not in ("weights", "pick"):
-        raise VCBRError(f"{where}.output must be weights or pick")
+        raise ConfigError(f"{where}.output must be weights or pick")
     if kind == "rules":
         rules = spec.get("rules") or []
         if not isinstance(rules, list):
-            raise VCBRError(f"{where}.rules must be a list")
+            raise ConfigError(f"{where}.rules must be a list")
         for i, rule in enumerate(rules):
             _check_rule(rule, f"{where}.rules[{i}]", strategies, needs_when=True)
         _check_rule(spec.get("default") or {"weights": {s: 1.0 for s in strategies}},
                     f"{where}.default", strategies, needs_when=False)
     elif not isinstance(spec.get("model"), str):
-        raise VCBRError(f"{where}.model must be the path of a model file (vcbr meta fit)")
+        raise ConfigError(f"{where}.model must be the path of a model file (vcbr meta fit)")
     power = spec.get("power", 1.0)
     if isinstance(power, bool) or not isinstance(power, (int, float)) or power <= 0:
-        raise VCBRError(f"{where}.power must be a number > 0")
+        raise ConfigError(f"{where}.power must be a number > 0")
 
 
 def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bool) -> None:
     if not isinstance(rule, dict):
-        raise VCBRError(f"{where} must be a mapping")
+        raise ConfigError(f"{where} must be a mapping")
     unknown = set(rule) - {"name", "when", "use", "weights"}
     if unknown:
-        raise VCBRError(f"{where}: unknown key(s) {sorted(unknown)}; valid: name, use, weights, when")
+        raise ConfigError(f"{where}: unknown key(s) {sorted(unknown)}; valid: name, use, weights, when")
     when = rule.get("when", {})
     if needs_when and not when:
-        raise VCBRError(f"{where}: a rule needs 'when' conditions")
+        raise ConfigError(f"{where}: a rule needs 'when' conditions")
     valid = list(SIGNALS) + ranking_names(strategies)
     for sig, bounds in (when or {}).items():
         if sig not in valid:
-            raise VCBRError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(valid)}")
+            raise ConfigError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(valid)}")
         if not (isinstance(bounds, list) and len(bounds) == 2 and
                 all(b is None or isinstance(b, (int, float)) for b in bounds)):
-            raise VCBRError(f"{where}.when.{sig} must be [low, high] (null for unbounded)")
+            raise ConfigError(f"{where}.when.{sig} must be [low, high] (null for unbounded)")
     if ("use" in rule) == ("weights" in rule):
-        raise VCBRError(f"{where}: give exactly one of 'use' (a strategy) or 'weights'")
+        raise ConfigError(f"{where}: give exactly one of 'use' (a strategy) or 'weights'")
     names = [rule["use"]] if "use" in rule else list(rule["weights"] or {})
     for n in names:
         if n not in strategies:
-            raise VCBRError(f"{where}: strategy {n!r} is not configured; configured: {', '.join(strategies)}")
+            raise ConfigError(f"{where}: strategy {n!r} is not configured; configured: {', '.join(strategies)}")
 
 
 @dataclass
@@ -183,28 +183,28 @@ class LearnedSelector:
         try:
             doc = json.loads(path.read_text(encoding="utf-8"))
         except FileNotFoundError:
-            raise VCBRError(f"selector model not found: {path} (make one with vcbr meta fit)") from None
+            raise ConfigError(f"selector model not found: {path} (make one with vcbr meta fit)") from None
         except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise VCBRError(f"{path}: not a selector model file (corrupt JSON: {exc})") from None
+            raise ConfigError(f"{path}: not a selector model file (corrupt JSON: {exc})") from None
         try:
             payload = doc["payload"]
             body = json.dumps(payload, sort_keys=True)
             if hashlib.sha256(body.encode()).hexdigest() != doc["sha256"]:
-                raise VCBRError(f"{path}: the model file is corrupted (checksum mismatch)")
+                raise ConfigError(f"{path}: the model file is corrupted (checksum mismatch)")
             if payload["format"] != MODEL_FORMAT or payload["version"] != 1:
-                raise VCBRError(f"{path}: not a visual-cbr selector model (format {payload.get('format')!r})")
+                raise ConfigError(f"{path}: not a visual-cbr selector model (format {payload.get('format')!r})")
             strategies = list(payload["strategies"])
             if payload["features"] != learned_features(strategies):
-                raise VCBRError(f"{path}: the model was trained on other signals; fit it again")
+                raise ConfigError(f"{path}: the model was trained on other signals; fit it again")
             coef = np.array([payload["models"][s]["coef"] for s in strategies], dtype=np.float64)
             intercept = np.array([payload["models"][s]["intercept"] for s in strategies], dtype=np.float64)
             mean = np.array(payload["scaler"]["mean"], dtype=np.float64)
             scale = np.array(payload["scaler"]["scale"], dtype=np.float64)
             nf = len(payload["features"])
             if coef.shape != (len(strategies), nf) or mean.shape != (nf,) or scale.shape != (nf,):
-                raise VCBRError(f"{path}: the model file has arrays of the wrong shape")
+                raise ConfigError(f"{path}: the model file has arrays of the wrong shape")
         except (KeyError, TypeError, ValueError) as exc:
-            raise VCBRError(f"{path}: the model file is incomplete or corrupted ({exc!r})") from None
+            raise ConfigError(f"{path}: the model file is incomplete or corrupted ({exc!r})") from None
         return cls(strategies, mean, scale, coef, intercept, output or payload.get("output", "weights"),
                    dict(payload.get("meta") or {}))
 
@@ -221,40 +221,71 @@ class LearnedSelector:
         return "\n".join(lines)
 
 
-class MemorySelector:
-    """A selector bound to a case memory: signals come through the memory's cache."""
+class BoundSelector:
+    """A rules or learned selector as the memory uses it (``cbr.protocols.Selector``): signals
+    of the target come through the memory's cache, ranking signals from the candidates' scores."""
 
-    def __init__(self, inner: RulesSelector | LearnedSelector, memory):
+    def __init__(self, inner: "RulesSelector | LearnedSelector", spec: Mapping[str, Any]):
         self.inner = inner
-        self.memory = memory
+        self.spec = dict(spec)
 
-    def weights(self, target, scores: Mapping[str, np.ndarray],
-                candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
-        """Weights for a target from its image signals and the strategies' rankings of the
-        candidates (``scores`` over the candidates whose labels are ``candidate_labels``)."""
+    def signals(self, memory, target, scores: Mapping[str, np.ndarray],
+                candidate_labels: np.ndarray) -> dict[str, float]:
         from meta.ranking import ranking_signals
         from meta.signals import signals_of
 
-        signals = signals_of(self.memory, target)
+        signals = signals_of(memory, target)
         signals.update(ranking_signals(scores, candidate_labels))
+        return signals
+
+    def weights(self, memory, target, scores: Mapping[str, np.ndarray],
+                candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
+        """Weights for a target from its image signals and the strategies' rankings of the
+        candidates (``scores`` over the candidates whose labels are ``candidate_labels``)."""
+        signals = self.signals(memory, target, scores, candidate_labels)
         return self.inner.weights_from_signals(signals), signals
 
+    def evaluation_weights(self, memory, matrices: Mapping[str, np.ndarray], names: Sequence[str]):
+        from meta.evaluation import selector_weights_fn
 
-def build_selector(spec: Mapping[str, Any], strategies: Sequence[str], memory=None,
-                   base_dir: str | Path | None = None):
-    """The selector of a config; a relative model path is taken from ``base_dir`` (the config's folder)."""
-    if spec["kind"] == "rules":
-        inner: Any = RulesSelector.from_spec(spec, strategies)
-    else:
-        model = Path(spec["model"])
-        if not model.is_absolute() and base_dir is not None:
-            model = Path(base_dir) / model
-        inner = LearnedSelector.load(model, spec.get("output"))
-        if inner.strategies != list(strategies):
-            raise VCBRError(f"{model}: fitted for strategies {inner.strategies}, the config has "
-                            f"{list(strategies)}; fit it with this config")
-        inner.power = float(spec.get("power", 1.0))
-    return MemorySelector(inner, memory) if memory is not None else inner
+        return selector_weights_fn(memory, dict(matrices), names, self.spec)
+
+
+class RulesFactory:
+    """``selector.kind: rules`` (entry point ``visual_cbr.selectors``)."""
+
+    @staticmethod
+    def validate(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
+        validate_selector_spec(spec, strategies, source)
+
+    @staticmethod
+    def build(spec: Mapping[str, Any], strategies: Sequence[str], base_dir: str | None) -> BoundSelector:
+        return BoundSelector(RulesSelector.from_spec(spec, strategies), spec)
+
+
+class LearnedFactory:
+    """``selector.kind: learned``; a relative model path is taken from the config's folder."""
+
+    @staticmethod
+    def validate(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
+        validate_selector_spec(spec, strategies, source)
+
+    @staticmethod
+    def build(spec: Mapping[str, Any], strategies: Sequence[str], base_dir: str | None) -> BoundSelector:
+        return BoundSelector(load_learned(spec, strategies, base_dir), spec)
+
+
+def load_learned(spec: Mapping[str, Any], strategies: Sequence[str],
+                 base_dir: str | Path | None) -> "LearnedSelector":
+    model = Path(spec["model"])
+    if not model.is_absolute() and base_dir is not None:
+        model = Path(base_dir) / model
+    inner = LearnedSelector.load(model, spec.get("output"))
+    if inner.strategies != list(strategies):
+        raise ConfigError(f"{model}: fitted for strategies {inner.strategies}, the config has "
+                        f"{list(strategies)}; fit it with this config")
+    inner.power = float(spec.get("power", 1.0))
+    return inner
 
 
 def logit(p: float) -> float:

@@ -21,20 +21,23 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration, to_grey, to_working_size
-from cbr.registry import Representation, StrategyBase
+from cbr.protocols import Field, Layout, Representation
 from strategies.fractal import register_translation
 from strategies.sift import extract, make_sift, match_pair, nearest_collapse, verify
+from strategies.sift_matching import SiftMatchingStrategy
 
 SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
            "change_area", "change_blobs", "border_change", "outside_change")
 
 
 @dataclass
-class SignalExtractor(StrategyBase):
-    """Computes the signals of one demonstration; cached like a strategy's representation."""
+class SignalExtractor:
+    """Computes the signals of one demonstration: an ``Encoder`` (cbr/protocols.py), so the
+    memory caches them by image content like a strategy's representation."""
 
     name: ClassVar[str] = "meta-signals"
     version: ClassVar[str] = "2"   # 2: change measured after camera-shake registration only
+    score_params: ClassVar[tuple[str, ...]] = ()
     working_size: list = field(default_factory=lambda: [300, 180])
     nfeatures: int = 400
     ratio: float = 0.8
@@ -45,15 +48,15 @@ class SignalExtractor(StrategyBase):
     feature_source: Any = field(default=None, repr=False, compare=False)
 
     def get_params(self) -> dict[str, Any]:
-        params = super().get_params()
-        params.pop("feature_source")
-        return params
+        return {"working_size": list(self.working_size), "nfeatures": self.nfeatures,
+                "ratio": self.ratio, "diff_threshold": self.diff_threshold,
+                "min_region": self.min_region}
+
+    def layout(self) -> Layout:
+        return {"values": Field("float64", (len(SIGNALS),))}
 
     def encode(self, demonstration: Demonstration) -> Representation:
         return {"values": np.array([self.compute(demonstration)[s] for s in SIGNALS], dtype=np.float64)}
-
-    def similarity(self, target_repr, prepared):  # pragma: no cover - not a retrieval strategy
-        raise NotImplementedError("meta-signals is not a retrieval strategy")
 
     def compute(self, demonstration: Demonstration) -> dict[str, float]:
         size = (int(self.working_size[0]), int(self.working_size[1]))
@@ -97,22 +100,22 @@ class SignalExtractor(StrategyBase):
 
 
 def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor:
-    """The signal extractor, fed the SIFT features the memory's sift-matching strategy already
+    """The signal extractor, fed the SIFT features a configured SIFT-matching strategy already
     cached when its SIFT settings are the extractor's (same features, extracted once)."""
     extractor = extractor or SignalExtractor()
-    sm = memory.strategies.get("sift-matching")
-    same = sm is not None and list(sm.working_size) == list(extractor.working_size) and \
-        (sm.nfeatures, sm.n_octave_layers, sm.contrast_threshold, sm.edge_threshold, sm.sigma) == \
-        (extractor.nfeatures, 3, 0.04, 10.0, 1.6)
-    if same:
-        from strategies.sift_matching import SiftMatchingStrategy
+    for name, sm in memory.strategies.items():
+        same = isinstance(sm, SiftMatchingStrategy) and \
+            list(sm.working_size) == list(extractor.working_size) and \
+            (sm.nfeatures, sm.n_octave_layers, sm.contrast_threshold, sm.edge_threshold, sm.sigma) == \
+            (extractor.nfeatures, 3, 0.04, 10.0, 1.6)
+        if same:
+            def features(demonstration: Demonstration, name: str = name):
+                rep = memory.encode(demonstration, name)
+                return (SiftMatchingStrategy.state_features(rep, "initial"),
+                        SiftMatchingStrategy.state_features(rep, "final"))
 
-        def features(demonstration: Demonstration):
-            rep = memory.encode(demonstration, "sift-matching")
-            return (SiftMatchingStrategy.state_features(rep, "initial"),
-                    SiftMatchingStrategy.state_features(rep, "final"))
-
-        extractor.feature_source = features
+            extractor.feature_source = features
+            break
     return extractor
 
 

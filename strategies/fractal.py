@@ -32,8 +32,9 @@ from typing import Any, ClassVar, Sequence
 import cv2
 import numpy as np
 
-from cbr.case import Demonstration, to_grey, to_working_size
-from cbr.registry import Representation, StrategyBase
+from cbr.case import Case, Demonstration, to_grey, to_working_size
+from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from strategies.figures import as_bgr, draw_arrows, side_by_side
 
 # Dihedral transforms of a square block, in the order the paper lists its six, then the two
 # diagonal reflections. Ties between transforms go to the lower index (identity first).
@@ -496,6 +497,15 @@ class FractalStrategy(StrategyBase):
         index retained cases separately; not so with idf salience (weights use every case)."""
         return self.salience == "count"
 
+    def layout(self) -> Layout:
+        channels = 1 if self.colour == "grey" else 3
+        out: dict[str, Field] = {"block_sizes": Field("int32", (len(self.sizes()),))}
+        for level in range(len(self.sizes())):
+            out[f"L{level}/codes"] = Field("float32", (None, 6 + channels))
+            out[f"L{level}/hash"] = Field("int64", (None,))
+            out[f"L{level}/count"] = Field("int32", (None,))
+        return out
+
     def sizes(self) -> list[int]:
         if self.block_sizes:
             return [int(b) for b in self.block_sizes]
@@ -563,6 +573,55 @@ class FractalStrategy(StrategyBase):
     def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:
         per_level = self.level_similarities(target_repr, prepared)
         return per_level.sum(axis=0) if self.combine_levels == "sum" else per_level.max(axis=0)
+
+    # -- explanation ------------------------------------------------------------------------
+    def changed_codes(self, rep: Representation, demonstration: Demonstration, level: int,
+                      threshold: float = 12.0) -> tuple[np.ndarray, np.ndarray]:
+        """(codes, their K+C+T feature hashes) of the changed region at ``level``: the grid blocks
+        whose mean absolute difference between S_i and S_f (prepared and registered as ``encode``
+        does) exceeds ``threshold`` grey levels."""
+        b = self.sizes()[level]
+        a, f = self.prepare_image(demonstration.initial.image), self.prepare_image(demonstration.final.image)
+        if self.register != "none":
+            f = register_translation(a, f, self.register, self.max_shake)
+        diff = np.abs(a - f).mean(axis=0)
+        ny, nx = diff.shape[0] // b, diff.shape[1] // b
+        block_diff = diff[: ny * b, : nx * b].reshape(ny, b, nx, b).mean(axis=(1, 3)).ravel()
+        codes = rep[f"L{level}/codes"][block_diff > threshold]      # codes are in grid order
+        return codes, code_features(codes, b, [("K", "C", "T")], self.shift_step, self.position_step)
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case, level: int | None = None) -> list[Figure]:
+        """The codes of the changed region that target and case share: per side, arrows from the
+        source block of S_i to its block of S_f for every block that changed between the states;
+        those whose transformation (transform K, colour shift C, translation T) the other side's
+        changed region also has are drawn thick in orange, the rest thin in grey (Fig. 3d)."""
+        level = min(1, len(self.sizes()) - 1) if level is None else level   # 30 px: readable
+        b = self.sizes()[level]
+        t_codes, t_feat = self.changed_codes(target_repr, target, level)
+        c_codes, c_feat = self.changed_codes(case_repr, case, level)
+        shared = {"target": np.isin(t_feat, c_feat), "case": np.isin(c_feat, t_feat)}
+        panels, counts = [], {}
+        for who, codes, demo, key in (("target", t_codes, target, "target"),
+                                      (f"case {case.id}", c_codes, case, "case")):
+            img = as_bgr(demo.initial.image, self.working_size)
+            mask = shared[key]
+            order = np.argsort(mask, kind="stable")             # shared arrows drawn last, on top
+            src, dst = codes[order, 0:2] + b / 2, codes[order, 2:4] + b / 2
+            plain = draw_arrows(img, src[~mask[order]], dst[~mask[order]],
+                                [(170, 170, 170)] * int((~mask).sum()), None)
+            panel = draw_arrows(plain, src[mask[order]], dst[mask[order]],
+                                [(0, 120, 255)] * int(mask.sum()),
+                                f"{who}: {int(mask.sum())} of {len(codes)} changing codes shared",
+                                None if len(codes) else "no block changed", thickness=2)
+            panels.append(panel)
+            counts[f"{key}_codes"] = int(len(codes))
+            counts[f"{key}_shared"] = int(mask.sum())
+        return [Figure(f"{self.name}.png", side_by_side(*panels),
+                       f"Fractal codes of the changed region at level {level} ({b} px blocks): "
+                       "arrows from a source block of S_i to its best block of S_f; thick orange: "
+                       "the other side has a code of the same transformation (transform, colour "
+                       "shift and translation), thin grey: it has not.", counts)]
 
 
 def _choice(name: str, value: Any, valid: Any) -> None:

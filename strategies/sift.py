@@ -46,13 +46,16 @@ def make_sift(nfeatures: int, n_octave_layers: int, contrast_threshold: float,
                            sigma=sigma)
 
 
-def extract(sift: cv2.SIFT, img: np.ndarray, working_size: Sequence[int],
+def extract(sift: cv2.SIFT, img: np.ndarray, working_size: Sequence[int] | None,
             blur: int = 1) -> SiftFeatures:
-    """SIFT keypoints and descriptors of an image brought to ``working_size`` (w, h), grey.
+    """SIFT keypoints and descriptors of an image brought to ``working_size`` (w, h; None: its
+    own size), grey.
 
     ``blur`` > 1 first applies a normalised box filter of that kernel size (cv2.blur).
     """
-    grey = to_grey(to_working_size(img, (int(working_size[0]), int(working_size[1]))))
+    if working_size is not None:
+        img = to_working_size(img, (int(working_size[0]), int(working_size[1])))
+    grey = to_grey(img)
     if blur > 1:
         grey = cv2.blur(grey, (blur, blur))
     kps, desc = sift.detectAndCompute(grey, None)

@@ -13,8 +13,9 @@ from typing import ClassVar, Sequence
 
 import numpy as np
 
-from cbr.case import Demonstration
-from cbr.registry import Representation, StrategyBase
+from cbr.case import Case, Demonstration
+from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from strategies.figures import as_bgr, draw_matches
 from strategies.sift import (SiftFeatures, check_mode, extract, make_sift, match_pair,
                              match_segments, verify)
 
@@ -75,6 +76,10 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
         self._sift()
         if self.score not in ("count", "normalised"):
             raise ValueError(f"parameter 'score' must be count or normalised, not {self.score!r}")
+
+    def layout(self) -> Layout:
+        return {f"{state}/{part}": spec for state in STATES for part, spec in
+                (("points", Field("float32", (None, 2))), ("descriptors", Field("uint8", (None, 128))))}
 
     def encode(self, demonstration: Demonstration) -> Representation:
         rep: Representation = {}
@@ -146,3 +151,24 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
                 notes.append(f"sift-matching: the {state} image has no SIFT features; "
                              f"it can match nothing")
         return notes
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case) -> list[Figure]:
+        """Per state, the target's image beside the case's with the matched features joined
+        (the paper's Fig. 3e)."""
+        out = []
+        for state, tsrc, csrc in (("initial", target.initial, case.initial),
+                                  ("final", target.final, case.final)):
+            ft, fc = self.state_features(target_repr, state), self.state_features(case_repr, state)
+            qi, bj = self.match(ft, fc)
+            note = None
+            if len(ft) == 0 or len(fc) == 0:
+                note = f"no SIFT features in the {'target' if len(ft) == 0 else 'case'} {state} image"
+            img = draw_matches(as_bgr(tsrc.image, self.working_size), as_bgr(csrc.image, self.working_size),
+                               ft.points[qi], fc.points[bj],
+                               f"{self.name} ({self.matcher}), {state}: {len(qi)} matched features "
+                               f"(target {len(ft)}, case {len(fc)})", note)
+            out.append(Figure(f"{self.name}-{state}.png", img,
+                              f"Target {state} state (left) and case {case.id} (right): "
+                              f"{len(qi)} shared features.", {"matches": int(len(qi))}))
+        return out

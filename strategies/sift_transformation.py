@@ -24,8 +24,9 @@ from typing import ClassVar, Sequence
 
 import numpy as np
 
-from cbr.case import Demonstration
-from cbr.registry import Representation, StrategyBase
+from cbr.case import Case, Demonstration
+from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
 from strategies.sift import nearest_collapse
 from strategies.sift_matching import SiftParamsMixin
 
@@ -77,6 +78,15 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     def max_diff(self) -> float:
         """The largest possible diff: the cost of a target transformation with no partner."""
         return self.w_loc * math.sqrt(2.0) + self.w_ang + self.w_len
+
+    def layout(self) -> Layout:
+        out: dict[str, Field] = {"collapse": Field("int32", (2,))}
+        for level in range(self.blur_levels):
+            out[f"L{level}/t"] = Field("float32", (None, 4))
+            out[f"L{level}/src"] = Field("float32", (None, 2))
+            out[f"L{level}/dst"] = Field("float32", (None, 2))
+            out[f"L{level}/features"] = Field("int32", (2,))
+        return out
 
     def encode(self, demonstration: Demonstration) -> Representation:
         w, h = (float(v) for v in self.working_size)
@@ -174,3 +184,21 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
             notes.append("sift-transformation: no transformation at any blur level; every case "
                          "scores the same")
         return notes
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case, level: int = 0) -> list[Figure]:
+        """Each demonstration's S_i with its feature transformations as arrows to their S_f
+        positions, target left, case right (the paper's Fig. 3b/c)."""
+        panels, counts = [], {}
+        for who, rep, demo in (("target", target_repr, target), (f"case {case.id}", case_repr, case)):
+            src, dst = rep[f"L{level}/src"], rep[f"L{level}/dst"]
+            n_i, n_f = (int(v) for v in rep[f"L{level}/features"])
+            note = None if len(src) else (f"no SIFT features in S_{'i' if n_i == 0 else 'f'}"
+                                          if min(n_i, n_f) == 0 else "no transformation survived matching")
+            colours = [PALETTE[k % len(PALETTE)] for k in range(len(src))]
+            panels.append(draw_arrows(as_bgr(demo.initial.image, self.working_size), src, dst, colours,
+                                      f"{who}: {len(src)} transformations", note))
+            counts["target_arrows" if who == "target" else "case_arrows"] = int(len(src))
+        return [Figure(f"{self.name}.png", side_by_side(*panels),
+                       f"Feature transformations S_i -> S_f at blur level {level} (kernel "
+                       f"{2 ** level} px), target left, case right.", counts)]

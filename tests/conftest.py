@@ -1,7 +1,10 @@
-"""Shared fixtures: small synthetic libraries written to tmp folders, and a toy strategy."""
+"""Shared fixtures: small synthetic libraries written to tmp folders, and a toy strategy that is
+registered the way a third-party package registers one: a dist-info with an entry point."""
 
 from __future__ import annotations
 
+import sys
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
@@ -12,7 +15,18 @@ import pytest
 import yaml
 
 from cbr.case import Demonstration
-from cbr.registry import BUILTINS, StrategyBase
+from cbr.protocols import Field, StrategyBase
+
+
+def plugin_dir(name: str, entry_points: str) -> Path:
+    """A folder holding only ``<name>.dist-info`` whose entry_points.txt is ``entry_points``:
+    on sys.path (or PYTHONPATH) it registers plugins exactly as an installed package does."""
+    root = Path(tempfile.mkdtemp(prefix="vcbr-plugin-"))
+    info = root / f"{name.replace('-', '_')}-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {name}\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text(entry_points)
+    return root
 
 
 @dataclass
@@ -31,12 +45,17 @@ class HistogramStrategy(StrategyBase):
             out[key] = h / h.sum()
         return out
 
+    def layout(self):
+        return {"i": Field("float64", (self.bins,)), "f": Field("float64", (self.bins,))}
+
     def similarity(self, target_repr, prepared):
         return np.array([np.minimum(target_repr["i"], r["i"]).sum() +
                          np.minimum(target_repr["f"], r["f"]).sum() for r in prepared])
 
 
-BUILTINS.setdefault("test-histogram", "tests.conftest:HistogramStrategy")
+PLUGIN_DIR = plugin_dir("vcbr-test-plugin",
+                        "[visual_cbr.strategies]\ntest-histogram = tests.conftest:HistogramStrategy\n")
+sys.path.append(str(PLUGIN_DIR))
 TOY_CONFIG = {"strategies": {"test-histogram": {}}}
 
 

@@ -10,25 +10,12 @@ from pathlib import Path
 import cv2
 import yaml
 
-from tests.conftest import scene
+from tests.conftest import PLUGIN_DIR, scene
 
 REPO = Path(__file__).resolve().parent.parent
 
 
-def _plugin_dir() -> Path:
-    """A dist-info that registers the test-only strategy through the entry-point group."""
-    import tempfile
 
-    root = Path(tempfile.mkdtemp(prefix="vcbr-plugin-"))
-    info = root / "vcbr_test_plugin-0.1.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: vcbr-test-plugin\nVersion: 0.1\n")
-    (info / "entry_points.txt").write_text(
-        "[visual_cbr.strategies]\ntest-histogram = tests.conftest:HistogramStrategy\n")
-    return root
-
-
-PLUGIN_DIR = _plugin_dir()
 
 
 def vcbr(*args: str, cwd: Path = REPO) -> subprocess.CompletedProcess:

@@ -13,7 +13,8 @@ import pytest
 from cbr.case import VCBRError
 from cbr.config import CombineSpec, Config
 from cbr.fusion import fuse, normalise, ranks
-from cbr.registry import dumps_representation, loads_representation, make_strategy
+from cbr.registry import make_strategy
+from cbr.store import dumps_representation, loads_representation
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -24,7 +25,7 @@ def test_default_config_loads_the_three_strategies():
 
 
 @pytest.mark.parametrize("doc, message", [
-    ({"strategies": {"fractal": {}}, "combin": {}}, r"unknown key\(s\) \['combin'\]; valid: combine, selector, strategies"),
+    ({"strategies": {"fractal": {}}, "combin": {}}, r"unknown key\(s\) \['combin'\]; valid: combine, reuse, selector, strategies"),
     ({"strategies": {"fractl": {}}}, r"unknown strategy 'fractl'; valid: .*fractal"),
     ({"strategies": {"fractal": {"levls": 3}}}, r"strategy fractal: unknown parameter\(s\) \['levls'\]; valid: .*levels"),
     ({"strategies": {"fractal": {"levels": "many"}}}, r"parameter 'levels' must be an integer"),
@@ -83,12 +84,14 @@ PLUGIN = textwrap.dedent("""
     from dataclasses import dataclass
     from typing import ClassVar
     import numpy as np
-    from cbr.registry import StrategyBase
+    from cbr.protocols import Field, StrategyBase
 
     @dataclass
     class Constant(StrategyBase):
         name: ClassVar[str] = "constant"
         value: float = 1.0
+        def layout(self):
+            return {"v": Field("float64", (1,))}
         def encode(self, demonstration):
             return {"v": np.array([self.value])}
         def similarity(self, target_repr, prepared):

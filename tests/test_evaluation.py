@@ -15,7 +15,7 @@ from cbr.case import VCBRError
 from cbr.evaluation import (Outcome, Protocol, StrategyResult, rank_outcome,
                             wilson)
 from cbr.library import load_library
-from cbr.tabletop import generate_library
+from cbr.datasets.tabletop import generate_library
 
 REPO = Path(__file__).resolve().parent.parent
 BUNDLED = REPO / "cases" / "tabletop"
@@ -77,7 +77,9 @@ def test_metrics_on_hand_made_retrievals():
     assert s["confusion"] == {"box": {"box": 1, "pour": 1}, "pour": {"box": 1, "pour": 1}}
     lo, hi = wilson(2, 4)
     assert lo == pytest.approx(0.15003, abs=1e-4) and hi == pytest.approx(0.84997, abs=1e-4)
-    assert wilson(0, 0) == (0.0, 0.0)
+    assert wilson(0, 0) is None                                # no targets: no interval, "n/a"
+    empty = StrategyResult("s", []).summary()
+    assert empty["accuracy"] is None and empty["wilson95"] is None and empty["top3"] is None
 
 
 def test_rank_outcome_breaks_ties_by_library_order():
@@ -120,7 +122,9 @@ def test_evaluate_cli_json_and_report(tmp_path):
                          capture_output=True, text=True, cwd=REPO)
     assert out.returncode == 0, out.stderr
     assert "custom" in out.stdout and "ensemble" in out.stdout
-    doc = json.loads((tmp_path / "r.json").read_text())
+    docs = json.loads((tmp_path / "r.json").read_text())
+    assert isinstance(docs, list) and len(docs) == 1           # always a list, one per protocol
+    doc = docs[0]
     assert set(doc) >= {"library", "protocol", "results", "retrievals"}
     assert doc["protocol"]["library"]["differ"] == ["group"]
     strategies = {r["strategy"] for r in doc["results"]}

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from cbr import CaseMemory, Demonstration
-from cbr.tabletop import generate_library
+from cbr.datasets.tabletop import generate_library
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +28,7 @@ def _target(other: Path) -> Demonstration:
 
 
 def test_figures_match_the_representations_and_scores_do_not_change(small, tmp_path):
-    from cbr.explain import explain
+    from cbr.visualisation.explain import explain
 
     lib, other = small
     memory = CaseMemory.open(lib)
@@ -48,9 +48,14 @@ def test_figures_match_the_representations_and_scores_do_not_change(small, tmp_p
     assert figures["sift-transformation.png"].counts["target_arrows"] == \
         len(before.target_representations["sift-transformation"]["L0/src"])
     fr_case = memory.representations("fractal")[i]
-    assert figures["fractal.png"].counts["case_codes"] == len(fr_case["L1/codes"]) == 60
+    fractal = memory.strategies["fractal"]
+    changed, _ = fractal.changed_codes(fr_case, case, 1)
+    assert 0 < figures["fractal.png"].counts["case_codes"] == len(changed) < len(fr_case["L1/codes"]) == 60
+    assert figures["fractal.png"].counts["case_shared"] <= len(changed)
+    itself = fractal.explain(fr_case, fr_case, case, case)[0].counts   # a case shares all with itself
+    assert itself["target_shared"] == itself["target_codes"] == len(changed)
     img = cv2.imread(str(tmp_path / "why" / "sift-matching-initial.png"))
-    assert img.shape == (180 + 22, 300 * 2 + 6, 3)
+    assert img.shape == (180 + 22, 300 * 2, 3)
     assert cv2.imread(str(tmp_path / "why" / "fractal.png")).shape[1] == 300 * 2 + 10
     index = (tmp_path / "why" / "index.html").read_text()
     refs = re.findall(r'src="([^"]+)"', index)
@@ -58,7 +63,7 @@ def test_figures_match_the_representations_and_scores_do_not_change(small, tmp_p
 
 
 def test_a_target_without_sift_features_gets_a_figure_that_says_so(small, tmp_path):
-    from cbr.explain import explain
+    from cbr.visualisation.explain import explain
 
     lib, _ = small
     memory = CaseMemory.open(lib)

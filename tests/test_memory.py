@@ -133,13 +133,17 @@ def test_reuse_maps_the_action_model_into_the_target_frame(tmp_path):
     shifted[:, 30:] = base[:, :-30]   # the target's scene is the case's moved 30 px right
     traj = np.array([[100.0, 50.0, 0.2], [150.0, 80.0, 0.1]])
     case = Case(base, base, id="c", label="x", trajectory=traj)
-    memory = CaseMemory.from_cases([case], config=TOY)
+    with pytest.raises(VCBRError, match="no 'reuse' section"):
+        CaseMemory.from_cases([case], config=TOY).reuse(CaseMemory.from_cases([case], config=TOY)
+                                                       .retrieve(Demonstration(base, base)), base)
+    config = Config.from_dict({**TOY_CONFIG, "reuse": {"method": "sift-similarity"}})
+    memory = CaseMemory.from_cases([case], config=config)
     target = Demonstration(shifted, shifted)
     out = memory.reuse(memory.retrieve(target), target)
     assert out.estimated and out.inliers >= 10
     np.testing.assert_allclose(out.trajectory[:, 0], traj[:, 0] + 30, atol=1.0)
     np.testing.assert_allclose(out.trajectory[:, 1:], traj[:, 1:], atol=1.0)
-    nothing = CaseMemory.from_cases([Case(base, base, id="n", label="x")], config=TOY)
+    nothing = CaseMemory.from_cases([Case(base, base, id="n", label="x")], config=config)
     with pytest.raises(VCBRError, match="no action model"):
         nothing.reuse(nothing.retrieve(target), target)
 
@@ -197,7 +201,7 @@ def test_score_only_parameters_keep_the_cache():
 
 
 def test_retained_cases_are_indexed_incrementally_with_identical_scores(tmp_path):
-    from cbr.tabletop import generate_library
+    from cbr.datasets.tabletop import generate_library
 
     lib = generate_library(tmp_path / "lib", participants=1, orientations=1,
                            skills=["box-closing", "pouring"], show_progress=False)
@@ -208,17 +212,17 @@ def test_retained_cases_are_indexed_incrementally_with_identical_scores(tmp_path
     memory = CaseMemory.open(lib, config=config)
     target = Demonstration.from_paths(extra / "pouring/p1/a-1-initial.jpg", extra / "pouring/p1/a-1-final.jpg")
     memory.retrieve(target)                                   # builds the index over 6 cases
-    base = memory._segments["fractal"][0]
+    base = memory._indexes["fractal"].segments[0]
     for case in load_library(extra)[1][:2]:
         memory.retain(Case(case.initial, case.final, id=f"new/{case.id}", label=case.label))
         got = memory.scores(target)
         fresh = CaseMemory.from_cases(memory.cases, config=config).scores(target)
         for name in got:
             np.testing.assert_allclose(got[name], fresh[name], rtol=1e-9)
-    assert memory._segments["fractal"][0] is base and len(memory._segments["fractal"]) == 2
+    assert memory._indexes["fractal"].segments[0] is base and len(memory._indexes["fractal"].segments) == 2
     idf = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"fractal": {"levels": 2, "min_block": 30,
                                                                                    "salience": "idf"}}}))
     idf.retrieve(target)
     idf.retain(Case(target.initial, target.final, id="t", label="pouring"))
     idf.retrieve(target)
-    assert len(idf._segments["fractal"]) == 1                 # idf weights need every case: rebuilt
+    assert len(idf._indexes["fractal"].segments) == 1                 # idf weights need every case: rebuilt

@@ -178,7 +178,9 @@ def test_corrupted_model_files_are_rejected(tmp_path):
 def test_revise_feedback_becomes_training_data(toy_library):
     from meta.evaluation import fit_from_library
 
-    memory = CaseMemory.open(toy_library, config=Config.from_dict(TOY_CONFIG))
+    # the selector decides what a feedback record keeps for training: its signals
+    memory = CaseMemory.open(toy_library, config=Config.from_dict(
+        {**TOY_CONFIG, "selector": {"kind": "rules", "default": {"weights": {"test-histogram": 1.0}}}}))
     for seed, (b0, b1) in ((7, (140, 60)), (8, (60, 160))):
         target = Demonstration(scene(seed, b0), scene(seed + 1, b1, shift=20))
         memory.revise(target, memory.retrieve(target), label="dark" if b0 > b1 else "bright")
@@ -219,7 +221,7 @@ def test_ranking_signals_and_their_nested_recomputation():
 
 
 def test_signals_reuse_the_cached_sift_features_with_identical_results(tmp_path):
-    from cbr.tabletop import generate_library
+    from cbr.datasets.tabletop import generate_library
     from meta.signals import _extractor_for, signal_matrix
 
     lib = generate_library(tmp_path / "lib", participants=1, orientations=1, skills=["pouring"],

@@ -6,6 +6,8 @@ description: >
   of each skill." Here: targets are participants p1 and p2 with the first standard object set
   (2 participants x 2 skills x 3 orientations = 12); the library is four other participants'
   (p3-p6) demonstrations with both standard object sets (4 x 2 skills x 2 sets x 3 = 48).
+# Fitzgerald et al. 2015, Table 1: top-1 accuracy in percent
+paper_results: {fractal: 100.0, sift-matching: 100.0, sift-transformation: 91.7}
 paper_targets: 12
 label_field: label
 targets:

@@ -8,6 +8,8 @@ description: >
   demonstration was incomplete." Here: targets are all complete box-closing and pouring
   demonstrations (162 - 1 incomplete = 161); the library is the same participant's complete
   demonstrations with other objects (6 + 9 = 15, one fewer for that participant's box targets).
+# Fitzgerald et al. 2015, Table 1: top-1 accuracy in percent
+paper_results: {fractal: 65.3, sift-matching: 93.8, sift-transformation: 84.5}
 paper_targets: 161
 label_field: label
 targets:

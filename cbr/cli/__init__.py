@@ -1,14 +1,22 @@
-"""The ``vcbr`` command line. Bad input: one line on stderr, exit status 2, no traceback."""
+"""The ``vcbr`` command line, the top layer: the only code that sees an argparse ``Namespace``;
+every command calls library functions with typed arguments.
+
+Bad input: one line on stderr, exit status 2, no traceback. ``-v`` shows diagnostics (logging
+at INFO, ``-vv`` DEBUG), ``-q`` only errors.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from pathlib import Path
 from typing import Sequence
 
-from cbr.case import Case, Demonstration, ImageSource, VCBRError
+from cbr import __version__
+from cbr.case import Case, Demonstration, ImageSource
+from cbr.errors import InputError, VCBRError
 
 
 class _Parser(argparse.ArgumentParser):
@@ -22,11 +30,14 @@ def _demo_args(p: argparse.ArgumentParser, required: bool = True) -> None:
 
 
 def _config_arg(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--config", help="YAML config (default: configs/default.yaml)")
+    p.add_argument("--config", help="YAML config (default: the shipped configs/default.yaml)")
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="vcbr", description="Visual case-based reasoning over skill demonstrations.")
+    parser.add_argument("--version", action="version", version=f"vcbr (visual-cbr) {__version__}")
+    parser.add_argument("-v", "--verbose", action="count", default=0, help="more diagnostics (-vv: debug)")
+    parser.add_argument("-q", "--quiet", action="store_true", help="errors only")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("retrieve", help="retrieve the cases most similar to a demonstration")
@@ -63,7 +74,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--label-field", help="field that counts as correct (builds a protocol)")
     p.add_argument("--same", action="extend", nargs="+", default=[], help="fields a candidate must share")
     p.add_argument("--differ", action="extend", nargs="+", default=[], help="fields a candidate must differ on")
-    p.add_argument("--json", dest="json_out", help="write results as JSON to this file")
+    p.add_argument("--json", dest="json_out", help="write results as JSON (a list, one item per "
+                   "protocol) to this file")
+    p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--report", help="write PNG plots and index.html to this folder")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
 
@@ -80,9 +93,11 @@ def build_parser() -> argparse.ArgumentParser:
                    help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
     p.add_argument("--sheet", help="also write a contact sheet (PNG/JPEG) of the library here")
 
-    p = sub.add_parser("bench", help="print speed figures (ratios measured in one run)")
+    p = sub.add_parser("bench", help="print speed figures (ratios measured in one run) and targets")
     p.add_argument("--cases", type=int, default=1000, help="case memory size for comparisons")
     p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--markdown", action="store_true", help="print the targets table as Markdown")
+    p.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
 
     p = sub.add_parser("explain", help="draw why a case was retrieved")
     p.add_argument("library")
@@ -113,7 +128,7 @@ def _open(args: argparse.Namespace):
 def _target(args: argparse.Namespace) -> Demonstration:
     for key in ("initial", "final"):
         if not Path(getattr(args, key)).is_file():
-            raise VCBRError(f"--{key}: image not found: {getattr(args, key)}")
+            raise InputError(f"--{key}: image not found: {getattr(args, key)}")
     demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
     return demo.load()
 
@@ -160,8 +175,6 @@ def cmd_encode(args: argparse.Namespace) -> int:
 def cmd_info(args: argparse.Namespace) -> int:
     from collections import Counter
 
-    from cbr.registry import params_hash
-
     memory = _open(args)
     print(f"library  {memory.name} ({memory.root})")
     print(f"cases    {len(memory)}")
@@ -173,22 +186,45 @@ def cmd_info(args: argparse.Namespace) -> int:
     print(f"config   {memory.config.source} (combine: {memory.config.combine.method})")
     for name, strategy in memory.strategies.items():
         keys = [(c.id, c.digest()) for c in memory.cases]
-        cached = len(memory.store.get_many(name, params_hash(strategy), keys))
+        cached = len(memory.store.get_many(strategy, keys))
         print(f"  {name:<20} cached {cached}/{len(memory)}")
     print(f"feedback {len(memory.feedback())} revise() records")
     return 0
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from cbr.evaluation import run_cli
+    from cbr.evaluation import DEFAULT_PROTOCOLS, Protocol, evaluate_memory, format_table
 
-    return run_cli(args)
+    memory = _open(args)
+    names = args.strategy or list(memory.strategies)
+    for n in names:
+        if n not in memory.strategies:
+            raise InputError(f"--strategy {n!r} is not in the config; configured: "
+                             f"{', '.join(memory.strategies)}")
+    if args.label_field or args.same or args.differ:
+        if args.protocol:
+            raise InputError("give either --protocol or --label-field/--same/--differ, not both")
+        protocols = [Protocol("custom", label_field=args.label_field or "label",
+                              same=tuple(args.same), differ=tuple(args.differ))]
+    else:
+        protocols = [Protocol.load(p) for p in (args.protocol or DEFAULT_PROTOCOLS)]
+    results = evaluate_memory(memory, protocols, names, ensemble=not args.no_ensemble)
+    print(format_table(results, markdown=args.markdown))
+    if args.json_out:
+        Path(args.json_out).write_text(json.dumps([r.to_dict() for r in results], indent=1))
+        print(f"wrote {args.json_out}", file=sys.stderr)
+    if args.report:
+        from cbr.visualisation.report import write_report
+
+        index = write_report(results, memory, Path(args.report))
+        print(f"wrote {index}", file=sys.stderr)
+    return 0
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
     import cv2
 
-    from cbr.tabletop import contact_sheet, generate_library
+    from cbr.datasets.tabletop import contact_sheet, generate_library
 
     root = generate_library(args.out, seed=args.seed, participants=args.participants,
                             orientations=args.orientations, skills=args.skills, clutter=args.clutter,
@@ -201,21 +237,37 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from cbr.bench import run_bench
+    from cbr.bench.speed import run_bench
 
-    return run_bench(n_cases=args.cases, repeat=args.repeat)
+    return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check)
 
 
 def cmd_explain(args: argparse.Namespace) -> int:
-    from cbr.explain import explain_cli
+    from cbr.visualisation.explain import explain
 
-    return explain_cli(args, _target(args))
+    target = _target(args)
+    memory = _open(args)
+    retrieval = memory.retrieve(target, k=5)
+    figures = explain(memory, target, retrieval, Path(args.out), args.case)
+    print(f"wrote {len(figures)} figures and {Path(args.out) / 'index.html'}")
+    return 0
 
 
 def cmd_meta(args: argparse.Namespace) -> int:
-    from meta.cli import run_meta
+    from meta.selectors import LearnedSelector
 
-    return run_meta(args)
+    if args.meta_command == "show":
+        print(LearnedSelector.load(args.model).describe())
+        return 0
+    from meta.evaluation import fit_from_library
+
+    memory = _open(args)
+    model = fit_from_library(memory, list(memory.strategies), protocol=args.protocol or "loo",
+                             feedback=args.feedback)
+    model.save(Path(args.output))
+    print(model.describe())
+    print(f"wrote {args.output}")
+    return 0
 
 
 COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "encode": cmd_encode,
@@ -225,6 +277,8 @@ COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "encode": cmd_encode
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    level = logging.ERROR if args.quiet else (logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)]
+    logging.basicConfig(level=level, format="vcbr: %(levelname)s: %(message)s", stream=sys.stderr)
     try:
         return COMMANDS[args.command](args)
     except VCBRError as exc:
@@ -236,7 +290,3 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("vcbr: interrupted", file=sys.stderr)
         return 130
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())

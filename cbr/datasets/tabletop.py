@@ -19,10 +19,11 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from tqdm import tqdm
 
-from cbr.case import VCBRError
+from cbr.errors import InputError
 from cbr.library import write_manifest, write_trajectory
-from cbr.progress import progress
+
 
 W, H = 300, 180
 SS = 2                      # supersampling factor
@@ -430,23 +431,23 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
     skills = list(skills or SKILLS)
     bad = [s for s in skills if s not in SKILLS]
     if bad:
-        raise VCBRError(f"unknown skill {bad[0]!r}; valid: {', '.join(SKILLS)}")
+        raise InputError(f"unknown skill {bad[0]!r}; valid: {', '.join(SKILLS)}")
     if not 1 <= participants <= 99 or not 1 <= orientations <= len(ORIENTATIONS):
-        raise VCBRError(f"participants must be 1..99 and orientations 1..{len(ORIENTATIONS)}")
+        raise InputError(f"participants must be 1..99 and orientations 1..{len(ORIENTATIONS)}")
     if not 0.0 <= clutter <= 1.0:
-        raise VCBRError("clutter is a share of states: 0..1")
+        raise InputError("clutter is a share of states: 0..1")
     if not 0.0 <= jitter <= 10.0:
-        raise VCBRError("jitter is in pixels: 0..10")
+        raise InputError("jitter is in pixels: 0..10")
     if not 10 <= quality <= 100:
-        raise VCBRError("JPEG quality must be 10..100")
+        raise InputError("JPEG quality must be 10..100")
     root = Path(out)
     if (root / "cases.yaml").exists():
-        raise VCBRError(f"{root} already holds a case library; choose an empty folder")
+        raise InputError(f"{root} already holds a case library; choose an empty folder")
     jobs = [(p, s, k, o) for p in range(participants) for s in skills for k in KINDS
             for o in range(orientations)]
     entries = []
     styles = {p: participant_style(np.random.default_rng([seed, p, 0]), p) for p in range(participants)}
-    for p, skill, kind, o in progress(jobs, len(jobs), "render", enabled=show_progress):
+    for p, skill, kind, o in tqdm(jobs, desc="render", unit="demo", disable=not show_progress):
         rng = np.random.default_rng([seed, p, SKILLS.index(skill) + 1, KINDS.index(kind) + 1, o + 1])
         group = f"p{p + 1}"
         complete = not (incomplete and skill == "box-closing" and kind == "novel" and o == 0
@@ -463,7 +464,7 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
         for name, img in (("initial", si), ("final", sf)):
             ok, buf = cv2.imencode(".jpg", img, params)
             if not ok:
-                raise VCBRError(f"cannot encode {cid} {name}")
+                raise InputError(f"cannot encode {cid} {name}")
             (folder / f"{stem}-{name}.jpg").write_bytes(buf.tobytes())
         write_trajectory(folder / f"{stem}-trajectory.csv", traj)
         entries.append({"id": cid, "label": skill,
@@ -480,7 +481,11 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
 def contact_sheet(library_dir: str | Path, group: str = "p1", orientation: int = 1) -> np.ndarray:
     """One row per skill and object set: initial | final of one participant's demonstration."""
     from cbr.library import load_library
-    from cbr.plots import text
+
+    def text(img: np.ndarray, s: str, org: tuple[int, int], scale: float, colour=(30, 30, 30),
+             centre: bool = False) -> None:
+        x = org[0] - cv2.getTextSize(s, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)[0][0] // 2 if centre else org[0]
+        cv2.putText(img, s, (x, org[1]), cv2.FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv2.LINE_AA)
 
     _, cases = load_library(library_dir, check_images=False)
     rows = []
@@ -497,8 +502,8 @@ def contact_sheet(library_dir: str | Path, group: str = "p1", orientation: int =
             text(label, c.group or "", (6, 114), 0.42, (90, 90, 90))
             rows.append(np.hstack([label, c.initial.image, np.full((H, 4, 3), 255, np.uint8), c.final.image]))
     if not rows:
-        raise VCBRError(f"no demonstration of {group} at orientation {orientation} in {library_dir}")
+        raise InputError(f"no demonstration of {group} at orientation {orientation} in {library_dir}")
     head = np.full((24, rows[0].shape[1], 3), 255, np.uint8)
-    text(head, "initial state S_i", (120 + W // 2, 17), 0.5, anchor="centre")
-    text(head, "final state S_f", (124 + W + W // 2, 17), 0.5, anchor="centre")
+    text(head, "initial state S_i", (120 + W // 2, 17), 0.5, centre=True)
+    text(head, "final state S_f", (124 + W + W // 2, 17), 0.5, centre=True)
     return np.vstack([head] + [np.vstack([r, np.full((4, r.shape[1], 3), 255, np.uint8)]) for r in rows])

@@ -9,7 +9,7 @@ from typing import Sequence
 import cv2
 import numpy as np
 
-from cbr.plots import bar_chart, confusion_image
+from cbr.visualisation.plots import bar_chart, confusion_image
 
 
 def _slug(s: str) -> str:
@@ -51,7 +51,7 @@ def write_report(results: Sequence, memory, out: Path, galleries: bool = True) -
             cv2.imwrite(str(out / fname), confusion_image(f"{pr.protocol.name}: {r.strategy}", labels, m))
             parts.append(f'<img src="{fname}" alt="{html.escape(fname)}">')
     if galleries:
-        from cbr.explain import failure_galleries
+        from cbr.visualisation.explain import failure_galleries
 
         links = failure_galleries(results, memory, out)
         if links:

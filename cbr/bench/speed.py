@@ -1,0 +1,152 @@
+"""Speed figures printed as ratios measured in one run (the machines are shared), each beside
+its target from configs/bench.yaml and whether it was met.
+
+1. Encoding one demonstration with the target's strategy at its default parameters against
+   OpenCV SIFT ``detectAndCompute`` on the same two images at that strategy's working size;
+   runs alternate so both see the same machine load, and the ratio of medians is reported.
+2. Comparing one target with N encoded cases (default 1,000) per strategy of the default
+   config: a synthetic library of N distinct demonstrations is rendered once into
+   ~/.cache/visual-cbr (or $VCBR_BENCH_DIR), encoded through the normal cache, and each
+   strategy's ``similarity`` is timed over several targets (median). Index build (``prepare``)
+   time and index memory are printed too.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import statistics
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from cbr.case import to_grey, to_working_size
+from cbr.config import Config, read_yaml, shipped
+from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
+from cbr.library import load_library
+from cbr.memory import CaseMemory
+from cbr.registry import make_strategy
+from cbr.store import STORE_NAME, Store
+
+
+@dataclass
+class Check:
+    """One measured figure against its target."""
+
+    what: str
+    value: float
+    target: float
+    unit: str
+
+    @property
+    def met(self) -> bool:
+        return self.value <= self.target
+
+
+def bench_library(n_cases: int) -> Path:
+    """A rendered library of at least ``n_cases`` distinct demonstrations (cached on disk)."""
+    base = Path(os.environ.get("VCBR_BENCH_DIR", Path.home() / ".cache" / "visual-cbr"))
+    participants = max(1, math.ceil(n_cases / (len(SKILLS) * len(KINDS) * len(ORIENTATIONS))))
+    lib = base / f"bench-{participants}p"
+    if not (lib / "cases.yaml").exists():
+        print(f"rendering a {participants}-participant library into {lib} (once)")
+        generate_library(lib, seed=99, participants=participants)
+    return lib
+
+
+def _nbytes(obj: Any, seen: set | None = None) -> int:
+    seen = seen if seen is not None else set()
+    if id(obj) in seen:
+        return 0
+    seen.add(id(obj))
+    if isinstance(obj, np.ndarray):
+        return obj.nbytes
+    if isinstance(obj, dict):
+        return sum(_nbytes(v, seen) for v in obj.values())
+    if isinstance(obj, (list, tuple)):
+        return sum(_nbytes(v, seen) for v in obj)
+    if hasattr(obj, "__dict__"):
+        return sum(_nbytes(v, seen) for v in vars(obj).values())
+    return 0
+
+
+def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
+    _, cases = load_library(lib)
+    case = cases[0]
+    strategy = make_strategy(strategy_name)
+    si, sf = case.initial.image, case.final.image
+    size = tuple(int(v) for v in getattr(strategy, "working_size", si.shape[1::-1]))
+    sift = cv2.SIFT_create()
+    gi, gf = (to_grey(to_working_size(im, size)) for im in (si, sf))
+    strategy.encode(case), sift.detectAndCompute(gi, None)  # warm up
+    tf, ts = [], []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        strategy.encode(case)
+        tf.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        sift.detectAndCompute(gi, None)
+        sift.detectAndCompute(gf, None)
+        ts.append(time.perf_counter() - t)
+    f, s = statistics.median(tf), statistics.median(ts)
+    return {"strategy_ms": 1000 * f, "sift_ms": 1000 * s, "ratio": f / s, "case": case.id,
+            "size": size}
+
+
+def comparison_times(n_cases: int, repeat: int, lib: Path) -> dict[str, dict[str, float]]:
+    _, cases = load_library(lib)
+    memory = CaseMemory(cases[:n_cases], Config.default(), Store(lib / STORE_NAME), lib, "bench")
+    memory.encode_all()
+    out = {}
+    rng = np.random.default_rng(0)
+    targets = rng.choice(len(memory), size=min(len(memory), max(3, repeat)), replace=False)
+    for name, strategy in memory.strategies.items():
+        reps = memory.representations(name)
+        t = time.perf_counter()
+        prepared = strategy.prepare(reps)
+        build = time.perf_counter() - t
+        strategy.similarity(reps[int(targets[0])], prepared)  # warm up
+        times = []
+        for i in targets:
+            t = time.perf_counter()
+            strategy.similarity(reps[int(i)], prepared)
+            times.append(time.perf_counter() - t)
+        out[name] = {"ms": 1000 * statistics.median(times), "prepare_s": build,
+                     "index_mb": _nbytes(prepared) / 1e6}
+    return out
+
+
+def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
+              check: bool = False, targets: dict[str, Any] | None = None) -> int:
+    """Print the figures and their targets (default: configs/bench.yaml); with ``check``, 1 when
+    a target is missed."""
+    targets = targets or read_yaml(shipped("bench.yaml"), "bench targets")
+    lib = bench_library(n_cases)
+    runs = max(3, repeat * 2)
+    enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
+    checks = [Check(f"encode {targets['encode']['strategy']} / SIFT detectAndCompute (S_i + S_f)",
+                    enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
+    times = comparison_times(n_cases, repeat, lib)
+    for name, t in times.items():
+        if name in targets["query_ms"]:
+            checks.append(Check(f"{name}: one target against {n_cases} cases", t["ms"],
+                                float(targets["query_ms"][name]), "ms"))
+    w, h = enc["size"]
+    print(f"encode one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating runs: "
+          f"{targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, SIFT {enc['sift_ms']:.1f} ms")
+    for name, t in times.items():
+        print(f"  {name:<22} index build {t['prepare_s']:.1f} s, {t['index_mb']:.0f} MB")
+    if markdown:
+        print("\n| figure | measured | target | met |\n|---|---|---|---|")
+        for c in checks:
+            print(f"| {c.what} | {c.value:.2f} {c.unit} | <= {c.target:g} {c.unit} | "
+                  f"{'yes' if c.met else '**no**'} |")
+    else:
+        for c in checks:
+            print(f"{c.what:<62} {c.value:9.2f} {c.unit:<2}  target <= {c.target:g} {c.unit}: "
+                  f"{'met' if c.met else 'MISSED'}")
+    return 1 if check and not all(c.met for c in checks) else 0

@@ -1,0 +1,4 @@
+"""Generators of demonstration libraries, above the core: each writes a case library folder.
+
+- tabletop.py: procedural overhead renders of four tabletop skills (the bundled library).
+"""

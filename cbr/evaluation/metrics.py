@@ -1,0 +1,91 @@
+"""Outcomes of retrievals and their summaries: top-1, Wilson interval, top-3, MRR, confusion.
+
+A summary of no targets has ``None`` for every rate (printed "n/a"), never 0.
+
+>>> lo, hi = wilson(9, 10)
+>>> round(lo, 3), round(hi, 3)
+(0.596, 0.982)
+"""
+
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from dataclasses import dataclass, field
+from typing import Any, Sequence
+
+import numpy as np
+from scipy.stats import binomtest
+
+from cbr.evaluation.protocol import Protocol
+
+
+def wilson(correct: int, n: int, confidence: float = 0.95) -> tuple[float, float] | None:
+    """Wilson score interval of a proportion (scipy's ``binomtest(...).proportion_ci``); None
+    for no trials."""
+    if n == 0:
+        return None
+    ci = binomtest(int(correct), int(n)).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+@dataclass
+class Outcome:
+    """One target's retrieval under one strategy."""
+
+    target: str
+    retrieved: str
+    correct: bool
+    first_correct_rank: int | None   # rank of the first candidate with the right label
+    true_label: str
+    retrieved_label: str
+
+
+@dataclass
+class StrategyResult:
+    strategy: str
+    outcomes: list[Outcome]
+
+    def summary(self) -> dict[str, Any]:
+        n = len(self.outcomes)
+        correct = sum(o.correct for o in self.outcomes)
+        top3 = sum(o.first_correct_rank is not None and o.first_correct_rank <= 3 for o in self.outcomes)
+        mrr = sum(1.0 / o.first_correct_rank for o in self.outcomes if o.first_correct_rank) / n if n else 0.0
+        per_label: dict[str, dict[str, Any]] = {}
+        by_label = defaultdict(list)
+        for o in self.outcomes:
+            by_label[o.true_label].append(o.correct)
+        for label, flags in sorted(by_label.items()):
+            per_label[label] = {"accuracy": sum(flags) / len(flags), "correct": sum(flags), "targets": len(flags)}
+        confusion: dict[str, dict[str, int]] = {}
+        for (t, r), k in sorted(Counter((o.true_label, o.retrieved_label) for o in self.outcomes).items()):
+            confusion.setdefault(t, {})[r] = k
+        interval = wilson(correct, n)
+        return {"strategy": self.strategy, "accuracy": correct / n if n else None, "correct": correct,
+                "targets": n, "wilson95": list(interval) if interval else None,
+                "top3": top3 / n if n else None, "mrr": mrr if n else None,
+                "per_label": per_label, "confusion": confusion}
+
+
+@dataclass
+class ProtocolResult:
+    protocol: Protocol
+    library: str
+    results: list[StrategyResult]
+    skipped: list[str] = field(default_factory=list)   # targets with an empty library
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"library": self.library, "protocol": self.protocol.to_dict(),
+                "results": [r.summary() for r in self.results],
+                "retrievals": [{"target": o.target, "strategy": r.strategy, "retrieved": o.retrieved,
+                                "correct": o.correct} for r in self.results for o in r.outcomes],
+                "skipped_targets": self.skipped}
+
+
+def rank_outcome(scores: np.ndarray, candidates: np.ndarray, labels: np.ndarray, target: int,
+                 ids: Sequence[str]) -> Outcome:
+    """Rank candidates by score (ties: library order) and describe the result."""
+    order = candidates[np.lexsort((candidates, -scores))]
+    hits = np.nonzero(labels[order] == labels[target])[0]
+    best = int(order[0])
+    return Outcome(ids[target], ids[best], bool(labels[best] == labels[target]),
+                   int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]))

@@ -1,0 +1,91 @@
+"""Leave-one-out evaluation: every strategy (and the config's combination) under each protocol.
+
+Each case is encoded once per strategy configuration (the memory's cache) and one score matrix
+per strategy (every case as a target against every case) is computed once; every protocol is
+then a selection of columns, so a full evaluation is O(N^2) cheap comparisons.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import numpy as np
+from tqdm import tqdm
+
+from cbr.evaluation.metrics import Outcome, ProtocolResult, StrategyResult, rank_outcome
+from cbr.evaluation.protocol import Protocol, value
+from cbr.fusion import fuse
+
+ENSEMBLE = "ensemble"
+ORACLE = "oracle"
+WeightsFn = Callable[[Protocol, int, np.ndarray], "dict[str, float] | None"]
+
+
+def score_matrices(memory, names: Sequence[str]) -> dict[str, np.ndarray]:
+    """Every case as a target against every case, per strategy: (N, N) raw scores."""
+    out = {}
+    for name in names:
+        reps = memory.representations(name)
+        rows = [memory.similarity(name, r)
+                for r in tqdm(reps, desc=f"compare {name}", unit="target",
+                              disable=not memory.show_progress)]
+        out[name] = np.vstack(rows) if rows else np.zeros((0, 0))
+    return out
+
+
+def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | None = None,
+             ensemble: bool = True, matrices: dict[str, np.ndarray] | None = None,
+             weights_fn: WeightsFn | None = None) -> list[ProtocolResult]:
+    """Evaluate each strategy (and the config's combination) under each protocol.
+
+    ``weights_fn(protocol, target_index, candidate_indices) -> weights or None`` supplies
+    per-target ensemble weights (the meta-selector); by default the config's combination is used.
+    """
+    names = list(strategies or memory.strategies)
+    memory.encode_all(names)
+    matrices = matrices or score_matrices(memory, names)
+    cases = memory.cases
+    ids = [c.id for c in cases]
+    results = []
+    for protocol in protocols:
+        labels = np.array([str(value(c, protocol.label_field)) for c in cases], dtype=object)
+        targets = protocol.target_indices(cases)
+        mask = protocol.candidate_mask(cases, targets)
+        per: dict[str, list[Outcome]] = {n: [] for n in names}
+        if ensemble and len(names) > 1:
+            per[ENSEMBLE] = []
+        if len(names) > 1:
+            per[ORACLE] = []
+        skipped = []
+        for row, t in enumerate(targets):
+            cand = np.nonzero(mask[row])[0]
+            if len(cand) == 0:
+                skipped.append(ids[t])
+                continue
+            sub = {n: matrices[n][t, cand] for n in names}
+            for n in names:
+                per[n].append(rank_outcome(sub[n], cand, labels, t, ids))
+            if ENSEMBLE in per:
+                weights = weights_fn(protocol, t, cand) if weights_fn else None
+                fused = fuse(sub, memory.config.combine, weights)
+                per[ENSEMBLE].append(rank_outcome(fused, cand, labels, t, ids))
+            if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection
+                singles = [per[n][-1] for n in names]
+                per[ORACLE].append(next((o for o in singles if o.correct), singles[0]))
+        results.append(ProtocolResult(protocol, memory.name,
+                                      [StrategyResult(n, o) for n, o in per.items()], skipped))
+    return results
+
+
+def evaluate_memory(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | None = None,
+                    ensemble: bool = True) -> list[ProtocolResult]:
+    """``evaluate`` with the memory's own combination: when the config combines by a selector,
+    the selector's ``evaluation_weights`` (nested for a learned one) give the per-target weights."""
+    names = list(strategies or memory.strategies)
+    memory.encode_all(names)
+    matrices = score_matrices(memory, names)
+    weights_fn = None
+    if memory.config.combine.method == "selector" and ensemble and len(names) > 1:
+        weights_fn = memory.selector.evaluation_weights(memory, matrices, names)
+    return evaluate(memory, protocols, names, ensemble=ensemble, matrices=matrices,
+                    weights_fn=weights_fn)

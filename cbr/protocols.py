@@ -1,0 +1,200 @@
+"""The plugin interfaces of the CBR cycle, each a typed Protocol, and what they exchange.
+
+- ``Encoder``: anything whose output is cached by image content (a strategy; the meta-selector's
+  signal extractor): ``encode`` a demonstration into a *representation*, a mapping of names to
+  numpy arrays stored without pickle, whose ``layout`` the encoder declares.
+- ``Strategy``: an encoder that also scores one target representation against many cases
+  (``prepare`` builds an index once, ``similarity`` answers per target), explains itself
+  (``diagnose``, ``explain``) and says whether scores over parts of a library may be
+  concatenated (``decomposable``).
+- ``Selector`` (and the ``SelectorFactory`` a config names): per-target strategy weights.
+- ``Reuser``: the reuse step, a retrieved case's action model brought into the target's frame.
+
+The core calls every hook it declares here and nothing else; ``StrategyBase`` gives the optional
+ones their defaults. See docs/architecture.md for how a plugin is registered.
+
+>>> layout = {"shift": Field("float64", (1,))}
+>>> check_layout({"shift": np.zeros(1)}, layout) is None
+True
+>>> check_layout({"shift": np.zeros(2)}, layout)
+"field 'shift' has shape (2,), the layout says (1,)"
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any, Callable, ClassVar, Mapping, Protocol, Sequence, runtime_checkable
+
+import numpy as np
+
+from cbr.case import Case, Demonstration
+
+Representation = dict[str, np.ndarray]
+
+
+@dataclass(frozen=True)
+class Field:
+    """The layout of one representation array: its dtype and shape (``None``: any length)."""
+
+    dtype: str
+    shape: tuple[int | None, ...]
+
+    def problem(self, name: str, arr: np.ndarray) -> str | None:
+        if arr.dtype != np.dtype(self.dtype):
+            return f"field {name!r} has dtype {arr.dtype}, the layout says {self.dtype}"
+        if arr.ndim != len(self.shape) or any(w is not None and w != n
+                                              for w, n in zip(self.shape, arr.shape)):
+            return f"field {name!r} has shape {arr.shape}, the layout says {self.shape}"
+        return None
+
+
+Layout = Mapping[str, Field]
+
+
+def check_layout(rep: Mapping[str, np.ndarray], layout: Layout) -> str | None:
+    """Why ``rep`` does not have ``layout`` (missing, extra or misshapen fields), or None."""
+    missing = sorted(set(layout) - set(rep))
+    if missing:
+        return f"field {missing[0]!r} is missing"
+    extra = sorted(set(rep) - set(layout))
+    if extra:
+        return f"field {extra[0]!r} is not in the layout"
+    for name, spec in layout.items():
+        problem = spec.problem(name, np.asarray(rep[name]))
+        if problem:
+            return problem
+    return None
+
+
+@dataclass
+class Figure:
+    """One explanation figure a strategy draws: a BGR image, its file name and caption, and
+    counts of what was drawn (so tests and pages can check a figure without looking at it)."""
+
+    name: str
+    image: np.ndarray = field(repr=False)
+    caption: str
+    counts: dict[str, int] = field(default_factory=dict)
+
+
+@runtime_checkable
+class Encoder(Protocol):
+    """Turns a demonstration into a representation that is cached by image content.
+
+    The cache key holds ``name``, ``version`` (bump it when ``encode`` changes) and the
+    parameters from ``get_params`` except ``score_params`` (those only change comparisons).
+    """
+
+    name: ClassVar[str]
+    version: ClassVar[str]
+    score_params: ClassVar[tuple[str, ...]]
+
+    def get_params(self) -> dict[str, Any]: ...
+
+    def encode(self, demonstration: Demonstration) -> Representation: ...
+
+    def layout(self) -> Layout: ...
+
+
+@runtime_checkable
+class Strategy(Encoder, Protocol):
+    """A retrieval strategy: an encoder whose representations it can also compare.
+
+    ``similarity`` takes the object returned by ``prepare`` (an index over many case
+    representations, built once and reused for every target) and returns one finite score per
+    case, higher = more similar. ``decomposable``: the scores against a set of cases equal the
+    concatenated scores against its parts, so a memory may index retained cases separately.
+    """
+
+    decomposable: bool
+
+    def prepare(self, case_reprs: Sequence[Representation]) -> Any: ...
+
+    def similarity(self, target_repr: Representation, prepared: Any) -> np.ndarray: ...
+
+    def diagnose(self, rep: Representation) -> list[str]: ...
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case) -> list[Figure]: ...
+
+
+class StrategyBase:
+    """Convenience base for dataclass strategies: parameters are the dataclass fields.
+
+    Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
+    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written.
+    """
+
+    name: ClassVar[str] = ""
+    version: ClassVar[str] = "1"
+    #: parameters that only change how representations are compared, not what ``encode``
+    #: produces: changing them keeps the cached representations
+    score_params: ClassVar[tuple[str, ...]] = ()
+    decomposable: bool = True
+
+    def get_params(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name)
+                for f in dataclasses.fields(self) if f.init}  # type: ignore[arg-type]
+
+    def layout(self) -> Layout:
+        raise NotImplementedError(f"{type(self).__name__} must declare its representation layout")
+
+    def prepare(self, case_reprs: Sequence[Representation]) -> Any:
+        return list(case_reprs)
+
+    def diagnose(self, rep: Representation) -> list[str]:
+        return []
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case) -> list[Figure]:
+        return []
+
+
+class Selector(Protocol):
+    """Per-target strategy weights for ``combine.method: selector``.
+
+    ``scores[strategy]`` are every strategy's scores over the candidates whose labels are
+    ``candidate_labels``; ``weights`` returns (weights, the signals it read). ``signals`` is what
+    a feedback record keeps for training. ``evaluation_weights`` gives the evaluation a
+    ``weights_fn(protocol, target index, candidate indices)`` that never sees the target's own
+    outcome (nested, for a learned selector).
+    """
+
+    def weights(self, memory: Any, target: Demonstration, scores: Mapping[str, np.ndarray],
+                candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]: ...
+
+    def signals(self, memory: Any, target: Demonstration, scores: Mapping[str, np.ndarray],
+                candidate_labels: np.ndarray) -> dict[str, float]: ...
+
+    def evaluation_weights(self, memory: Any, matrices: Mapping[str, np.ndarray],
+                           names: Sequence[str]) -> Callable[..., dict[str, float] | None]: ...
+
+
+class SelectorFactory(Protocol):
+    """What a config's ``selector.kind`` names (entry-point group ``visual_cbr.selectors``)."""
+
+    def validate(self, spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None: ...
+
+    def build(self, spec: Mapping[str, Any], strategies: Sequence[str],
+              base_dir: str | None) -> Selector: ...
+
+
+@dataclass
+class Reuse:
+    """A retrieved action model brought into the target's frame."""
+
+    trajectory: np.ndarray
+    transform: np.ndarray      # 2 x 3 transform, case initial image -> target initial image
+    inliers: int
+    estimated: bool            # False: no transform could be trusted, the identity was used
+    reason: str = ""           # why the identity was used, when it was
+
+
+@runtime_checkable
+class Reuser(Protocol):
+    """The reuse step a config's ``reuse.method`` names (entry-point group ``visual_cbr.reusers``)."""
+
+    def get_params(self) -> dict[str, Any]: ...
+
+    def reuse(self, case: Case, target: Demonstration) -> Reuse: ...

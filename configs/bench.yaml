@@ -1,0 +1,10 @@
+# The speed targets `vcbr bench` checks (docs/performance.md): each is printed with whether it was
+# met, and `vcbr bench --check` exits 1 when one is missed. Measured as ratios or medians in one
+# run, since the machines are shared.
+encode:
+  strategy: fractal     # encode one demonstration with this strategy's defaults ...
+  max_ratio: 3.0        # ... in at most this many times OpenCV SIFT detectAndCompute on both images
+query_ms:               # one target against --cases encoded cases, median over targets
+  fractal: 50
+  sift-matching: 2000
+  sift-transformation: 1000

@@ -1,0 +1,96 @@
+"""Pure OpenCV drawing functions from arrays to arrays, for the strategies' explanation figures.
+
+Each strategy draws its own figures next to the code whose internals they show; these are the
+pieces they share: a BGR copy at the working size, matched points joined (``cv2.drawMatches``),
+arrows (``cv2.arrowedLine``), a title banner, a notice over an empty panel, panels side by side.
+
+>>> img = as_bgr(np.zeros((90, 150), np.uint8), (300, 180))
+>>> img.shape
+(180, 300, 3)
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import cv2
+import numpy as np
+
+from cbr.case import to_working_size
+
+PALETTE = [(180, 119, 31), (14, 127, 255), (44, 160, 44), (40, 39, 214), (189, 103, 148),
+           (75, 86, 140), (194, 119, 227), (127, 127, 127)]
+FONT = cv2.FONT_HERSHEY_SIMPLEX
+
+
+def text(img: np.ndarray, s: str, org: tuple[int, int], scale: float = 0.45, colour=(30, 30, 30),
+         thick: int = 1, anchor: str = "left") -> None:
+    """``cv2.putText`` anchored left, centre or right of ``org``."""
+    (w, _), _ = cv2.getTextSize(s, FONT, scale, thick)
+    x, y = org
+    if anchor == "centre":
+        x -= w // 2
+    elif anchor == "right":
+        x -= w
+    cv2.putText(img, s, (int(x), int(y)), FONT, scale, colour, thick, cv2.LINE_AA)
+
+
+def as_bgr(img: np.ndarray, size: Sequence[int]) -> np.ndarray:
+    """A BGR copy of ``img`` at ``size`` (width, height)."""
+    img = to_working_size(img, (int(size[0]), int(size[1])))
+    return cv2.cvtColor(img, cv2.COLOR_GRAY2BGR) if img.ndim == 2 else img.copy()
+
+
+def banner(img: np.ndarray, title: str) -> np.ndarray:
+    """``img`` under a white strip carrying ``title``."""
+    out = np.full((img.shape[0] + 22, img.shape[1], 3), 255, np.uint8)
+    out[22:] = img
+    text(out, title, (6, 16), 0.45)
+    return out
+
+
+def notice(img: np.ndarray, s: str) -> None:
+    """Write ``s`` across the middle of ``img`` (an empty panel says why it is empty)."""
+    cv2.rectangle(img, (0, img.shape[0] // 2 - 16), (img.shape[1], img.shape[0] // 2 + 10),
+                  (255, 255, 255), -1)
+    text(img, s, (img.shape[1] // 2, img.shape[0] // 2), 0.5, (0, 0, 200), anchor="centre")
+
+
+def draw_matches(a: np.ndarray, b: np.ndarray, pa: np.ndarray, pb: np.ndarray, title: str,
+                 empty_note: str | None = None) -> np.ndarray:
+    """Two images side by side, matched points ``pa[i] <-> pb[i]`` joined (``cv2.drawMatches``)."""
+    ka = [cv2.KeyPoint(float(x), float(y), 6) for x, y in pa]
+    kb = [cv2.KeyPoint(float(x), float(y), 6) for x, y in pb]
+    matches = [cv2.DMatch(i, i, 0.0) for i in range(len(ka))]
+    canvas = cv2.drawMatches(a, ka, b, kb, matches, None, matchColor=(-1, -1, -1, -1),
+                             flags=cv2.DrawMatchesFlags_NOT_DRAW_SINGLE_POINTS)
+    if empty_note:
+        notice(canvas, empty_note)
+    return banner(canvas, title)
+
+
+def draw_arrows(img: np.ndarray, src: np.ndarray, dst: np.ndarray, colours: Sequence[tuple],
+                title: str | None, empty_note: str | None = None, thickness: int = 1) -> np.ndarray:
+    """Arrows ``src[i] -> dst[i]`` over ``img``; a dot where a point stays put; under a title
+    banner unless ``title`` is None."""
+    canvas = img.copy()
+    for p, q, c in zip(src, dst, colours):
+        p1 = (int(round(p[0])), int(round(p[1])))
+        p2 = (int(round(q[0])), int(round(q[1])))
+        if p1 == p2:
+            cv2.circle(canvas, p1, 2, c, -1, cv2.LINE_AA)
+        else:
+            cv2.arrowedLine(canvas, p1, p2, c, thickness, cv2.LINE_AA, tipLength=0.15)
+    if empty_note:
+        notice(canvas, empty_note)
+    return canvas if title is None else banner(canvas, title)
+
+
+def side_by_side(*panels: np.ndarray, gap: int = 10) -> np.ndarray:
+    """Panels in a row, padded to the tallest with white."""
+    h = max(p.shape[0] for p in panels)
+    padded = [np.vstack([p, np.full((h - p.shape[0], p.shape[1], 3), 255, np.uint8)]) for p in panels]
+    out = [padded[0]]
+    for p in padded[1:]:
+        out += [np.full((h, gap, 3), 255, np.uint8), p]
+    return np.hstack(out)
