@@ -70,21 +70,24 @@ def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
         raise ConfigError(f"{where}: {exc}") from None
 
 
+def make(group: str, name: str, params: Mapping[str, Any] | None, protocol: type) -> Any:
+    """Build the plugin ``name`` of ``group`` from a parameter mapping (every key and type
+    checked) and check that it implements ``protocol``."""
+    what = f"{_WHAT.get(group, group)} {name}"
+    obj = build(plugin(group, name), params, what)
+    if not isinstance(obj, protocol):
+        raise ConfigError(f"{what}: {type(obj).__name__} does not implement the "
+                          f"{protocol.__name__} protocol (cbr/protocols.py)")
+    return obj
+
+
 def make_strategy(name: str, params: Mapping[str, Any] | None = None) -> Strategy:
     """Build a strategy from its name and a parameter mapping, checking every key and type."""
-    strategy = build(plugin(STRATEGIES, name), params, f"strategy {name}")
-    if not isinstance(strategy, Strategy):
-        raise ConfigError(f"strategy {name}: {type(strategy).__name__} does not implement the "
-                          "Strategy protocol (cbr/protocols.py)")
-    return strategy
+    return make(STRATEGIES, name, params, Strategy)
 
 
 def make_reuser(name: str, params: Mapping[str, Any] | None = None) -> Reuser:
-    reuser = build(plugin(REUSERS, name), params, f"reuse {name}")
-    if not isinstance(reuser, Reuser):
-        raise ConfigError(f"reuse {name}: {type(reuser).__name__} does not implement the Reuser "
-                          "protocol (cbr/protocols.py)")
-    return reuser
+    return make(REUSERS, name, params, Reuser)
 
 
 def params_hash(encoder: Encoder) -> str:

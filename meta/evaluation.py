@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Callable, Sequence
 
 import numpy as np
 
 from cbr.evaluation import Protocol, score_matrices
-from meta.learn import OutcomeTable, fit_selector
+from meta.learn import MIN_TRAINING, OutcomeTable, fit_selector
 from meta.ranking import ranking_signals
 from meta.selectors import RulesSelector, learned_features
 from meta.signals import SIGNALS, signal_matrix
+
+log = logging.getLogger(__name__)
 
 
 def training_rows(memory, protocol) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -49,9 +52,10 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
     output = spec.get("output", "weights")
     features = learned_features(list(names))
     tables: dict[str, OutcomeTable] = {}
-    cache: dict[tuple[str, int], dict[str, float]] = {}
+    cache: dict[tuple[str, int], dict[str, float] | None] = {}
+    warned: set[str] = set()
 
-    def weights(protocol, t: int, cand: np.ndarray) -> dict[str, float]:
+    def weights(protocol, t: int, cand: np.ndarray) -> dict[str, float] | None:
         if protocol.name not in tables:
             targets, mask, labels = training_rows(memory, protocol)
             tables[protocol.name] = OutcomeTable({n: matrices[n] for n in names}, labels, mask, targets)
@@ -59,6 +63,14 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
         if key not in cache:
             table = tables[protocol.name]
             rows, y = table.correct(exclude=t)
+            if len(rows) < MIN_TRAINING:   # too few other targets to learn from: equal weights
+                if protocol.name not in warned:
+                    warned.add(protocol.name)
+                    log.warning("%s: %d training outcomes (%d needed) for the nested selector; "
+                                "the ensemble weights every strategy equally", protocol.name,
+                                len(rows), MIN_TRAINING)
+                cache[key] = None
+                return None
             train = np.concatenate([x[rows], table.ranking(exclude=t)], axis=1)
             model = fit_selector(train, y, list(names), output)
             model.power = float(spec.get("power", 1.0))

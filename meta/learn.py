@@ -16,6 +16,9 @@ from meta.ranking import RankingTable
 from meta.selectors import LearnedSelector, learned_features, logit
 
 
+MIN_TRAINING = 4   # outcomes a selector is fitted on, at least
+
+
 def best_two(matrix: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per row: the best and second-best candidate (ties: lower index), -1 where none."""
     s = np.where(mask, matrix, -np.inf)
@@ -72,8 +75,8 @@ def fit_selector(x: np.ndarray, y: np.ndarray, strategies: list[str], output: st
     nf = len(learned_features(strategies))
     if x.ndim != 2 or x.shape[1] != nf or len(x) != len(y):
         raise ConfigError(f"training data must be (n, {nf}) signals and (n, strategies) outcomes")
-    if len(x) < 4:
-        raise ConfigError(f"too little training data: {len(x)} outcomes (4 at least)")
+    if len(x) < MIN_TRAINING:
+        raise ConfigError(f"too little training data: {len(x)} outcomes ({MIN_TRAINING} at least)")
     mean = x.mean(axis=0)
     scale = x.std(axis=0)
     scale[scale == 0] = 1.0

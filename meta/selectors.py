@@ -251,28 +251,24 @@ class BoundSelector:
         return selector_weights_fn(memory, dict(matrices), names, self.spec)
 
 
-class RulesFactory:
-    """``selector.kind: rules`` (entry point ``visual_cbr.selectors``)."""
+class Factory:
+    """A ``SelectorFactory`` (cbr/protocols.py): checks a spec, builds the bound selector."""
 
-    @staticmethod
-    def validate(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
+    def __init__(self, make):
+        self._make = make
+
+    def validate(self, spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
         validate_selector_spec(spec, strategies, source)
 
-    @staticmethod
-    def build(spec: Mapping[str, Any], strategies: Sequence[str], base_dir: str | None) -> BoundSelector:
-        return BoundSelector(RulesSelector.from_spec(spec, strategies), spec)
+    def build(self, spec: Mapping[str, Any], strategies: Sequence[str],
+              base_dir: str | None) -> BoundSelector:
+        return BoundSelector(self._make(spec, strategies, base_dir), spec)
 
 
-class LearnedFactory:
-    """``selector.kind: learned``; a relative model path is taken from the config's folder."""
-
-    @staticmethod
-    def validate(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
-        validate_selector_spec(spec, strategies, source)
-
-    @staticmethod
-    def build(spec: Mapping[str, Any], strategies: Sequence[str], base_dir: str | None) -> BoundSelector:
-        return BoundSelector(load_learned(spec, strategies, base_dir), spec)
+#: ``selector.kind: rules`` and ``learned`` (entry points ``visual_cbr.selectors``); a learned
+#: model's relative path is taken from the config's folder
+RULES = Factory(lambda spec, strategies, base_dir: RulesSelector.from_spec(spec, strategies))
+LEARNED = Factory(lambda spec, strategies, base_dir: load_learned(spec, strategies, base_dir))
 
 
 def load_learned(spec: Mapping[str, Any], strategies: Sequence[str],

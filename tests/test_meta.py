@@ -233,3 +233,19 @@ def test_signals_reuse_the_cached_sift_features_with_identical_results(tmp_path)
     np.testing.assert_allclose(reused, plain)
     other = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"sift-matching": {"nfeatures": 50}}}))
     assert _extractor_for(other, None).feature_source is None
+
+
+def test_nested_selector_with_too_few_training_targets_weights_equally(toy_library, caplog):
+    from cbr.evaluation import Protocol, evaluate, score_matrices
+    from meta.evaluation import selector_weights_fn
+
+    config = Config.from_dict({"strategies": {"test-histogram": {}}})
+    memory = CaseMemory.open(toy_library, config=config)
+    names = list(memory.strategies)
+    matrices = score_matrices(memory, names)
+    few = Protocol("few", targets_where={"id": ["dark/000", "bright/000", "dark/001"]})
+    fn = selector_weights_fn(memory, matrices, names, {"kind": "learned", "model": "unused.json"})
+    assert fn(few, 0, np.arange(1, 6)) is None            # 2 other targets to learn from: none
+    assert "training outcomes" in caplog.text and "equally" in caplog.text
+    result = evaluate(memory, [few], names, matrices=matrices, weights_fn=fn)[0]
+    assert result.results[0].summary()["targets"] == 3

@@ -122,7 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
 def _open(args: argparse.Namespace):
     from cbr.memory import CaseMemory
 
-    return CaseMemory.open(args.library, config=args.config)
+    return CaseMemory.open(args.library, config=args.config, show_progress=not args.quiet)
 
 
 def _target(args: argparse.Namespace) -> Demonstration:

@@ -1,0 +1,50 @@
+"""The README's examples run as written: every command of its command-line block and its
+Python block, in a scratch copy of the repository's case libraries (they retain and revise)."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def blocks(language: str) -> list[str]:
+    text = (REPO / "README.md").read_text()
+    return re.findall(rf"```{language}\n(.*?)```", text, flags=re.S)
+
+
+def test_the_quick_start_is_two_commands():
+    quick = blocks("sh")[0].strip().splitlines()
+    assert [line.split("#")[0].strip() for line in quick] == ["make demo", "make test"]
+
+
+@pytest.mark.slow
+def test_the_readme_examples_run_as_written(tmp_path):
+    shutil.copytree(REPO / "cases", tmp_path / "cases",
+                    ignore=shutil.ignore_patterns("feedback.jsonl", ".vcbr.lock"))
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin",
+           "VCBR_BENCH_DIR": str(tmp_path / "bench")}
+    sh = blocks("sh")[1:]          # after the quick start: the generate line, the command line
+    assert len(sh) == 2
+    for block in sh:
+        out = subprocess.run(["bash", "-e", "-c", block], cwd=tmp_path, env=env,
+                             capture_output=True, text=True, timeout=1200)
+        assert out.returncode == 0, f"{block}\n{out.stdout[-1500:]}\n{out.stderr[-1500:]}"
+        if "--version" in block:
+            break
+        # the Python block comes between the two shell blocks
+        (python,) = blocks("python")
+        run = subprocess.run([sys.executable, "-c", python], cwd=tmp_path, env=env,
+                             capture_output=True, text=True, timeout=1200)
+        assert run.returncode == 0, run.stderr[-2000:]
+        assert run.stdout.split()[0] in {"box-closing", "pouring", "block-stacking", "block-sorting"}
+    assert (tmp_path / "out.json").is_file() and (tmp_path / "why" / "index.html").is_file()
+    assert "new/box-1" in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()
+    assert not (REPO / "new-demos").exists()
