@@ -176,6 +176,8 @@ class CaseMemory:
         cached = self.store.get_many(encoder, keys)
         out: list[Representation | None] = [cached.get(k) for k in keys]
         todo = [i for i, r in enumerate(out) if r is None]
+        log.info("%s: %d of %d representations cached, %d to encode", encoder.name,
+                 len(out) - len(todo), len(out), len(todo))
         batch: list[tuple[str, str, Representation]] = []
         bar = tqdm(todo, desc=f"encode {encoder.name}", unit="demo", leave=True,
                    disable=not (self.show_progress and len(todo) > 1))

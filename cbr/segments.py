@@ -17,11 +17,16 @@ tenth of the first, and scores are the segments' scores concatenated; a strategy
 
 from __future__ import annotations
 
+import logging
+import time
 from typing import Any, Sequence
 
 import numpy as np
 
 from cbr.protocols import Representation, Strategy
+
+
+log = logging.getLogger(__name__)
 
 
 class StrategyIndex:
@@ -41,10 +46,17 @@ class StrategyIndex:
         if self.segments and self.strategy.decomposable:
             base = self.segments[0][1]
             if 0 <= n - base <= max(self.grow_min, int(base * self.grow_share)):
-                self.segments = [self.segments[0], (base, n, self.strategy.prepare(reps[base:n]))]
+                self.segments = [self.segments[0], (base, n, self._prepare(reps, base, n))]
                 return self.segments
-        self.segments = [(0, n, self.strategy.prepare(reps))]
+        self.segments = [(0, n, self._prepare(reps, 0, n))]
         return self.segments
+
+    def _prepare(self, reps: Sequence[Representation], start: int, end: int) -> Any:
+        t = time.perf_counter()
+        prepared = self.strategy.prepare(reps[start:end] if start or end < len(reps) else reps)
+        log.info("%s: indexed cases %d-%d in %.2f s", self.strategy.name, start, end,
+                 time.perf_counter() - t)
+        return prepared
 
     def invalidate(self) -> None:
         """Forget every segment (cases were removed or changed): the next use prepares anew."""
@@ -54,7 +66,7 @@ class StrategyIndex:
         """The index over all cases as one object (segments merged)."""
         segments = self.update(reps)
         if len(segments) > 1:
-            self.segments = segments = [(0, len(reps), self.strategy.prepare(reps))]
+            self.segments = segments = [(0, len(reps), self._prepare(reps, 0, len(reps)))]
         return segments[0][2]
 
     def scores(self, rep: Representation, reps: Sequence[Representation]) -> np.ndarray:

@@ -1,0 +1,101 @@
+"""The objects CaseMemory orchestrates, each on its own: the feedback log, the folder names of
+retained cases, the library writer, and a strategy's index segments."""
+
+from __future__ import annotations
+
+import re
+import urllib.parse
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cbr.case import Case
+from cbr.errors import InputError
+from cbr.feedback import FeedbackLog
+from cbr.library import load_library, write_manifest
+from cbr.protocols import StrategyBase
+from cbr.retained import LibraryWriter, escape_id
+from cbr.segments import StrategyIndex
+from tests.conftest import scene
+
+
+def test_feedback_log_appends_survives_a_torn_line_and_keeps_ids(tmp_path):
+    log = FeedbackLog(tmp_path / "feedback.jsonl")
+    assert log.records() == []
+    assert log.add("h1", "a", True, "x", {"signals": {"s": np.float64(0.5)}}) == 1
+    with open(tmp_path / "feedback.jsonl", "a") as fh:
+        fh.write('{"created": 1, "torn')                    # a crash in the middle of a write
+    assert log.add("h2", "b", False, "y", {}) == 2
+    records = log.records()
+    assert [r["target_hash"] for r in records] == ["h1", "h2"]
+    assert records[0]["signals"] == {"s": 0.5} and records[1]["correct"] is False
+    assert FeedbackLog(tmp_path / "feedback.jsonl").records() == records
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.text(min_size=1, max_size=200), st.text(min_size=1, max_size=200))
+def test_escaped_ids_are_safe_folder_names_and_never_collide(a, b):
+    ea, eb = escape_id(a), escape_id(b)
+    assert re.fullmatch(r"[A-Za-z0-9_%~-]+", ea) and ea not in (".", "..") and len(ea) <= 120
+    if a != b:
+        assert ea != eb
+    if "~" not in ea:                                  # short ids: the escape is reversible
+        assert urllib.parse.unquote(ea) == a
+
+
+def test_escape_keeps_the_ids_that_shared_a_folder_apart():
+    ids = ["x/y", "x_y", ".", "..", "x y", "X/Y"]
+    assert len({escape_id(i) for i in ids}) == len(ids)
+
+
+def test_library_writer_refuses_a_duplicate_on_disk_and_leaves_no_orphan(tmp_path):
+    write_manifest(tmp_path, "lib", [])
+    writer = LibraryWriter(tmp_path, "lib")
+    stored, before = writer.retain(Case(scene(1, 80), scene(2, 160), id="a/1", label="up"))
+    assert before == [] and stored.initial.path.parent.name == "a%2F1"
+    other = LibraryWriter(tmp_path, "lib")                # another process's writer
+    with pytest.raises(InputError, match="duplicate"):
+        other.retain(Case(scene(3, 80), scene(4, 160), id="a/1", label="up"))
+    _, on_disk = other.retain(Case(scene(3, 80), scene(4, 160), id="a/2", label="up"))
+    assert [c.id for c in on_disk] == ["a/1"]
+    assert [c.id for c in load_library(tmp_path)[1]] == ["a/1", "a/2"]
+    assert sorted(p.name for p in (tmp_path / "retained").iterdir()) == ["a%2F1", "a%2F2"]
+
+
+class _Count(StrategyBase):
+    name, version = "count", "1"
+
+    def __init__(self, decomposable: bool = True):
+        self.decomposable = decomposable
+        self.prepared: list[int] = []
+
+    def prepare(self, reps):
+        self.prepared.append(len(reps))
+        return [float(r["v"][0]) for r in reps]
+
+    def similarity(self, rep, prepared):
+        return -np.abs(np.array(prepared) - rep["v"][0])
+
+
+def test_index_grows_by_segments_then_merges_and_can_be_invalidated():
+    reps = [{"v": np.array([float(i)])} for i in range(200)]
+    s = _Count()
+    index = StrategyIndex(s, grow_share=0.1, grow_min=4)
+    index.scores(reps[0], reps[:100])
+    index.scores(reps[0], reps[:110])                     # 10 more: a second segment of 10
+    assert s.prepared == [100, 10] and [seg[:2] for seg in index.segments] == [(0, 100), (100, 110)]
+    index.scores(reps[0], reps[:130])                     # 30 beyond the first: prepared whole
+    assert s.prepared[-1] == 130 and len(index.segments) == 1
+    np.testing.assert_array_equal(index.scores(reps[5], reps[:130]), -np.abs(np.arange(130) - 5.0))
+    index.invalidate()
+    index.scores(reps[0], reps[:50])                      # fewer cases (a removal): whole again
+    assert s.prepared[-1] == 50
+    whole = _Count(decomposable=False)
+    StrategyIndex(whole).scores(reps[0], reps[:10])
+    StrategyIndex(whole).update(reps[:10])
+    idx = StrategyIndex(whole)
+    idx.update(reps[:10])
+    idx.update(reps[:11])
+    assert whole.prepared[-1] == 11 and len(idx.segments) == 1
