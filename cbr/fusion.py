@@ -47,27 +47,60 @@ def normalise(scores: np.ndarray, method: str) -> np.ndarray:
     raise ValueError(f"unknown normalisation {method!r}")
 
 
+def weights_used(names: list[str] | tuple[str, ...], spec: CombineSpec,
+                 weights: Mapping[str, float] | None = None) -> dict[str, float]:
+    """The weight each strategy gets in ``fuse``: ``weights`` if given, else ``spec.weights``,
+    1 for a strategy neither names; with ``single``, 1 for the named strategy and 0 for the rest.
+
+    >>> weights_used(["a", "b"], CombineSpec("weighted", weights={"a": 0.5}))
+    {'a': 0.5, 'b': 1.0}
+    """
+    if spec.method == "single":
+        chosen = spec.strategy or names[0]
+        return {n: 1.0 if n == chosen else 0.0 for n in names}
+    w = dict(spec.weights) if weights is None else dict(weights)
+    return {n: float(w.get(n, 1.0)) for n in names}
+
+
+def contributions(scores: Mapping[str, np.ndarray], spec: CombineSpec,
+                  weights: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+    """Each strategy's part of the combined score, per candidate: its weight times its
+    normalised score (``rrf``: weight / (k + rank); ``single``: the named strategy's raw score,
+    0 for the rest). ``fuse`` is their sum, so an explanation can show what decided.
+
+    >>> parts = contributions({"a": np.array([0.0, 2.0]), "b": np.array([1.0, 0.0])},
+    ...                       CombineSpec("weighted", weights={"a": 2.0}))
+    >>> {n: p.tolist() for n, p in parts.items()}
+    {'a': [0.0, 2.0], 'b': [1.0, 0.0]}
+    """
+    names = list(scores)
+    w = weights_used(names, spec, weights)
+    n = len(next(iter(scores.values()))) if names else 0
+    out = {}
+    for name in names:
+        if w[name] == 0.0:
+            out[name] = np.zeros(n, dtype=np.float64)
+        elif spec.method == "single":
+            out[name] = np.asarray(scores[name], dtype=np.float64)
+        elif spec.method == "rrf":
+            out[name] = w[name] / (spec.rrf_k + ranks(scores[name]))
+        else:
+            out[name] = w[name] * normalise(scores[name], spec.normalise)
+    return out
+
+
 def fuse(scores: Mapping[str, np.ndarray], spec: CombineSpec,
          weights: Mapping[str, float] | None = None) -> np.ndarray:
-    """One combined score per candidate from every strategy's scores over the same candidates.
+    """One combined score per candidate from every strategy's scores over the same candidates:
+    the sum of their ``contributions``.
 
     ``weights`` (e.g. from the meta-selector) override ``spec.weights``; a strategy without a
     weight counts 1. With ``single`` the named strategy's raw scores are returned.
     """
-    names = list(scores)
     if spec.method == "single":
-        return np.asarray(scores[spec.strategy or names[0]], dtype=np.float64)
-    w = dict(spec.weights)
-    if weights is not None:
-        w = dict(weights)
-    n = len(next(iter(scores.values())))
-    total = np.zeros(n, dtype=np.float64)
-    for name in names:
-        weight = float(w.get(name, 1.0))
-        if weight == 0.0:
-            continue
-        if spec.method == "rrf":
-            total += weight / (spec.rrf_k + ranks(scores[name]))
-        else:
-            total += weight * normalise(scores[name], spec.normalise)
+        return np.asarray(scores[spec.strategy or list(scores)[0]], dtype=np.float64)
+    parts = contributions(scores, spec, weights)
+    total = np.zeros(len(next(iter(scores.values()))), dtype=np.float64)
+    for part in parts.values():   # in strategy order, as the contributions are shown
+        total += part
     return total
