@@ -153,3 +153,47 @@ def test_generate_cli_writes_a_contact_sheet(tmp_path):
     assert out.returncode == 0, out.stderr
     sheet = cv2.imread(str(tmp_path / "sheet.png"))
     assert sheet.shape[1] == 120 + 300 + 4 + 300 and sheet.shape[0] > 3 * 180   # 3 object sets
+
+
+def test_agreement_table_counts_targets_by_how_many_strategies_were_right():
+    from cbr.evaluation import ProtocolResult, format_table
+
+    def o(t, ok):
+        return Outcome(t, "x", ok, 1 if ok else 2, "l", "l" if ok else "m")
+
+    flags = {"a": [1, 1, 0, 0], "b": [1, 0, 1, 0], "ensemble": [1, 1, 0, 1], "oracle": [1, 1, 1, 0]}
+    kinds = {"ensemble": "ensemble", "oracle": "oracle"}
+    pr = ProtocolResult(Protocol("p"), "lib", [StrategyResult(n, [o(f"t{i}", bool(v)) for i, v in enumerate(f)],
+                                                             kinds.get(n, "strategy")) for n, f in flags.items()])
+    text = format_table([pr], markdown=True, tables=["agreement"])
+    assert text.splitlines()[2:] == ["| single strategies right | p targets | p ensemble right |", "|---|---|---|",
+                                     "| 2 of 2 | 1 | 1 |", "| 1 of 2 | 2 | 1 |", "| 0 of 2 | 1 | 1 |"]
+    top1 = format_table([pr], markdown=True, tables=["top1"])
+    assert "| p | 4 | 50.0% [15-85] | 50.0% [15-85] | 75.0% [30-95] | 75.0% [30-95] |" in top1
+    with pytest.raises(VCBRError, match="unknown table 'top5'"):
+        format_table([pr], tables=["top5"])
+
+
+def test_compare_adds_another_configs_combination_as_a_column(tmp_path):
+    from cbr import CaseMemory
+    from cbr.evaluation import evaluate_memory
+    from cbr.evaluation.runner import compare_combinations, score_matrices
+
+    lib = generate_library(tmp_path / "lib", participants=1, orientations=1, skills=["box-closing", "pouring"],
+                           show_progress=False)
+    memory = CaseMemory.open(lib)
+    memory.show_progress = False
+    equal = CaseMemory.open(lib, config=REPO / "configs" / "equal.yaml")
+    equal.show_progress = False
+    protocols = [Protocol.load("loo")]
+    matrices = score_matrices(memory, list(memory.strategies))
+    results = evaluate_memory(memory, protocols, matrices=matrices)
+    compare_combinations(memory, results, {"equal": equal}, matrices=matrices)
+    columns = [(r.strategy, r.kind) for r in results[0].results]
+    assert columns == [("fractal", "strategy"), ("sift-matching", "strategy"), ("sift-transformation", "strategy"),
+                       ("ensemble", "ensemble"), ("equal", "ensemble"), ("oracle", "oracle")]
+    alone = evaluate_memory(equal, protocols)[0]
+    mine = next(r for r in results[0].results if r.strategy == "equal").outcomes
+    theirs = next(r for r in alone.results if r.strategy == "ensemble").outcomes
+    assert [(o.target, o.retrieved, o.score) for o in mine] == [(o.target, o.retrieved, o.score) for o in theirs]
+    assert all(o.weights == {"fractal": 1.0, "sift-matching": 1.0, "sift-transformation": 1.0} for o in mine)

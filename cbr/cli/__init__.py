@@ -77,6 +77,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", dest="json_out", help="write results as JSON (a list, one item per "
                    "protocol) to this file")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
+    p.add_argument("--table", action="extend", nargs="+", metavar="TABLE",
+                   help="which tables to print: top1, top3, paper, agreement (default: top1 top3 "
+                   "paper); agreement counts targets by how many single strategies got them right, "
+                   "and how many of those each ensemble got right")
+    p.add_argument("--compare", action="extend", nargs="+", default=[], metavar="CONFIG",
+                   help="also evaluate the combination of each of these configs, a column each "
+                   "named after the file")
     p.add_argument("--report", help="write PNG plots and index.html to this folder")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
 
@@ -194,7 +201,11 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from cbr.evaluation import DEFAULT_PROTOCOLS, Protocol, evaluate_memory, format_table
+    from cbr.evaluation.runner import compare_combinations, score_matrices
+    from cbr.evaluation.tables import DEFAULT_TABLES, check_tables
+    from cbr.memory import CaseMemory
 
+    tables = check_tables(args.table or DEFAULT_TABLES)
     memory = _open(args)
     names = args.strategy or list(memory.strategies)
     for n in names:
@@ -208,8 +219,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                               same=tuple(args.same), differ=tuple(args.differ))]
     else:
         protocols = [Protocol.load(p) for p in (args.protocol or DEFAULT_PROTOCOLS)]
-    results = evaluate_memory(memory, protocols, names, ensemble=not args.no_ensemble)
-    print(format_table(results, markdown=args.markdown))
+    others = {Path(c).stem: CaseMemory.open(args.library, config=c) for c in args.compare}
+    memory.encode_all(names)
+    matrices = score_matrices(memory, names)
+    results = evaluate_memory(memory, protocols, names, ensemble=not args.no_ensemble, matrices=matrices)
+    if others:
+        compare_combinations(memory, results, others, names, matrices)
+    print(format_table(results, markdown=args.markdown, tables=tables))
     if args.json_out:
         Path(args.json_out).write_text(json.dumps([r.to_dict() for r in results], indent=1))
         print(f"wrote {args.json_out}", file=sys.stderr)

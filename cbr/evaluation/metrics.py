@@ -38,12 +38,18 @@ class Outcome:
     first_correct_rank: int | None   # rank of the first candidate with the right label
     true_label: str
     retrieved_label: str
+    score: float | None = None       # the strategy's score of the retrieved case (an ensemble's: fused)
+    weights: dict[str, float] | None = None   # an ensemble's weight of each strategy for this target
 
 
 @dataclass
 class StrategyResult:
+    """One column of the results: a single ``strategy``, an ``ensemble`` (a combination of
+    strategies) or the ``oracle`` (right when any single strategy is)."""
+
     strategy: str
     outcomes: list[Outcome]
+    kind: str = "strategy"
 
     def summary(self) -> dict[str, Any]:
         n = len(self.outcomes)
@@ -60,7 +66,7 @@ class StrategyResult:
         for (t, r), k in sorted(Counter((o.true_label, o.retrieved_label) for o in self.outcomes).items()):
             confusion.setdefault(t, {})[r] = k
         interval = wilson(correct, n)
-        return {"strategy": self.strategy, "accuracy": correct / n if n else None, "correct": correct,
+        return {"strategy": self.strategy, "kind": self.kind, "accuracy": correct / n if n else None, "correct": correct,
                 "targets": n, "wilson95": list(interval) if interval else None,
                 "top3": top3 / n if n else None, "mrr": mrr if n else None,
                 "per_label": per_label, "confusion": confusion}
@@ -77,15 +83,19 @@ class ProtocolResult:
         return {"library": self.library, "protocol": self.protocol.to_dict(),
                 "results": [r.summary() for r in self.results],
                 "retrievals": [{"target": o.target, "strategy": r.strategy, "retrieved": o.retrieved,
-                                "correct": o.correct} for r in self.results for o in r.outcomes],
+                                "correct": o.correct, "score": o.score}
+                               | ({"weights": o.weights} if o.weights is not None else {})
+                               for r in self.results for o in r.outcomes],
                 "skipped_targets": self.skipped}
 
 
 def rank_outcome(scores: np.ndarray, candidates: np.ndarray, labels: np.ndarray, target: int,
                  ids: Sequence[str]) -> Outcome:
     """Rank candidates by score (ties: library order) and describe the result."""
-    order = candidates[np.lexsort((candidates, -scores))]
+    pos = np.lexsort((candidates, -scores))
+    order = candidates[pos]
     hits = np.nonzero(labels[order] == labels[target])[0]
     best = int(order[0])
     return Outcome(ids[target], ids[best], bool(labels[best] == labels[target]),
-                   int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]))
+                   int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]),
+                   float(scores[pos[0]]))

@@ -7,14 +7,15 @@ then a selection of columns, so a full evaluation is O(N^2) cheap comparisons.
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 from tqdm import tqdm
 
+from cbr.errors import ConfigError
 from cbr.evaluation.metrics import Outcome, ProtocolResult, StrategyResult, rank_outcome
 from cbr.evaluation.protocol import Protocol, value
-from cbr.fusion import fuse
+from cbr.fusion import fuse, weights_used
 
 ENSEMBLE = "ensemble"
 ORACLE = "oracle"
@@ -68,24 +69,52 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
             if ENSEMBLE in per:
                 weights = weights_fn(protocol, t, cand) if weights_fn else None
                 fused = fuse(sub, memory.config.combine, weights)
-                per[ENSEMBLE].append(rank_outcome(fused, cand, labels, t, ids))
+                outcome = rank_outcome(fused, cand, labels, t, ids)
+                outcome.weights = weights_used(names, memory.config.combine, weights)
+                per[ENSEMBLE].append(outcome)
             if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection
                 singles = [per[n][-1] for n in names]
                 per[ORACLE].append(next((o for o in singles if o.correct), singles[0]))
+        kinds = {ENSEMBLE: "ensemble", ORACLE: "oracle"}
         results.append(ProtocolResult(protocol, memory.name,
-                                      [StrategyResult(n, o) for n, o in per.items()], skipped))
+                                      [StrategyResult(n, o, kinds.get(n, "strategy"))
+                                       for n, o in per.items()], skipped))
     return results
 
 
 def evaluate_memory(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | None = None,
-                    ensemble: bool = True) -> list[ProtocolResult]:
+                    ensemble: bool = True, matrices: dict[str, np.ndarray] | None = None
+                    ) -> list[ProtocolResult]:
     """``evaluate`` with the memory's own combination: when the config combines by a selector,
     the selector's ``evaluation_weights`` (nested for a learned one) give the per-target weights."""
     names = list(strategies or memory.strategies)
     memory.encode_all(names)
-    matrices = score_matrices(memory, names)
+    matrices = matrices or score_matrices(memory, names)
     weights_fn = None
     if memory.config.combine.method == "selector" and ensemble and len(names) > 1:
         weights_fn = memory.selector.evaluation_weights(memory, matrices, names)
     return evaluate(memory, protocols, names, ensemble=ensemble, matrices=matrices,
                     weights_fn=weights_fn)
+
+
+def compare_combinations(memory, results: list[ProtocolResult], others: Mapping[str, object],
+                         strategies: Sequence[str] | None = None,
+                         matrices: dict[str, np.ndarray] | None = None) -> list[ProtocolResult]:
+    """Add, per protocol, the ensemble of each memory in ``others`` (the same library opened
+    with another config) as a column named by its key, before the oracle. Score matrices are
+    shared when a config's strategies have the same parameters as ``memory``'s."""
+    names = list(strategies or memory.strategies)
+    for label, other in others.items():
+        missing = [n for n in names if n not in other.strategies]
+        if missing:
+            raise ConfigError(f"{label}: strategy {missing[0]!r} is not in that config; it has "
+                              f"{', '.join(other.strategies)}")
+        same = all(type(other.strategies[n]) is type(memory.strategies[n]) and
+                   other.strategies[n].get_params() == memory.strategies[n].get_params() for n in names)
+        extra = evaluate_memory(other, [pr.protocol for pr in results], names,
+                                matrices=matrices if same and matrices else None)
+        for pr, ex in zip(results, extra):
+            column = next(r for r in ex.results if r.strategy == ENSEMBLE)
+            at = next((i for i, r in enumerate(pr.results) if r.kind == "oracle"), len(pr.results))
+            pr.results.insert(at, StrategyResult(label, column.outcomes, "ensemble"))
+    return results

@@ -1,39 +1,49 @@
 """Evaluation results as text: the paper's Table 1 layout, plain or Markdown.
 
 A protocol with no target prints "n/a"; a protocol that carries ``paper_results`` gets the
-published figures in a table of their own.
+published figures in a table of their own. ``agreement`` counts, per protocol, the targets by how
+many single strategies got them right, and how many of those each ensemble got right.
 """
 
 from __future__ import annotations
 
 from typing import Sequence
 
+from cbr.errors import InputError
 from cbr.evaluation.metrics import ProtocolResult
 
+TABLES = ("top1", "top3", "paper", "agreement")
+DEFAULT_TABLES = ("top1", "top3", "paper")
 
-def _pct(v: float | None) -> str:
-    return "n/a" if v is None else f"{100 * v:.1f}%"
+
+def check_tables(tables: Sequence[str]) -> tuple[str, ...]:
+    unknown = [t for t in tables if t not in TABLES]
+    if unknown:
+        raise InputError(f"unknown table {unknown[0]!r}; valid: {', '.join(TABLES)}")
+    return tuple(tables)
 
 
-def _top1(s: dict) -> str:
+def _top1(s: dict, pad: bool = True) -> str:
     if s["accuracy"] is None:
         return "n/a"
     lo, hi = s["wilson95"]
+    if not pad:
+        return f"{100 * s['accuracy']:.1f}% [{100 * lo:.0f}-{100 * hi:.0f}]"
     return f"{100 * s['accuracy']:5.1f}% [{100 * lo:3.0f}-{100 * hi:3.0f}]"
 
 
 def _top3(s: dict) -> str:
-    return "n/a" if s["top3"] is None else f"{100 * s['top3']:5.1f}% / {s['mrr']:.3f}"
+    return "n/a" if s["top3"] is None else f"{100 * s['top3']:.1f}% / {s['mrr']:.3f}"
 
 
-def rows(results: Sequence[ProtocolResult]) -> dict[str, list[list[str]]]:
+def rows(results: Sequence[ProtocolResult], pad: bool = True) -> dict[str, list[list[str]]]:
     """The tables as rows of cells: top-1, top-3 / MRR, and the published results."""
     names = [r.strategy for r in results[0].results] if results else []
     out: dict[str, list[list[str]]] = {"top1": [], "top3": [], "paper": []}
     for pr in results:
         summaries = [r.summary() for r in pr.results]
         n = summaries[0]["targets"] if summaries else 0
-        out["top1"].append([pr.protocol.name, str(n)] + [_top1(s) for s in summaries])
+        out["top1"].append([pr.protocol.name, str(n)] + [_top1(s, pad) for s in summaries])
         out["top3"].append([pr.protocol.name, ""] + [_top3(s) for s in summaries])
         ref = pr.protocol.paper_results
         if ref:
@@ -42,32 +52,63 @@ def rows(results: Sequence[ProtocolResult]) -> dict[str, list[list[str]]]:
     return out
 
 
-def format_table(results: Sequence[ProtocolResult], markdown: bool = False) -> str:
+def agreement_rows(results: Sequence[ProtocolResult]) -> tuple[list[str], list[list[str]]]:
+    """Header and rows: for k single strategies right (all of them down to none), per protocol
+    the number of such targets and how many of them each ensemble got right."""
+    if not results:
+        return [], []
+    singles = [r.strategy for r in results[0].results if r.kind == "strategy"]
+    ensembles = [r.strategy for r in results[0].results if r.kind == "ensemble"]
+    header = ["single strategies right"]
+    for pr in results:
+        header += [f"{pr.protocol.name} targets"] + [f"{pr.protocol.name} {e} right" for e in ensembles]
+    table = [[f"{k} of {len(singles)}"] for k in range(len(singles), -1, -1)]
+    for pr in results:
+        by = {r.strategy: r.outcomes for r in pr.results}
+        right = [sum(by[s][i].correct for s in singles) for i in range(len(by[singles[0]]))] \
+            if singles else []
+        for row, k in zip(table, range(len(singles), -1, -1)):
+            mine = [i for i, r in enumerate(right) if r == k]
+            row.append(str(len(mine)))
+            row += [str(sum(by[e][i].correct for i in mine)) for e in ensembles]
+    return header, table
+
+
+def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
+                 tables: Sequence[str] = DEFAULT_TABLES) -> str:
     """Protocols x strategies: top-1 with Wilson 95 % interval, then top-3 and mean reciprocal
-    rank, then any published results of the same protocols."""
+    rank, then any published results of the same protocols (``tables`` picks which, in the
+    order of ``TABLES``, and may add ``agreement``)."""
     if not results:
         return "no protocol evaluated"
+    check_tables(tables)
     names = [r.strategy for r in results[0].results]
     header = ["protocol", "targets"] + names
-    tables = rows(results)
+    cells = rows(results, pad=not markdown)
     titles = {"top1": f"Top-1 accuracy [Wilson 95 % interval] on {results[0].library}",
               "top3": "Top-3 accuracy / mean reciprocal rank",
-              "paper": "Published results (the protocol's paper_results), same layout"}
+              "paper": "Published results (the protocol's paper_results), same layout",
+              "agreement": "Targets by how many single strategies got them right"}
     width = max(22, *(len(n) + 2 for n in names))
     lines: list[str] = []
-    for key in ("top1", "top3", "paper"):
-        if not tables[key]:
+    for key in (k for k in TABLES if k in tables):
+        head, body = (header, cells[key]) if key != "agreement" else agreement_rows(results)
+        if not body:
             continue
         if lines:
             lines.append("")
         lines.append(titles[key] if not markdown else f"**{titles[key]}**")
         if markdown:
-            lines += ["", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-            lines += ["| " + " | ".join(r) + " |" for r in tables[key]]
+            lines += ["", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+            lines += ["| " + " | ".join(r) + " |" for r in body]
+        elif key == "agreement":
+            w = [max(len(h), *(len(r[j]) for r in body)) + 2 for j, h in enumerate(head)]
+            lines.append("".join(f"{h:>{w[j]}}" if j else f"{h:<{w[j]}}" for j, h in enumerate(head)))
+            lines += ["".join(f"{c:>{w[j]}}" if j else f"{c:<{w[j]}}" for j, c in enumerate(r))
+                      for r in body]
         else:
-            lines.append(f"{header[0]:<12}{header[1]:>8}  " + "".join(f"{n:>{width}}" for n in names))
-            lines += [f"{r[0]:<12}{r[1]:>8}  " + "".join(f"{c:>{width}}" for c in r[2:])
-                      for r in tables[key]]
+            lines.append(f"{head[0]:<12}{head[1]:>8}  " + "".join(f"{n:>{width}}" for n in names))
+            lines += [f"{r[0]:<12}{r[1]:>8}  " + "".join(f"{c:>{width}}" for c in r[2:]) for r in body]
     for pr in results:
         if pr.skipped:
             lines.append(f"note: {pr.protocol.name}: {len(pr.skipped)} target(s) had no candidate "
