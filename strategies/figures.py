@@ -7,6 +7,8 @@ arrows (``cv2.arrowedLine``), a title banner, a notice over an empty panel, pane
 >>> img = as_bgr(np.zeros((90, 150), np.uint8), (300, 180))
 >>> img.shape
 (180, 300, 3)
+>>> banner(img, "short").shape[0], banner(img, "a title far too long for one line " * 2).shape[0]
+(202, 218)
 """
 
 from __future__ import annotations
@@ -42,10 +44,25 @@ def as_bgr(img: np.ndarray, size: Sequence[int]) -> np.ndarray:
 
 
 def banner(img: np.ndarray, title: str) -> np.ndarray:
-    """``img`` under a white strip carrying ``title``."""
-    out = np.full((img.shape[0] + 22, img.shape[1], 3), 255, np.uint8)
-    out[22:] = img
-    text(out, title, (6, 16), 0.45)
+    """``img`` under a white strip carrying ``title``: on one line when it fits (shrunk down to
+    0.36 of the font if need be), else on two lines split at a space, so no title is cut."""
+    room = img.shape[1] - 12
+    scale = 0.45
+    width = cv2.getTextSize(title, FONT, scale, 1)[0][0]
+    lines = [title]
+    if width > room:
+        scale = max(0.36, 0.45 * room / width)
+        if cv2.getTextSize(title, FONT, scale, 1)[0][0] > room and " " in title:
+            spaces = [i for i, ch in enumerate(title) if ch == " "]
+            cut = min(spaces, key=lambda i: abs(i - len(title) / 2))
+            lines = [title[:cut], title[cut + 1:]]
+            widest = max(cv2.getTextSize(t, FONT, 0.45, 1)[0][0] for t in lines)
+            scale = max(0.3, min(0.45, 0.45 * room / widest))
+    strip = 6 + 16 * len(lines)
+    out = np.full((img.shape[0] + strip, img.shape[1], 3), 255, np.uint8)
+    out[strip:] = img
+    for k, line in enumerate(lines):
+        text(out, line, (6, 16 + 16 * k), scale)
     return out
 
 
