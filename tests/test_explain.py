@@ -91,3 +91,30 @@ def test_explain_cli(small, tmp_path):
                           "--final", "none.jpg", "--out", str(tmp_path / "o2")], capture_output=True, text=True,
                          cwd=Path(__file__).resolve().parent.parent)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_the_contributions_add_up_to_the_scores_the_retrieval_ranked_by(small, tmp_path):
+    from cbr.fusion import normalise
+    from cbr.visualisation.explain import explain, score_parts
+
+    lib, other = small
+    memory = CaseMemory.open(lib)
+    target = _target(other)
+    retrieval = memory.retrieve(target, k=3)
+    sp = score_parts(memory, retrieval)
+    assert sp.ids == [c.case.id for c in retrieval.candidates] and sp.ranks == [1, 2, 3]
+    assert np.allclose(sp.totals, [c.score for c in retrieval.candidates])
+    assert sp.weights == pytest.approx(retrieval.weights)
+    norm = memory.config.combine.normalise
+    for j, name in enumerate(sp.names):    # each part: the weight times the normalised score
+        full = normalise(memory.similarity(name, retrieval.target_representations[name]), norm)
+        idx = [memory.index_of(i) for i in sp.ids]
+        assert np.allclose(sp.parts[:, j], sp.weights[name] * full[idx])
+    last = memory.retrieve(target, k=len(memory)).candidates[-1].case    # ranked last of all
+    with_case = score_parts(memory, retrieval, last)       # a case outside the top: shown too, with its rank
+    assert with_case.ids[-1] == last.id and with_case.ranks[-1] == len(memory)
+    figures = {f.name: f for f in explain(memory, target, retrieval, tmp_path / "why", last.id)}
+    assert figures["contributions.png"].counts["candidates"] == 4
+    assert cv2.imread(str(tmp_path / "why" / "contributions.png")).std() > 20
+    assert f"<h1>The target against {last.id} ({last.label})</h1>" in \
+        (tmp_path / "why" / "index.html").read_text()

@@ -84,7 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--compare", action="extend", nargs="+", default=[], metavar="CONFIG",
                    help="also evaluate the combination of each of these configs, a column each "
                    "named after the file")
-    p.add_argument("--report", help="write PNG plots and index.html to this folder")
+    p.add_argument("--report", help="write PNG charts and index.html to this folder (needs the viz extra)")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
 
     p = sub.add_parser("generate", help="render a synthetic demonstration library")
@@ -206,6 +206,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from cbr.memory import CaseMemory
 
     tables = check_tables(args.table or DEFAULT_TABLES)
+    if args.report:
+        from cbr.visualisation._optional import require
+
+        require()   # before minutes of evaluation, not after
     memory = _open(args)
     names = args.strategy or list(memory.strategies)
     for n in names:

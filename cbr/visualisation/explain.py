@@ -2,114 +2,217 @@
 
 For the retrieved case (or a named one), each strategy draws its own figures (``explain`` of
 cbr/protocols.py) from the very representations the retrieval scored (nothing is re-extracted,
-so an explanation can never disagree with a score); this module adds a chart of every strategy's
-normalised score for the top candidates, the selector's weights when one is configured, and an
-index.html laying them out with the numbers.
+so an explanation can never disagree with a score); this module adds what decided: for the top
+candidates, each strategy's part of the overall score (its weight times its normalised score,
+``cbr.fusion.contributions``, whose sum is the score the retrieval ranked by), and an index.html
+laying them out with the numbers. ``failure_galleries`` explains an evaluation's wrong
+retrievals, each against the protocol's own candidates.
 """
 
 from __future__ import annotations
 
-import html
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 import cv2
 import numpy as np
 
 from cbr.case import Case, Demonstration
-from cbr.fusion import normalise
+from cbr.evaluation import ENSEMBLE
+from cbr.fusion import contributions, fuse, weights_used
 from cbr.protocols import Figure
-from cbr.visualisation.plots import bar_chart
+from cbr.visualisation._optional import templates
+from cbr.visualisation.charts import contributions_chart
+
+CONTRIBUTIONS = "contributions.png"
 
 
-# -- the explanation ---------------------------------------------------------------------------
-def explain(memory, target: Demonstration, retrieval, out: Path, case_id: str | None = None) -> list[Figure]:
-    """Write figures and index.html for one retrieval into ``out``; returns the figures."""
+@dataclass
+class ScoreParts:
+    """What decided a retrieval: for some candidates (best first), each strategy's part of the
+    overall score. ``rows`` index the retrieval's candidates; ``ranks`` are overall ranks among
+    all of them."""
+
+    ids: list[str]
+    labels: list[str]
+    ranks: list[int]
+    names: list[str]
+    parts: np.ndarray            # (len(ids), len(names))
+    raw: np.ndarray              # the strategies' raw scores, same shape
+    weights: dict[str, float]
+    n_candidates: int
+
+    @property
+    def totals(self) -> np.ndarray:
+        return self.parts.sum(axis=1)
+
+
+def score_parts(memory, retrieval, case: Case | None = None,
+                candidates: Sequence[int] | None = None) -> ScoreParts:
+    """Each strategy's part of the overall score of the retrieval's candidates (and of ``case``
+    when it is not among them), over the candidate set the retrieval ranked: every case of the
+    memory, or the case indices ``candidates``."""
+    names = list(memory.strategies)
+    idx = np.arange(len(memory)) if candidates is None else np.asarray(candidates, dtype=np.int64)
+    reps = {n: retrieval.target_representations.get(n) or memory.encode(retrieval.target, n)
+            for n in names}
+    raw = {n: memory.similarity(n, reps[n])[idx] for n in names}
+    spec = memory.config.combine
+    parts = contributions(raw, spec, retrieval.weights)
+    total = fuse(raw, spec, retrieval.weights)
+    order = np.lexsort((idx, -total))              # as CaseMemory.retrieve ranks: ties by library order
+    rank_of = np.empty(len(idx), dtype=np.int64)
+    rank_of[order] = np.arange(1, len(idx) + 1)
+    where = {int(i): p for p, i in enumerate(idx)}
+    shown = [where[memory.index_of(c.case.id)] for c in retrieval.candidates]
+    extra = where.get(memory.index_of(case.id)) if case is not None else None
+    if extra is not None and extra not in shown:
+        shown.append(extra)
+    cases = [memory.cases[int(idx[p])] for p in shown]
+    return ScoreParts([c.id for c in cases], [c.label for c in cases], [int(rank_of[p]) for p in shown],
+                      names, np.array([[parts[n][p] for n in names] for p in shown]).reshape(len(shown), len(names)),
+                      np.array([[raw[n][p] for n in names] for p in shown]).reshape(len(shown), len(names)),
+                      weights_used(names, spec, retrieval.weights), len(idx))
+
+
+def _how(spec, n: int) -> str:
+    if spec.method == "single":
+        return f"the raw score of {spec.strategy or 'the single strategy'}"
+    if spec.method == "rrf":
+        return f"weight / ({spec.rrf_k:g} + rank) over the {n} candidates (reciprocal-rank fusion)"
+    return f"weight x {spec.normalise}-normalised score over the {n} candidates"
+
+
+def contributions_figure(memory, sp: ScoreParts, case: Case) -> Figure:
+    spec = memory.config.combine
+    rows = [f"{r}. {i} ({lab})" for r, i, lab in zip(sp.ranks, sp.ids, sp.labels)]
+    image = contributions_chart("What decided: each strategy's part of the overall score", rows,
+                                sp.names, sp.parts, [sp.weights[n] for n in sp.names],
+                                f"part of the overall score: {_how(spec, sp.n_candidates)}",
+                                highlight=sp.ids.index(case.id) if case.id in sp.ids else None)
+    return Figure(CONTRIBUTIONS, image,
+                  f"What decided: for the top candidates (and the explained case, in bold), each "
+                  f"strategy's part of the overall score, {_how(spec, sp.n_candidates)}; "
+                  "the bar ends at the overall score the retrieval ranked by.",
+                  {"candidates": len(sp.ids)})
+
+
+@dataclass
+class Explanation:
+    case: Case
+    strategy_figures: dict[str, list[Figure]]
+    contributions: Figure
+    parts: ScoreParts
+
+    @property
+    def figures(self) -> list[Figure]:
+        return [f for figs in self.strategy_figures.values() for f in figs] + [self.contributions]
+
+
+def describe(demo: Demonstration) -> str:
+    return f"{demo.id} ({demo.label})" if isinstance(demo, Case) else "the target"
+
+
+def explain_retrieval(memory, target: Demonstration, retrieval, out: Path, case_id: str | None = None,
+                      candidates: Sequence[int] | None = None, ranked_by: str | None = None) -> Explanation:
+    """Write every strategy's figures, the contributions chart and index.html into ``out``."""
     out.mkdir(parents=True, exist_ok=True)
     case = memory.case(case_id) if case_id else retrieval.best.case
-    figures: list[Figure] = []
+    by_strategy: dict[str, list[Figure]] = {}
     notes: list[str] = []
     for name, strategy in memory.strategies.items():
         t_rep = retrieval.target_representations.get(name) or memory.encode(target, name)
         c_rep = memory.representations(name)[memory.index_of(case.id)]
         notes += strategy.diagnose(t_rep)
-        for fig in strategy.explain(t_rep, c_rep, target, case):
-            cv2.imwrite(str(out / fig.name), fig.image)
-            figures.append(fig)
-    # scores of the top candidates, each strategy normalised over the retrieval's candidates
-    cands = retrieval.candidates
+        by_strategy[name] = list(strategy.explain(t_rep, c_rep, target, case))
+    sp = score_parts(memory, retrieval, case, candidates)
+    result = Explanation(case, by_strategy, contributions_figure(memory, sp, case), sp)
+    for fig in result.figures:
+        cv2.imwrite(str(out / fig.name), fig.image)
+    who = f"Target {target.id} ({target.label})" if isinstance(target, Case) else "The target"
+    what = f"{case.id} ({case.label})"
+    heading = (f"{who}: {ranked_by} retrieved {what}" if ranked_by else
+               f"{who}: retrieved {what}" if case_id is None else f"{who} against {what}")
+    rows = [{"rank": r, "id": i, "label": lab, "overall": float(tot),
+             "raw": [float(v) for v in raw], "parts": [float(v) for v in part], "explained": i == case.id}
+            for r, i, lab, tot, raw, part in zip(sp.ranks, sp.ids, sp.labels, sp.totals, sp.raw, sp.parts)]
+    page = templates().get_template("explanation.html.j2").render(
+        heading=heading, target=describe(target), case=case, names=sp.names, weights=sp.weights, rows=rows,
+        n_candidates=sp.n_candidates, how_parts=_how(memory.config.combine, sp.n_candidates),
+        signals=retrieval.signals, notes=notes, figures=result.figures)
+    (out / "index.html").write_text(page, encoding="utf-8")
+    return result
+
+
+def explain(memory, target: Demonstration, retrieval, out: Path, case_id: str | None = None) -> list[Figure]:
+    """Write figures and index.html for one retrieval into ``out``; returns the figures."""
+    return explain_retrieval(memory, target, retrieval, out, case_id).figures
+
+
+def protocol_retrieval(memory, target: int, candidates: np.ndarray, weights: dict[str, float] | None,
+                       k: int = 5):
+    """The retrieval of case ``target`` among the case indices ``candidates`` (a protocol's
+    library for it), combined with ``weights`` (the evaluation's, when it recorded them; else
+    the memory's own selector or config)."""
+    from cbr.memory import Candidate, Retrieval  # noqa: PLC0415 - the core's result types
+
     names = list(memory.strategies)
-    raw = np.array([[c.scores[n] for n in names] for c in cands]) if cands else np.zeros((0, len(names)))
-    norm = np.stack([normalise(raw[:, j], "minmax") for j in range(len(names))], axis=1) if len(cands) else raw
-    chart = bar_chart("Scores of the top candidates (min-max over them, per strategy)",
-                      [f"{c.rank}. {c.case.label}" for c in cands], names, norm, percent=False)
-    cv2.imwrite(str(out / "scores.png"), chart)
-    figures.append(Figure("scores.png", chart, "Each strategy's score for the top candidates."))
-    if retrieval.signals:
-        weights = retrieval.weights or {}
-        wimg = bar_chart("Meta-selector: strategy weights for this target", ["weights"], list(weights),
-                         np.array([[weights[n] for n in weights]]), vmax=max(1.0, max(weights.values(), default=1)),
-                         percent=False, width=600, height=300)
-        cv2.imwrite(str(out / "weights.png"), wimg)
-        figures.append(Figure("weights.png", wimg, "Strategy weights the meta-selector gave this target."))
-    _write_index(out, case, retrieval, figures, notes)
-    return figures
+    case = memory.cases[target]
+    reps = {n: memory.representations(n)[target] for n in names}
+    sub = {n: memory.similarity(n, reps[n])[candidates] for n in names}
+    signals: dict[str, float] = {}
+    if weights is None:
+        weights, signals = memory.weights_for(case, sub, candidates)
+    fused = fuse(sub, memory.config.combine, weights)
+    order = np.lexsort((candidates, -fused))[:k]
+    cands = [Candidate(memory.cases[int(candidates[j])], float(fused[j]),
+                       {n: float(s[j]) for n, s in sub.items()}, r + 1) for r, j in enumerate(order)]
+    best = {n: memory.cases[int(candidates[int(np.argmax(s))])].id for n, s in sub.items()}
+    return Retrieval(case, cands, best, weights or dict(memory.config.combine.weights), reps, signals)
 
 
-def _write_index(out: Path, case: Case, retrieval, figures: list[Figure], notes: list[str]) -> None:
-    rows = "".join(
-        f"<tr><td>{c.rank}</td><td>{html.escape(c.case.id)}</td><td>{html.escape(c.case.label)}</td>"
-        f"<td>{c.score:.3f}</td>" + "".join(f"<td>{v:.3f}</td>" for v in c.scores.values()) + "</tr>"
-        for c in retrieval.candidates)
-    head = "".join(f"<th>{html.escape(n)}</th>" for n in (retrieval.candidates[0].scores if retrieval.candidates else {}))
-    sig = "".join(f"<tr><td>{html.escape(k)}</td><td>{v:.3f}</td></tr>" for k, v in retrieval.signals.items())
-    parts = [f"<h1>Why {html.escape(case.id)} ({html.escape(case.label)})</h1>",
-             "<table border=1 cellpadding=3><tr><th>rank</th><th>case</th><th>label</th><th>overall</th>"
-             f"{head}</tr>{rows}</table>"]
-    if notes:
-        parts.append("<h2>Diagnostics</h2><ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in notes) + "</ul>")
-    if sig:
-        parts.append(f"<h2>Signals</h2><table border=1 cellpadding=3>{sig}</table>")
-    for f in figures:
-        parts.append(f'<figure><img src="{html.escape(f.name)}" alt="{html.escape(f.name)}">'
-                     f"<figcaption>{html.escape(f.caption)}</figcaption></figure>")
-    (out / "index.html").write_text("<!doctype html><meta charset=utf-8><title>visual-cbr explanation</title>"
-                                    "<style>body{font-family:sans-serif} figure{margin:12px 0}</style>"
-                                    + "\n".join(parts), encoding="utf-8")
+def _slug(s: str) -> str:
+    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in s)
 
 
-def failure_galleries(results: Sequence, memory, out: Path, per_strategy: int = 8) -> list[tuple[str, str]]:
-    """For each protocol and strategy, explain up to ``per_strategy`` wrong retrievals; a gallery page
-    links them. Returns (title, href) pairs."""
-    from cbr.memory import Candidate, Retrieval  # noqa: PLC0415 - the core, imported late
-
+def failure_galleries(results: Sequence, memory, out: Path, per_strategy: int = 8) -> list[dict[str, Any]]:
+    """For each protocol and strategy (and the memory's ensemble, not the oracle), explain up to
+    ``per_strategy`` wrong retrievals against the protocol's candidates for that target; a page
+    per gallery shows, per failure, the target, what it retrieved, the strategy's score for it
+    and the strategy's own figure. Returns one link (title, href, counts) per gallery."""
     links = []
+    cases = memory.cases
     for pr in results:
+        targets = pr.protocol.target_indices(cases)
+        mask = pr.protocol.candidate_mask(cases, targets)
+        row_of = {int(t): r for r, t in enumerate(targets)}
+        recorded = {o.target: o.weights for r in pr.results if r.strategy == ENSEMBLE for o in r.outcomes}
         for r in pr.results:
-            wrong = [o for o in r.outcomes if not o.correct][:per_strategy]
-            if not wrong:
+            if r.kind == "oracle" or (r.kind == "ensemble" and r.strategy != ENSEMBLE):
+                continue   # the oracle retrieves nothing; another config's ensemble is not this memory's
+            wrong_all = [o for o in r.outcomes if not o.correct]
+            if not wrong_all:
                 continue
-            slug = f"failures-{pr.protocol.name}-{r.strategy}"
+            slug = f"failures-{_slug(pr.protocol.name)}-{_slug(r.strategy)}"
             items = []
-            for o in wrong:
-                target = memory.case(o.target)
-                case = memory.case(o.retrieved)
-                reps = {n: memory.representations(n)[memory.index_of(target.id)] for n in memory.strategies}
-                i = memory.index_of(case.id)
-                scores = {n: float(memory.similarity(n, reps[n])[i]) for n in memory.strategies}
-                ret = Retrieval(target, [Candidate(case, scores.get(r.strategy, 0.0), scores, 1)],
-                                {}, {}, reps)
-                sub = f"{slug}/{target.id.replace('/', '_')}"
-                figs = explain(memory, target, ret, out / sub)
-                own = [f.name for f in figs if f.name.startswith(r.strategy)]  # its own figure
-                items.append((target, case, sub, f"{sub}/{own[0] if own else 'scores.png'}"))
-            page = [f"<h1>{html.escape(r.strategy)}: wrong retrievals under {html.escape(pr.protocol.name)}</h1>",
-                    f"<p>{len([o for o in r.outcomes if not o.correct])} of {len(r.outcomes)} targets wrong; "
-                    f"the first {len(items)} explained.</p>"]
-            for target, case, sub, thumb in items:
-                page.append(f'<p><a href="{html.escape(sub)}/index.html">{html.escape(target.id)} '
-                            f"({html.escape(target.label)}) retrieved {html.escape(case.id)} "
-                            f'({html.escape(case.label)})<br><img src="{html.escape(thumb)}" width=480></a></p>')
-            (out / f"{slug}.html").write_text("<!doctype html><meta charset=utf-8>" + "\n".join(page), encoding="utf-8")
-            links.append((f"{pr.protocol.name} / {r.strategy}: {len(wrong)} failures explained", f"{slug}.html"))
+            for o in wrong_all[:per_strategy]:
+                t = memory.index_of(o.target)
+                cand = np.nonzero(mask[row_of[t]])[0]
+                weights = recorded.get(o.target)       # the weights the evaluation's ensemble used
+                retrieval = protocol_retrieval(memory, t, cand, weights)
+                sub = f"{slug}/{_slug(o.target)}"
+                ex = explain_retrieval(memory, cases[t], retrieval, out / sub, case_id=o.retrieved,
+                                       candidates=cand, ranked_by=r.strategy)
+                own = ex.strategy_figures.get(r.strategy) or [ex.contributions]
+                items.append({"target": o.target, "target_label": o.true_label, "retrieved": o.retrieved,
+                              "retrieved_label": o.retrieved_label, "score": o.score,
+                              "first_correct": o.first_correct_rank, "href": f"{sub}/index.html",
+                              "thumb": f"{sub}/{own[0].name}", "caption": own[0].caption})
+            page = templates().get_template("gallery.html.j2").render(
+                strategy=r.strategy, kind=r.kind, protocol=pr.protocol.name, library=pr.library,
+                wrong=len(wrong_all), total=len(r.outcomes), items=items)
+            (out / f"{slug}.html").write_text(page, encoding="utf-8")
+            links.append({"title": f"{pr.protocol.name} / {r.strategy}", "href": f"{slug}.html",
+                          "wrong": len(wrong_all), "total": len(r.outcomes), "shown": len(items)})
     return links
