@@ -29,7 +29,7 @@ def accuracy_chart(title: str, protocols: Sequence[str], names: Sequence[str], a
     acc = 100 * np.asarray(accuracy, dtype=float)
     ci = 100 * np.asarray(intervals, dtype=float)
     n_p, n_s = acc.shape
-    fig = matplotlib_figure(figsize=(max(6.0, 1.0 + 0.32 * n_p * n_s + 0.5 * n_p), 4.2))
+    fig = matplotlib_figure(figsize=(max(6.0, 1.0 + 0.32 * n_p * n_s + 0.5 * n_p), 4.2), layout="constrained")
     ax = fig.add_subplot()
     x = np.arange(n_p)
     width = 0.8 / n_s
@@ -45,8 +45,7 @@ def accuracy_chart(title: str, protocols: Sequence[str], names: Sequence[str], a
     ax.yaxis.grid(True, alpha=0.3)
     ax.set_axisbelow(True)
     ax.set_title(title)
-    ax.legend(ncol=min(n_s, 5), loc="upper center", bbox_to_anchor=(0.5, -0.13), frameon=False,
-              fontsize=8)
+    fig.legend(ncol=min(n_s, 5), loc="outside lower center", frameon=False, fontsize=8)
     return to_bgr(fig)
 
 
@@ -78,7 +77,7 @@ def contributions_chart(title: str, rows: Sequence[str], names: Sequence[str], p
     pos, neg = np.clip(parts, 0, None), np.clip(parts, None, 0)
     left = np.where(parts >= 0, np.cumsum(pos, axis=1) - pos, np.cumsum(neg, axis=1) - neg)
     totals = parts.sum(axis=1)
-    fig = matplotlib_figure(figsize=(8.0, 1.9 + 0.5 * len(rows)))
+    fig = matplotlib_figure(figsize=(8.0, 1.9 + 0.5 * len(rows)), layout="constrained")
     ax = fig.add_subplot()
     y = np.arange(len(rows))
     for j, name in enumerate(names):
@@ -98,6 +97,5 @@ def contributions_chart(title: str, rows: Sequence[str], names: Sequence[str], p
     ax.set_axisbelow(True)
     ax.set_xlabel(xlabel)
     ax.set_title(title, fontsize=10)
-    ax.legend(ncol=min(len(names), 3), loc="upper center", bbox_to_anchor=(0.5, -0.22),
-              frameon=False, fontsize=8)
+    fig.legend(ncol=min(len(names), 3), loc="outside lower center", frameon=False, fontsize=8)
     return to_bgr(fig)
