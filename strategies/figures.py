@@ -104,9 +104,10 @@ def draw_arrows(img: np.ndarray, src: np.ndarray, dst: np.ndarray, colours: Sequ
 
 
 def side_by_side(*panels: np.ndarray, gap: int = 10) -> np.ndarray:
-    """Panels in a row, padded to the tallest with white."""
+    """Panels in a row, padded to the tallest with white above (so images under titles of one
+    and of two lines stay level)."""
     h = max(p.shape[0] for p in panels)
-    padded = [np.vstack([p, np.full((h - p.shape[0], p.shape[1], 3), 255, np.uint8)]) for p in panels]
+    padded = [np.vstack([np.full((h - p.shape[0], p.shape[1], 3), 255, np.uint8), p]) for p in panels]
     out = [padded[0]]
     for p in padded[1:]:
         out += [np.full((h, gap, 3), 255, np.uint8), p]
