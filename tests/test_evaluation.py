@@ -166,8 +166,12 @@ def test_agreement_table_counts_targets_by_how_many_strategies_were_right():
     pr = ProtocolResult(Protocol("p"), "lib", [StrategyResult(n, [o(f"t{i}", bool(v)) for i, v in enumerate(f)],
                                                              kinds.get(n, "strategy")) for n, f in flags.items()])
     text = format_table([pr], markdown=True, tables=["agreement"])
-    assert text.splitlines()[2:] == ["| single strategies right | p targets | p ensemble right |", "|---|---|---|",
-                                     "| 2 of 2 | 1 | 1 |", "| 1 of 2 | 2 | 1 |", "| 0 of 2 | 1 | 1 |"]
+    assert text.splitlines()[2:] == ["| protocol | single strategies right | targets | ensemble right |",
+                                     "|---|---|---|---|", "| p | 2 of 2 | 1 | 1 |", "| p | 1 of 2 | 2 | 1 |",
+                                     "| p | 0 of 2 | 1 | 1 |"]
+    plain = format_table([pr], tables=["agreement"]).splitlines()
+    assert plain[1].split() == ["protocol", "single", "strategies", "right", "targets", "ensemble", "right"]
+    assert plain[3].split() == ["p", "1", "of", "2", "2", "1"]
     top1 = format_table([pr], markdown=True, tables=["top1"])
     assert "| p | 4 | 50.0% [15-85] | 50.0% [15-85] | 75.0% [30-95] | 75.0% [30-95] |" in top1
     with pytest.raises(VCBRError, match="unknown table 'top5'"):

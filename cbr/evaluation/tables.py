@@ -53,24 +53,22 @@ def rows(results: Sequence[ProtocolResult], pad: bool = True) -> dict[str, list[
 
 
 def agreement_rows(results: Sequence[ProtocolResult]) -> tuple[list[str], list[list[str]]]:
-    """Header and rows: for k single strategies right (all of them down to none), per protocol
+    """Header and rows: per protocol and k single strategies right (all of them down to none),
     the number of such targets and how many of them each ensemble got right."""
     if not results:
         return [], []
     singles = [r.strategy for r in results[0].results if r.kind == "strategy"]
     ensembles = [r.strategy for r in results[0].results if r.kind == "ensemble"]
-    header = ["single strategies right"]
-    for pr in results:
-        header += [f"{pr.protocol.name} targets"] + [f"{pr.protocol.name} {e} right" for e in ensembles]
-    table = [[f"{k} of {len(singles)}"] for k in range(len(singles), -1, -1)]
+    header = ["protocol", "single strategies right", "targets"] + [f"{e} right" for e in ensembles]
+    table = []
     for pr in results:
         by = {r.strategy: r.outcomes for r in pr.results}
-        right = [sum(by[s][i].correct for s in singles) for i in range(len(by[singles[0]]))] \
-            if singles else []
-        for row, k in zip(table, range(len(singles), -1, -1)):
+        n = len(by[singles[0]]) if singles else 0
+        right = [sum(by[s][i].correct for s in singles) for i in range(n)]
+        for k in range(len(singles), -1, -1):
             mine = [i for i, r in enumerate(right) if r == k]
-            row.append(str(len(mine)))
-            row += [str(sum(by[e][i].correct for i in mine)) for e in ensembles]
+            table.append([pr.protocol.name, f"{k} of {len(singles)}", str(len(mine))] +
+                         [str(sum(by[e][i].correct for i in mine)) for e in ensembles])
     return header, table
 
 
@@ -103,8 +101,8 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
             lines += ["| " + " | ".join(r) + " |" for r in body]
         elif key == "agreement":
             w = [max(len(h), *(len(r[j]) for r in body)) + 2 for j, h in enumerate(head)]
-            lines.append("".join(f"{h:>{w[j]}}" if j else f"{h:<{w[j]}}" for j, h in enumerate(head)))
-            lines += ["".join(f"{c:>{w[j]}}" if j else f"{c:<{w[j]}}" for j, c in enumerate(r))
+            lines.append("".join(f"{h:>{w[j]}}" if j > 1 else f"{h:<{w[j]}}" for j, h in enumerate(head)))
+            lines += ["".join(f"{c:>{w[j]}}" if j > 1 else f"{c:<{w[j]}}" for j, c in enumerate(r))
                       for r in body]
         else:
             lines.append(f"{head[0]:<12}{head[1]:>8}  " + "".join(f"{n:>{width}}" for n in names))
