@@ -22,4 +22,7 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     assert run_bench(n_cases=20, repeat=2, targets=impossible) == 0        # reported, not checked
     assert "MISSED" in capsys.readouterr().out
     assert run_bench(n_cases=20, repeat=2, targets=impossible, check=True, markdown=True) == 1
-    assert "| fractal: one target against 20 cases |" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "| fractal: one target against 20 cases |" in out
+    # Markdown all through (docs/performance.md pastes it): list items, then the table
+    assert all(line.startswith(("- ", "| ", "|---")) for line in out.splitlines() if line), out

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 import os
 import statistics
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,7 +54,7 @@ def bench_library(n_cases: int) -> Path:
     participants = max(1, math.ceil(n_cases / (len(SKILLS) * len(KINDS) * len(ORIENTATIONS))))
     lib = base / f"bench-{participants}p"
     if not (lib / "cases.yaml").exists():
-        print(f"rendering a {participants}-participant library into {lib} (once)")
+        print(f"rendering a {participants}-participant library into {lib} (once)", file=sys.stderr)
         generate_library(lib, seed=99, participants=participants)
     return lib
 
@@ -136,10 +137,13 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
             checks.append(Check(f"{name}: one target against {n_cases} cases", t["ms"],
                                 float(targets["query_ms"][name]), "ms"))
     w, h = enc["size"]
-    print(f"encode one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating runs: "
-          f"{targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, SIFT {enc['sift_ms']:.1f} ms")
+    item, indent = ("- ", "- ") if markdown else ("", "  ")   # Markdown: a list, then the table
+    print(f"{item}encode one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating "
+          f"runs: {targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, SIFT {enc['sift_ms']:.1f} ms")
     for name, t in times.items():
-        print(f"  {name:<22} index build {t['prepare_s']:.1f} s, {t['index_mb']:.0f} MB")
+        print(f"{indent}{name:<22} index build {t['prepare_s']:.1f} s, {t['index_mb']:.0f} MB"
+              if not markdown else f"{indent}{name}: index build {t['prepare_s']:.1f} s, "
+              f"{t['index_mb']:.0f} MB")
     if markdown:
         print("\n| figure | measured | target | met |\n|---|---|---|---|")
         for c in checks:
