@@ -31,8 +31,7 @@ CONTRIBUTIONS = "contributions.png"
 @dataclass
 class ScoreParts:
     """What decided a retrieval: for some candidates (best first), each strategy's part of the
-    overall score. ``rows`` index the retrieval's candidates; ``ranks`` are overall ranks among
-    all of them."""
+    overall score; ``ranks`` are overall ranks among all ``n_candidates``."""
 
     ids: list[str]
     labels: list[str]
@@ -69,10 +68,11 @@ def score_parts(memory, retrieval, case: Case | None = None,
     extra = where.get(memory.index_of(case.id)) if case is not None else None
     if extra is not None and extra not in shown:
         shown.append(extra)
-    cases = [memory.cases[int(idx[p])] for p in shown]
-    return ScoreParts([c.id for c in cases], [c.label for c in cases], [int(rank_of[p]) for p in shown],
-                      names, np.array([[parts[n][p] for n in names] for p in shown]).reshape(len(shown), len(names)),
-                      np.array([[raw[n][p] for n in names] for p in shown]).reshape(len(shown), len(names)),
+    rows = np.array(shown, dtype=np.int64)
+    cases = [memory.cases[int(i)] for i in idx[rows]]
+    return ScoreParts([c.id for c in cases], [c.label for c in cases], rank_of[rows].tolist(), names,
+                      np.stack([parts[n] for n in names], axis=1)[rows],
+                      np.stack([raw[n] for n in names], axis=1)[rows],
                       weights_used(names, spec, retrieval.weights), len(idx))
 
 
