@@ -10,8 +10,21 @@ its own the same way::
 Groups: ``visual_cbr.strategies`` (``Strategy``), ``visual_cbr.selectors`` (``SelectorFactory``),
 ``visual_cbr.reusers`` (``Reuser``); see cbr/protocols.py.
 
+A plugin states each parameter's allowed values once, beside the parameter, as dataclass field
+metadata (``ranged`` and ``choice`` below); ``build`` checks them and ``parameter_table`` prints
+them (docs/configuration.md is generated from it). A plugin may also estimate the memory its
+parameters need (``memory_estimate()``, bytes): above ``memory_budget()`` it is refused.
+
 >>> isinstance(available(STRATEGIES), dict)
 True
+>>> from dataclasses import dataclass
+>>> @dataclass
+... class Blur:
+...     radius: int = ranged(3, 1, 64)
+>>> build(Blur, {"radius": 0}, "strategy blur")
+Traceback (most recent call last):
+...
+cbr.errors.ConfigError: strategy blur: parameter 'radius' = 0 is outside the allowed range [1, 64]
 """
 
 from __future__ import annotations
@@ -19,8 +32,10 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import math
+import os
 from importlib.metadata import EntryPoint, entry_points
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 from cbr.errors import ConfigError
 from cbr.protocols import Encoder, Reuser, Strategy
@@ -64,10 +79,112 @@ def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
         for key, value in params.items():
             if fields[key].type not in ("Any", Any):  # Any: the plugin checks it itself
                 params[key] = _coerce(where, key, value, getattr(defaults, key))
+            if fields[key].metadata:
+                check_value(where, key, params[key], fields[key].metadata)
+            elif _non_finite(params[key]):
+                raise ConfigError(f"{where}: parameter {key!r} = {params[key]!r} must be finite")
     try:
-        return cls(**params)
+        obj = cls(**params)
     except (TypeError, ValueError) as exc:
         raise ConfigError(f"{where}: {exc}") from None
+    estimate = getattr(obj, "memory_estimate", None)
+    if callable(estimate):
+        need, budget = int(estimate()), memory_budget()
+        if need > budget:
+            raise ConfigError(f"{where}: these parameters need about {need / 2**30:.1f} GiB of memory, "
+                              f"more than the budget of {budget / 2**30:.1f} GiB "
+                              f"(set {BUDGET_ENV} to raise it)")
+    return obj
+
+
+# -- parameter metadata: allowed values stated once, beside the parameter -----------------------
+BUDGET_ENV = "VCBR_MEMORY_BUDGET_MB"
+DEFAULT_BUDGET_MB = 2048
+
+
+def memory_budget() -> int:
+    """Bytes a plugin's parameters may need: ``$VCBR_MEMORY_BUDGET_MB`` MiB, default 2048."""
+    raw = os.environ.get(BUDGET_ENV, "")
+    try:
+        mb = float(raw) if raw else DEFAULT_BUDGET_MB
+    except ValueError:
+        raise ConfigError(f"{BUDGET_ENV}={raw!r} must be a number of MiB") from None
+    if not math.isfinite(mb) or mb <= 0:
+        raise ConfigError(f"{BUDGET_ENV}={raw!r} must be a positive number of MiB")
+    return int(mb * 2**20)
+
+
+def ranged(default: Any, lo: float, hi: float, length: tuple[int, int] | None = None) -> Any:
+    """A numeric parameter (or a list of numbers, each checked; ``length`` bounds the list) whose
+    values must lie in [lo, hi]. Integer bounds make list items integers; NaN and Inf never pass."""
+    meta: dict[str, Any] = {"range": (lo, hi)}
+    if length is not None:
+        meta["length"] = length
+    if isinstance(default, list):
+        return dataclasses.field(default_factory=lambda: list(default), metadata=meta)
+    return dataclasses.field(default=default, metadata=meta)
+
+
+def choice(default: str, options: Sequence[str]) -> Any:
+    """A string parameter that must be one of ``options``."""
+    return dataclasses.field(default=default, metadata={"choices": tuple(options)})
+
+
+def check_value(where: str, key: str, value: Any, metadata: Mapping[str, Any]) -> None:
+    """Raise ConfigError unless ``value`` is allowed by a field's ``range``/``length``/``choices``."""
+    name = f"{where}: parameter {key!r}"
+    if "choices" in metadata and value not in metadata["choices"]:
+        raise ConfigError(f"{name} must be one of {', '.join(metadata['choices'])}, not {value!r}")
+    if "range" not in metadata:
+        return
+    lo, hi = metadata["range"]
+    items = value if isinstance(value, (list, tuple)) else [value]
+    if isinstance(value, (list, tuple)):
+        n_lo, n_hi = metadata.get("length", (0, 64))
+        if not n_lo <= len(value) <= n_hi:
+            size = f"{n_lo}" if n_lo == n_hi else f"{n_lo} to {n_hi}"
+            raise ConfigError(f"{name} = {value!r} must have {size} items")
+    integral = isinstance(lo, int) and isinstance(hi, int)
+    for v in items:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or \
+                (integral and isinstance(v, float) and isinstance(value, (list, tuple))):
+            kind = "integers" if integral else "numbers"
+            raise ConfigError(f"{name} = {value!r} must hold {kind} in [{lo}, {hi}]")
+        if not (math.isfinite(v) and lo <= v <= hi):
+            raise ConfigError(f"{name} = {value!r} is outside the allowed range [{lo}, {hi}]")
+
+
+def check_params(obj: Any, where: str | None = None) -> None:
+    """Check every field of a dataclass plugin instance against its metadata (``__post_init__``
+    calls it, so a plugin built in Python is checked like one built from a config)."""
+    where = where or type(obj).__name__
+    for f in dataclasses.fields(obj):
+        if f.init and f.metadata:
+            check_value(where, f.name, getattr(obj, f.name), f.metadata)
+
+
+def allowed(f: dataclasses.Field) -> str:
+    """The allowed values of a field, as the docs show them."""
+    if "choices" in f.metadata:
+        return " \\| ".join(f"`{c}`" for c in f.metadata["choices"])
+    if "range" in f.metadata:
+        lo, hi = f.metadata["range"]
+        out = f"[{lo}, {hi}]"
+        if "length" in f.metadata:
+            n_lo, n_hi = f.metadata["length"]
+            out = f"{n_lo if n_lo == n_hi else f'{n_lo}-{n_hi}'} items, each in {out}"
+        return out
+    return "see its page"
+
+
+def parameter_table(cls: type) -> str:
+    """A Markdown table of a dataclass plugin's parameters: name, default, allowed values."""
+    defaults = cls()
+    rows = ["| parameter | default | allowed |", "|---|---|---|"]
+    for f in dataclasses.fields(cls):
+        if f.init and f.repr:
+            rows.append(f"| `{f.name}` | `{json.dumps(getattr(defaults, f.name))}` | {allowed(f)} |")
+    return "\n".join(rows)
 
 
 def make_strategy(name: str, params: Mapping[str, Any] | None = None) -> Strategy:
@@ -95,6 +212,17 @@ def params_hash(encoder: Encoder) -> str:
     blob = json.dumps({"name": encoder.name, "version": getattr(encoder, "version", "1"),
                        "params": params}, sort_keys=True, default=str)
     return hashlib.sha1(blob.encode()).hexdigest()[:16]
+
+
+def _non_finite(value: Any, depth: int = 0) -> bool:
+    """Whether a parameter value holds NaN or Inf anywhere (lists and mappings looked into)."""
+    if isinstance(value, float):
+        return not math.isfinite(value)
+    if depth < 8 and isinstance(value, (list, tuple)):
+        return any(_non_finite(v, depth + 1) for v in value)
+    if depth < 8 and isinstance(value, dict):
+        return any(_non_finite(v, depth + 1) for v in value.values())
+    return False
 
 
 def _coerce(where: str, key: str, value: Any, default: Any) -> Any:

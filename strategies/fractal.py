@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar, Sequence
 
 import cv2
@@ -34,6 +34,7 @@ import numpy as np
 
 from cbr.case import Case, Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_arrows, side_by_side
 
 # Dihedral transforms of a square block, in the order the paper lists its six, then the two
@@ -449,46 +450,57 @@ class FractalStrategy(StrategyBase):
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
                                                "salience")
 
-    working_size: list = field(default_factory=lambda: [300, 180])
-    levels: int = 7
-    block_sizes: list = field(default_factory=list)
-    min_block: int = 6
-    transforms: str = "dihedral"
-    search: str = "grid"
-    stride: int = 0
-    colour: str = "grey"
-    shift_model: str = "mean"
-    contraction: float = 0.75
-    shift_step: float = 8.0
-    position_step: float = 1.0
+    working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
+    levels: int = ranged(7, 1, 12)
+    block_sizes: list = ranged([], 2, 1024, length=(0, 12))
+    min_block: int = ranged(6, 2, 1024)
+    transforms: str = choice("dihedral", TRANSFORM_SETS)
+    search: str = choice("grid", ("grid", "dense"))
+    stride: int = ranged(0, 0, 1024)
+    colour: str = choice("grey", ("grey", "channels"))
+    shift_model: str = choice("mean", ("mean", "contraction"))
+    contraction: float = ranged(0.75, 0.0, 1.0)
+    shift_step: float = ranged(8.0, 0.01, 256.0)
+    position_step: float = ranged(1.0, 0.01, 100.0)
     features: Any = "all"
     mutual: bool = False
-    alpha: float = 1.0
-    beta: float = 1.0
-    combine_levels: str = "sum"
-    tie_weight: float = 0.5
-    dense_fraction: float = 0.1
-    salience: str = "count"
-    register: str = "none"
-    max_shake: float = 2.0
+    alpha: float = ranged(1.0, 0.0, 100.0)
+    beta: float = ranged(1.0, 0.0, 100.0)
+    combine_levels: str = choice("sum", ("sum", "max"))
+    tie_weight: float = ranged(0.5, 0.0, 100.0)
+    dense_fraction: float = ranged(0.1, 0.0, 1.0)
+    salience: str = choice("count", ("count", "idf"))
+    register: str = choice("none", ("none", "shake", "dominant"))
+    max_shake: float = ranged(2.0, 0.0, 32.0)
 
     def __post_init__(self) -> None:
-        _choice("transforms", self.transforms, TRANSFORM_SETS)
-        _choice("search", self.search, ("grid", "dense"))
-        _choice("colour", self.colour, ("grey", "channels"))
-        _choice("shift_model", self.shift_model, ("mean", "contraction"))
-        _choice("combine_levels", self.combine_levels, ("sum", "max"))
-        _choice("salience", self.salience, ("count", "idf"))
-        _choice("register", self.register, ("none", "shake", "dominant"))
-        if len(self.working_size) != 2 or min(self.working_size) < 16:
-            raise ValueError("parameter 'working_size' must be [width, height], each >= 16")
-        if self.levels < 1 or self.min_block < 2:
-            raise ValueError("parameters 'levels' >= 1 and 'min_block' >= 2 are required")
-        if self.shift_step <= 0 or self.position_step <= 0:
-            raise ValueError("parameters 'shift_step' and 'position_step' must be > 0")
-        if self.alpha < 0 or self.beta < 0:
-            raise ValueError("parameters 'alpha' and 'beta' must be >= 0")
+        check_params(self)
+        w, h = self.working_size
+        too_big = [b for b in self.sizes() if b > min(w, h)]
+        if too_big:
+            raise ValueError(f"parameter 'block_sizes': block {too_big[0]} is larger than the "
+                             f"working size {w} x {h}")
+        if math.ceil(self.max_shake) + 2 > min(w, h) // 2:
+            raise ValueError(f"parameter 'max_shake' = {self.max_shake} does not fit the working "
+                             f"size {w} x {h} (at most {min(w, h) // 2 - 3})")
         self._subsets = feature_subsets(self.features)
+
+    def memory_estimate(self) -> int:
+        """Bytes of the largest level's search (``search_level``): the (N, K*M) float32 cost
+        matrix and the (K*M, b*b*C) transformed candidates, for N source and M candidate blocks."""
+        w, h = (int(v) for v in self.working_size)
+        channels = 1 if self.colour == "grey" else 3
+        k = len(TRANSFORM_SETS[self.transforms])
+        worst = 0
+        for b in self.sizes():
+            n = (w // b) * (h // b)
+            if self.search == "dense":
+                step = self.stride or max(1, b // 2)
+                m = ((w - b) // step + 1) * ((h - b) // step + 1)
+            else:
+                m = n
+            worst = max(worst, 4 * (n * k * m + k * m * (b * b * channels + 4) + n * b * b * channels))
+        return worst + 16 * w * h * channels
 
     # -- encoding ---------------------------------------------------------------------------
     @property
@@ -623,7 +635,3 @@ class FractalStrategy(StrategyBase):
                        "the other side has a code of the same transformation (transform, colour "
                        "shift and translation), thin grey: it has not.", counts)]
 
-
-def _choice(name: str, value: Any, valid: Any) -> None:
-    if value not in valid:
-        raise ValueError(f"parameter {name!r} must be one of {', '.join(map(str, valid))}, not {value!r}")

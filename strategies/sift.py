@@ -158,7 +158,3 @@ def nearest_collapse(a: SiftFeatures, b: SiftFeatures) -> tuple[int, int]:
     d = np.einsum("ij,ij->i", fb, fb)[None, :] - 2.0 * fa @ fb.T
     return len(a), int(len(np.unique(d.argmin(axis=1))))
 
-
-def check_mode(mode: str) -> None:
-    if mode not in MODES:
-        raise ValueError(f"parameter 'matcher' must be one of {', '.join(MODES)}, not {mode!r}")

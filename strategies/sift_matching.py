@@ -8,15 +8,16 @@ sqrt(|U| |C|) (U, C all features of target and case), since a raw count favours 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import ClassVar, Sequence
 
 import numpy as np
 
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_matches
-from strategies.sift import (SiftFeatures, check_mode, extract, make_sift, match_pair,
+from strategies.sift import (MODES, SiftFeatures, extract, make_sift, match_pair,
                              match_segments, verify)
 
 STATES = ("initial", "final")
@@ -35,25 +36,26 @@ class SiftIndex:
 
 @dataclass
 class SiftParamsMixin:
-    working_size: list = field(default_factory=lambda: [300, 180])
-    nfeatures: int = 400
-    n_octave_layers: int = 3
-    contrast_threshold: float = 0.04
-    edge_threshold: float = 10.0
-    sigma: float = 1.6
-    matcher: str = "ratio"
-    ratio: float = 0.8
-    ransac_threshold: float = 8.0
-    min_verify: int = 4
+    working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
+    nfeatures: int = ranged(400, 0, 100000)
+    n_octave_layers: int = ranged(3, 1, 8)
+    contrast_threshold: float = ranged(0.04, 0.0, 1.0)
+    edge_threshold: float = ranged(10.0, 1.0, 1000.0)
+    sigma: float = ranged(1.6, 0.1, 10.0)
+    matcher: str = choice("ratio", MODES)
+    ratio: float = ranged(0.8, 0.01, 1.0)
+    ransac_threshold: float = ranged(8.0, 0.1, 1000.0)
+    min_verify: int = ranged(4, 2, 1000)
 
     def _sift(self):
-        check_mode(self.matcher)
-        if not 0 < self.ratio <= 1:
-            raise ValueError("parameter 'ratio' must be in (0, 1]")
-        if self.nfeatures < 0:
-            raise ValueError("parameter 'nfeatures' must be >= 0 (0: no limit)")
         return make_sift(self.nfeatures, self.n_octave_layers, self.contrast_threshold,
                          self.edge_threshold, self.sigma)
+
+    def memory_estimate(self) -> int:
+        """Bytes of OpenCV's SIFT scale space of one image: the image doubled, then per octave
+        n_octave_layers + 3 Gaussian and + 2 difference images of float32 (4/3 over octaves)."""
+        w, h = (int(v) for v in self.working_size)
+        return int(4 * (2 * w) * (2 * h) * (2 * self.n_octave_layers + 5) * 4 / 3)
 
     def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
         return extract(self._sift(), img, self.working_size, blur)
@@ -70,12 +72,10 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("matcher", "ratio", "ransac_threshold", "min_verify",
                                                "score")
-    score: str = "normalised"
+    score: str = choice("normalised", ("count", "normalised"))
 
     def __post_init__(self) -> None:
-        self._sift()
-        if self.score not in ("count", "normalised"):
-            raise ValueError(f"parameter 'score' must be count or normalised, not {self.score!r}")
+        check_params(self)
 
     def layout(self) -> Layout:
         return {f"{state}/{part}": spec for state in STATES for part, spec in

@@ -26,6 +26,7 @@ import numpy as np
 
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from cbr.registry import check_params, choice, ranged
 from strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
 from strategies.sift import nearest_collapse
 from strategies.sift_matching import SiftParamsMixin
@@ -59,20 +60,14 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     name: ClassVar[str] = "sift-transformation"
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels")
-    blur_levels: int = 7
-    w_loc: float = 1.0
-    w_ang: float = 1.0
-    w_len: float = 1.0
-    combine_levels: str = "min"
+    blur_levels: int = ranged(7, 1, 10)
+    w_loc: float = ranged(1.0, 0.0, 1000.0)
+    w_ang: float = ranged(1.0, 0.0, 1000.0)
+    w_len: float = ranged(1.0, 0.0, 1000.0)
+    combine_levels: str = choice("min", ("min", "sum"))
 
     def __post_init__(self) -> None:
-        self._sift()
-        if self.blur_levels < 1:
-            raise ValueError("parameter 'blur_levels' must be >= 1")
-        if min(self.w_loc, self.w_ang, self.w_len) < 0:
-            raise ValueError("weights w_loc, w_ang, w_len must be >= 0")
-        if self.combine_levels not in ("min", "sum"):
-            raise ValueError(f"parameter 'combine_levels' must be min or sum, not {self.combine_levels!r}")
+        check_params(self)
 
     @property
     def max_diff(self) -> float:
