@@ -1,17 +1,33 @@
 """The case model: demonstrations d = <p, a> (paper section 3) and labelled cases.
 
-Images are OpenCV arrays (BGR or grey, uint8), loaded lazily from a path or given directly.
+Images are OpenCV arrays (BGR or grey, uint8), loaded lazily from a path or given directly. An
+image file is checked before it is decoded: at most ``MAX_IMAGE_BYTES`` long, of a format whose
+header states its size (PNG, JPEG, BMP, WebP, TIFF, PNM/PFM, Sun raster, GIF), and at most
+``MAX_IMAGE_PIXELS`` pixels (``$VCBR_MAX_IMAGE_PIXELS``, default 40 million), so a small file
+that inflates to gigabytes is refused before OpenCV allocates anything.
+
+>>> image_size(b"\\x89PNG\\r\\n\\x1a\\n" + bytes([0, 0, 0, 13]) + b"IHDR" + (16000).to_bytes(4, "big") * 2)
+(16000, 16000)
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
+import re
+import struct
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
-import cv2
-import numpy as np
+MAX_IMAGE_PIXELS = int(os.environ.get("VCBR_MAX_IMAGE_PIXELS", "") or 40_000_000)
+MAX_IMAGE_BYTES = 256 << 20
+# OpenCV's own cap (read at its first decode) as a second line behind the header check
+os.environ.setdefault("OPENCV_IO_MAX_IMAGE_PIXELS", str(MAX_IMAGE_PIXELS))
+
+import cv2  # noqa: E402  (after the environment variable above)
+import numpy as np  # noqa: E402
 
 from cbr.errors import InputError, VCBRError
 
@@ -52,10 +68,7 @@ class ImageSource:
         if self._digest is None:
             h = hashlib.sha1()
             if self.path is not None and self._array is None:
-                try:
-                    h.update(self.path.read_bytes())
-                except OSError as exc:
-                    raise InputError(f"cannot read image {self.path}: {exc.strerror}") from None
+                h.update(_read_bytes(self.path))
             else:
                 arr = self.image
                 h.update(str(arr.shape).encode())
@@ -81,17 +94,131 @@ def _check_array(arr: np.ndarray) -> np.ndarray:
     return arr
 
 
+@contextmanager
+def _quiet_stderr() -> Iterator[None]:
+    """File descriptor 2 sent to /dev/null for the duration (C libraries write to it directly)."""
+    try:
+        saved, null = os.dup(2), os.open(os.devnull, os.O_WRONLY)
+    except OSError:
+        yield
+        return
+    try:
+        os.dup2(null, 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(null)
+
+
+def _read_bytes(path: Path) -> bytes:
+    """An image file's bytes, refused beyond ``MAX_IMAGE_BYTES``."""
+    try:
+        if not path.is_file():
+            raise InputError(f"image not found: {path}")
+        size = path.stat().st_size
+        if size > MAX_IMAGE_BYTES:
+            raise InputError(f"image {path} is {size} bytes, more than {MAX_IMAGE_BYTES}")
+        return path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read image {path}: {exc.strerror or exc}") from None
+
+
 def read_image(path: Path) -> np.ndarray:
     """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot."""
-    if not path.is_file():
-        raise InputError(f"image not found: {path}")
-    data = np.fromfile(str(path), dtype=np.uint8)
-    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
-    if img is None:
+    data = _read_bytes(path)
+    size = image_size(data)
+    if size is None:
+        raise InputError(f"cannot decode image: {path} (not a PNG, JPEG, BMP, WebP, TIFF, PNM, PFM, "
+                         "Sun raster or GIF file whose header states its size)")
+    if size[0] * size[1] > MAX_IMAGE_PIXELS:
+        raise InputError(f"image {path} is {size[0]} x {size[1]} px, more than the limit of "
+                         f"{MAX_IMAGE_PIXELS} pixels (VCBR_MAX_IMAGE_PIXELS)")
+    try:
+        with _quiet_stderr():   # libpng and libjpeg print their own complaints on fd 2
+            img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    except cv2.error:
+        img = None
+    if img is None or img.ndim not in (2, 3) or img.size == 0:
         raise InputError(f"cannot decode image: {path}")
     if img.dtype != np.uint8:
         img = cv2.convertScaleAbs(img, alpha=255.0 / max(1, int(img.max())))
     return _check_array(img)
+
+
+def image_size(data: bytes) -> tuple[int, int] | None:
+    """(width, height) from an image file's header, or None when the format is not one whose
+    header this reads (or the header is cut short)."""
+    try:
+        if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR":
+            return struct.unpack(">II", data[16:24])
+        if data[:2] == b"\xff\xd8":
+            return _jpeg_size(data)
+        if data[:2] == b"BM":
+            w, h = struct.unpack("<ii", data[18:26])
+            return abs(w), abs(h)
+        if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
+            return _webp_size(data)
+        if data[:4] in (b"II*\x00", b"MM\x00*"):
+            return _tiff_size(data)
+        if data[:6] in (b"GIF87a", b"GIF89a"):
+            return struct.unpack("<HH", data[6:10])
+        if data[:4] == b"\x59\xa6\x6a\x95":  # Sun raster
+            return struct.unpack(">II", data[4:12])
+        m = re.match(rb"P[1-7Ff](?:\s+|#[^\n]*\n)+(\d+)(?:\s+|#[^\n]*\n)+(\d+)", data[:512])
+        if m:
+            return int(m.group(1)), int(m.group(2))
+    except struct.error:
+        return None
+    return None
+
+
+def _jpeg_size(data: bytes) -> tuple[int, int] | None:
+    i = 2
+    while i + 4 <= len(data):
+        if data[i] != 0xFF:
+            return None
+        marker = data[i + 1]
+        if marker == 0xFF:  # fill byte
+            i += 1
+            continue
+        if marker in (0x01, *range(0xD0, 0xD8)):  # markers without a length
+            i += 2
+            continue
+        (length,) = struct.unpack(">H", data[i + 2:i + 4])
+        if marker in (0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF):
+            h, w = struct.unpack(">HH", data[i + 5:i + 9])
+            return (w, h) if w and h else None
+        if marker in (0xD9, 0xDA) or length < 2:  # end of image, start of scan: no frame header
+            return None
+        i += 2 + length
+    return None
+
+
+def _webp_size(data: bytes) -> tuple[int, int] | None:
+    kind = data[12:16]
+    if kind == b"VP8X":
+        return (int.from_bytes(data[24:27], "little") + 1, int.from_bytes(data[27:30], "little") + 1)
+    if kind == b"VP8L":
+        bits = int.from_bytes(data[21:25], "little")
+        return (bits & 0x3FFF) + 1, ((bits >> 14) & 0x3FFF) + 1
+    if kind == b"VP8 ":
+        w, h = struct.unpack("<HH", data[26:30])
+        return w & 0x3FFF, h & 0x3FFF
+    return None
+
+
+def _tiff_size(data: bytes) -> tuple[int, int] | None:
+    order = "<" if data[:2] == b"II" else ">"
+    (ifd,) = struct.unpack(order + "I", data[4:8])
+    (n,) = struct.unpack(order + "H", data[ifd:ifd + 2])
+    found: dict[int, int] = {}
+    for k in range(min(n, 512)):
+        tag, typ, _count = struct.unpack(order + "HHI", data[ifd + 2 + 12 * k:ifd + 10 + 12 * k])
+        raw = data[ifd + 10 + 12 * k:ifd + 14 + 12 * k]
+        if tag in (256, 257) and typ in (3, 4):
+            found[tag] = struct.unpack(order + ("H" if typ == 3 else "I"), raw[:2 if typ == 3 else 4])[0]
+    return (found[256], found[257]) if len(found) == 2 else None
 
 
 def to_grey(img: np.ndarray) -> np.ndarray:
@@ -138,9 +265,15 @@ class Demonstration:
         if not isinstance(self.final, ImageSource):
             self.final = ImageSource(self.final)
         if self.trajectory is not None:
-            traj = np.asarray(self.trajectory, dtype=np.float64)
-            if traj.ndim != 2 or traj.shape[1] < 2:
-                raise InputError(f"a trajectory must be an N x k array with k >= 2, not {traj.shape}")
+            try:
+                traj = np.asarray(self.trajectory, dtype=np.float64)
+            except (TypeError, ValueError):
+                raise InputError("a trajectory must be an N x k array of numbers") from None
+            if traj.ndim != 2 or traj.shape[1] < 2 or len(traj) == 0:
+                raise InputError(f"a trajectory must be an N x k array with N >= 1, k >= 2, not "
+                                 f"{traj.shape}")
+            if not np.isfinite(traj).all():
+                raise InputError("a trajectory must hold finite numbers (no NaN or Inf)")
             self.trajectory = traj
 
     @classmethod

@@ -12,6 +12,7 @@ True
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from importlib.resources import files
 from pathlib import Path
@@ -25,6 +26,7 @@ from cbr.registry import SELECTORS, STRATEGIES, available, make_reuser, make_str
 
 COMBINE_METHODS = ("single", "weighted", "rrf", "selector")
 NORMALISATIONS = ("minmax", "rank", "zscore")
+MAX_CONFIG_BYTES = 1 << 20
 
 
 def shipped(*parts: str) -> Path:
@@ -36,10 +38,22 @@ def read_yaml(path: Path, what: str) -> Any:
     """``yaml.safe_load`` of a file, with one-line errors naming it."""
     if not path.is_file():
         raise ConfigError(f"{what} not found: {path}")
+    if path.stat().st_size > MAX_CONFIG_BYTES:
+        raise ConfigError(f"{path}: a {what} of {path.stat().st_size} bytes is too large "
+                          f"({MAX_CONFIG_BYTES} at most)")
     try:
         return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+    except RecursionError:
+        raise ConfigError(f"{path}: nested too deeply to be a {what}") from None
+
+
+def finite_number(value: Any) -> bool:
+    """An int or float (not a bool) that is neither NaN nor infinite."""
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
 
 
 def _check_keys(where: str, got: Mapping[str, Any], valid: set[str]) -> None:
@@ -178,14 +192,17 @@ def _parse_combine(source: str, doc: Any, names: list[str]) -> CombineSpec:
         if key not in names:
             raise ConfigError(f"{source}: combine.weights: {key!r} is not configured; "
                             f"configured: {', '.join(names)}")
-        if isinstance(w, bool) or not isinstance(w, (int, float)) or w < 0:
-            raise ConfigError(f"{source}: combine.weights.{key} must be a number >= 0")
+        if not finite_number(w) or w < 0:
+            raise ConfigError(f"{source}: combine.weights.{key} must be a finite number >= 0, not {w!r}")
+    if weights and method in ("weighted", "rrf") and len(weights) == len(names) and \
+            not any(weights.values()):
+        raise ConfigError(f"{source}: combine.weights are all 0: every candidate would tie")
     normalise = doc.get("normalise", "minmax")
     if normalise not in NORMALISATIONS:
         raise ConfigError(f"{source}: combine.normalise {normalise!r} is unknown; "
                         f"valid: {', '.join(NORMALISATIONS)}")
     rrf_k = doc.get("rrf_k", 10.0)
-    if isinstance(rrf_k, bool) or not isinstance(rrf_k, (int, float)) or rrf_k <= 0:
-        raise ConfigError(f"{source}: combine.rrf_k must be a number > 0")
+    if not finite_number(rrf_k) or rrf_k <= 0:
+        raise ConfigError(f"{source}: combine.rrf_k must be a finite number > 0, not {rrf_k!r}")
     return CombineSpec(method, strategy, {k: float(v) for k, v in weights.items()}, normalise,
                        float(rrf_k))

@@ -13,12 +13,14 @@ the candidate set of one retrieval:
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 import numpy as np
 from scipy.stats import rankdata
 
 from cbr.config import CombineSpec
+from cbr.errors import ConfigError
 
 
 def ranks(scores: np.ndarray) -> np.ndarray:
@@ -64,6 +66,9 @@ def fuse(scores: Mapping[str, np.ndarray], spec: CombineSpec,
     total = np.zeros(n, dtype=np.float64)
     for name in names:
         weight = float(w.get(name, 1.0))
+        if not math.isfinite(weight) or weight < 0:
+            raise ConfigError(f"combine: the weight of {name} is {weight}; weights must be finite "
+                              "and >= 0")
         if weight == 0.0:
             continue
         if spec.method == "rrf":

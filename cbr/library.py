@@ -12,12 +12,19 @@ Manifest format (paths relative to the manifest's folder)::
         group: p1                               # optional
         objects: [box-a]                        # optional
         skill: close                            # any further key is metadata
+
+Every value must be plain YAML data (strings, finite numbers, booleans, dates, lists, mappings
+with string keys), nested at most ``MAX_DEPTH`` deep: what does not round-trip through the
+manifest is refused when a library is loaded or a case retained, before anything is written.
 """
 
 from __future__ import annotations
 
+import datetime
+import math
 import os
 import tempfile
+import warnings
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -28,6 +35,9 @@ from cbr.case import Case, ImageSource, read_image
 from cbr.errors import InputError
 
 MANIFEST = "cases.yaml"
+MAX_MANIFEST_BYTES = 256 << 20
+MAX_TRAJECTORY_BYTES = 64 << 20
+MAX_DEPTH = 32
 _RESERVED = {"id", "label", "initial", "final", "trajectory", "group", "objects",
              "object_features", "parameters"}
 
@@ -41,10 +51,52 @@ except AttributeError:  # pragma: no cover - PyYAML built without libyaml
 def read_trajectory(path: Path) -> np.ndarray:
     """An action model from CSV: a header line of column names, then one row per time step."""
     try:
-        arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+        if path.stat().st_size > MAX_TRAJECTORY_BYTES:
+            raise InputError(f"trajectory {path} is larger than {MAX_TRAJECTORY_BYTES} bytes")
+        with warnings.catch_warnings():   # "input contained no data": said below, once
+            warnings.simplefilter("ignore")
+            arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, encoding="utf-8")
     except (OSError, ValueError) as exc:
-        raise InputError(f"cannot read trajectory {path}: {exc}") from None
+        raise InputError(f"cannot read trajectory {path}: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
+    if arr.shape[1] < 2 or len(arr) == 0:
+        raise InputError(f"trajectory {path} must have a header and rows of x, y[, ...]")
+    if not np.isfinite(arr).all():
+        raise InputError(f"trajectory {path} holds NaN or infinite values")
     return arr
+
+
+def plain(value: Any, where: str, _depth: int = 0, _budget: list[int] | None = None) -> Any:
+    """``value`` as plain YAML data (numpy scalars and arrays become Python values), or an
+    InputError naming ``where``: NaN, Inf, objects, non-string keys, nesting beyond
+    ``MAX_DEPTH`` and more than 100 000 values are refused.
+
+    >>> plain({"w": np.float64(0.5), "n": [np.int64(2)]}, "case x")
+    {'w': 0.5, 'n': [2]}
+    """
+    budget = [100_000] if _budget is None else _budget
+    budget[0] -= 1
+    if budget[0] < 0 or _depth > MAX_DEPTH:
+        raise InputError(f"{where}: nested too deeply or too large to store in the manifest")
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    elif isinstance(value, np.generic):
+        value = value.item()
+    if value is None or isinstance(value, (bool, str, int, datetime.date)):
+        return value
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise InputError(f"{where}: {value} is not a finite number")
+        return value
+    if isinstance(value, (list, tuple)):
+        return [plain(v, where, _depth + 1, budget) for v in value]
+    if isinstance(value, dict):
+        out = {}
+        for k, v in value.items():
+            if not isinstance(k, str):
+                raise InputError(f"{where}: key {k!r} must be a string")
+            out[k] = plain(v, f"{where}.{k}", _depth + 1, budget)
+        return out
+    raise InputError(f"{where}: a {type(value).__name__} cannot be stored in the manifest")
 
 
 def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None = None) -> None:
@@ -64,7 +116,10 @@ def _inside(root: Path, rel: Any, where: str) -> Path:
     return path
 
 
-def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> Case:
+def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
+                     check_files: bool = True) -> Case:
+    """A case from a manifest entry; ``check_files`` False checks the entry alone (its files
+    may not be written yet)."""
     if not isinstance(entry, dict):
         raise InputError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
     cid = entry.get("id")
@@ -88,25 +143,28 @@ def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> 
     images = {}
     for key in ("initial", "final"):
         path = _inside(root, entry[key], f"{where}: field '{key}'")
-        if not path.is_file():
+        if check_files and not path.is_file():
             raise InputError(f"{where}: field '{key}': image {entry[key]} not found")
-        if check_images:
+        if check_files and check_images:
             try:
                 read_image(path)
-            except InputError:
-                raise InputError(f"{where}: field '{key}': cannot decode image {entry[key]}") from None
+            except InputError as exc:
+                raise InputError(f"{where}: field '{key}': {exc}") from None
         images[key] = ImageSource(path)
     traj = None
     if entry.get("trajectory") is not None:
         tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'")
-        if not tpath.is_file():
+        if check_files and not tpath.is_file():
             raise InputError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
-        try:
-            traj = read_trajectory(tpath)
-        except InputError as exc:
-            raise InputError(f"{where}: field 'trajectory': {exc}") from None
-    metadata = {k: v for k, v in entry.items() if k not in _RESERVED}
-    if traj is not None:
+        if check_files:
+            try:
+                traj = read_trajectory(tpath)
+            except InputError as exc:
+                raise InputError(f"{where}: field 'trajectory': {exc}") from None
+    metadata = {k: plain(v, f"{where}: field {k!r}") for k, v in entry.items() if k not in _RESERVED}
+    for key in ("object_features", "parameters"):
+        plain(entry.get(key, {}), f"{where}: field '{key}'")
+    if entry.get("trajectory") is not None:
         metadata["_trajectory_path"] = entry["trajectory"]
     try:
         return Case(images["initial"], images["final"], objects=list(objects),
@@ -118,12 +176,8 @@ def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> 
         raise InputError(f"{where}: {exc}") from None
 
 
-def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[str, list[Case]]:
-    """Read and validate a library folder; returns (name, cases).
-
-    Every problem raises ``InputError`` naming the case and the field. ``check_images`` decodes
-    each image once (an undecodable file is caught at load rather than at first retrieval).
-    """
+def read_manifest(library_dir: str | Path) -> dict[str, Any]:
+    """The manifest as a mapping with ``name`` and a ``cases`` list (entries not yet checked)."""
     root = Path(library_dir)
     manifest = root / MANIFEST
     if not root.is_dir():
@@ -131,28 +185,56 @@ def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[st
     if not manifest.is_file():
         raise InputError(f"{root} is not a case library: {MANIFEST} is missing")
     try:
+        if manifest.stat().st_size > MAX_MANIFEST_BYTES:
+            raise InputError(f"{manifest}: larger than {MAX_MANIFEST_BYTES} bytes")
         doc = yaml.load(manifest.read_text(encoding="utf-8"), Loader=_Loader)
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{manifest}: not UTF-8 text (byte {exc.start})") from None
     except yaml.YAMLError as exc:
         raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
+    except RecursionError:
+        raise InputError(f"{manifest}: nested too deeply") from None
+    except OSError as exc:
+        raise InputError(f"{manifest}: cannot be read: {exc.strerror or exc}") from None
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):
         raise InputError(f"{manifest}: must be a mapping with 'name' and 'cases'")
     unknown = set(doc) - {"name", "cases", "description"}
     if unknown:
-        raise InputError(f"{manifest}: unknown key(s) {sorted(unknown)}; valid: cases, description, name")
-    entries = doc.get("cases") or []
-    if not isinstance(entries, list):
+        raise InputError(f"{manifest}: unknown key(s) {sorted(unknown, key=str)}; valid: cases, description, name")
+    if doc.get("cases") is None:
+        doc["cases"] = []
+    if not isinstance(doc["cases"], list):
         raise InputError(f"{manifest}: 'cases' must be a list")
+    if not isinstance(doc.get("name") or "", str):
+        raise InputError(f"{manifest}: 'name' must be a string")
+    plain(doc.get("description"), f"{manifest}: 'description'")
+    return doc
+
+
+def parse_cases(root: Path, entries: list[Any], check_images: bool = True) -> list[Case]:
+    """Cases from manifest entries; every problem raises ``InputError`` naming case and field."""
     cases: list[Case] = []
     seen: set[str] = set()
     for i, entry in enumerate(entries):
-        case = _case_from_entry(root, entry, i, check_images)
+        case = case_from_entry(root, entry, i, check_images)
         if case.id in seen:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         seen.add(case.id)
         cases.append(case)
-    return str(doc.get("name") or root.name), cases
+    return cases
+
+
+def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[str, list[Case]]:
+    """Read and validate a library folder; returns (name, cases).
+
+    Every problem raises ``InputError`` naming the case and the field. ``check_images`` decodes
+    each image once (an undecodable file is caught at load rather than at first retrieval).
+    """
+    root = Path(library_dir)
+    doc = read_manifest(root)
+    return str(doc.get("name") or root.name), parse_cases(root, doc["cases"], check_images)
 
 
 def case_entry(case: Case, root: Path) -> dict[str, Any]:
@@ -171,23 +253,35 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
     elif case.trajectory is not None:
         raise InputError(f"case {case.id}: field 'trajectory': an in-memory action model must be "
                         "written to the library before the manifest can be saved")
+    where = f"case {case.id}"
     if case.group is not None:
-        entry["group"] = case.group
+        entry["group"] = plain(case.group, f"{where}: field 'group'")
     if case.objects:
-        entry["objects"] = list(case.objects)
+        entry["objects"] = plain(list(case.objects), f"{where}: field 'objects'")
     if case.object_features:
-        entry["object_features"] = dict(case.object_features)
+        entry["object_features"] = plain(dict(case.object_features), f"{where}: field 'object_features'")
     if case.parameters:
-        entry["parameters"] = dict(case.parameters)
-    entry.update({k: v for k, v in case.metadata.items() if not k.startswith("_")})
+        entry["parameters"] = plain(dict(case.parameters), f"{where}: field 'parameters'")
+    for k, v in case.metadata.items():
+        if not isinstance(k, str):
+            raise InputError(f"{where}: metadata key {k!r} must be a string")
+        if k in _RESERVED:
+            raise InputError(f"{where}: metadata key {k!r} is a reserved field")
+        if not k.startswith("_"):
+            entry[k] = plain(v, f"{where}: field {k!r}")
     return entry
 
 
-def write_manifest(root: Path, name: str, entries: list[dict[str, Any]]) -> None:
+def write_manifest(root: Path, name: str, entries: list[dict[str, Any]],
+                   description: Any = None) -> None:
     """Write ``cases.yaml`` atomically: a crash leaves either the old or the new manifest."""
     root.mkdir(parents=True, exist_ok=True)
-    text = yaml.dump({"name": name, "cases": entries}, Dumper=_Dumper, sort_keys=False,
-                     allow_unicode=True, default_flow_style=None, width=100)
+    doc: dict[str, Any] = {"name": name}
+    if description is not None:
+        doc["description"] = description
+    doc["cases"] = entries
+    text = yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=True,
+                     default_flow_style=None, width=100)
     fd, tmp = tempfile.mkstemp(dir=root, prefix=".cases.", suffix=".yaml.tmp")
     try:
         os.fchmod(fd, 0o644)  # mkstemp creates 0600; a manifest is meant to be shared

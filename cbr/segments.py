@@ -21,6 +21,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from cbr.errors import InputError
 from cbr.protocols import Representation, Strategy
 
 
@@ -59,6 +60,11 @@ class StrategyIndex:
 
     def scores(self, rep: Representation, reps: Sequence[Representation]) -> np.ndarray:
         """The strategy's score of ``rep`` against every case, in case order."""
-        parts = [np.asarray(self.strategy.similarity(rep, prep), dtype=np.float64)
+        parts = [np.asarray(self.strategy.similarity(rep, prep), dtype=np.float64).ravel()
                  for start, end, prep in self.update(reps) if end > start]
-        return np.concatenate(parts) if parts else np.zeros(0)
+        out = np.concatenate(parts) if parts else np.zeros(0)
+        if len(out) != len(reps) or not np.isfinite(out).all():
+            bad = len(reps) if len(out) != len(reps) else int((~np.isfinite(out)).sum())
+            raise InputError(f"strategy {self.strategy.name}: {bad} of {len(reps)} scores are "
+                             "missing, NaN or infinite; its representations may be damaged")
+        return out

@@ -25,11 +25,13 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from cbr.config import finite_number
 from cbr.errors import ConfigError
 from meta.ranking import ranking_names
 from meta.signals import SIGNALS
 
 MODEL_FORMAT = "visual-cbr/learned-selector"
+MAX_MODEL_BYTES = 1 << 22
 
 
 def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:
@@ -54,8 +56,8 @@ def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], s
     elif not isinstance(spec.get("model"), str):
         raise ConfigError(f"{where}.model must be the path of a model file (vcbr meta fit)")
     power = spec.get("power", 1.0)
-    if isinstance(power, bool) or not isinstance(power, (int, float)) or power <= 0:
-        raise ConfigError(f"{where}.power must be a number > 0")
+    if not finite_number(power) or not 0 < power <= 64:
+        raise ConfigError(f"{where}.power must be a number in (0, 64], not {power!r}")
 
 
 def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bool) -> None:
@@ -72,14 +74,19 @@ def _check_rule(rule: Any, where: str, strategies: Sequence[str], needs_when: bo
         if sig not in valid:
             raise ConfigError(f"{where}.when: unknown signal {sig!r}; valid: {', '.join(valid)}")
         if not (isinstance(bounds, list) and len(bounds) == 2 and
-                all(b is None or isinstance(b, (int, float)) for b in bounds)):
-            raise ConfigError(f"{where}.when.{sig} must be [low, high] (null for unbounded)")
+                all(b is None or finite_number(b) for b in bounds)):
+            raise ConfigError(f"{where}.when.{sig} must be [low, high] of finite numbers "
+                              "(null for unbounded)")
     if ("use" in rule) == ("weights" in rule):
         raise ConfigError(f"{where}: give exactly one of 'use' (a strategy) or 'weights'")
-    names = [rule["use"]] if "use" in rule else list(rule["weights"] or {})
-    for n in names:
-        if n not in strategies:
+    weights = {rule["use"]: 1.0} if "use" in rule else rule["weights"]
+    if not isinstance(weights, dict) or not weights:
+        raise ConfigError(f"{where}.weights must map strategy names to numbers")
+    for n, w in weights.items():
+        if not isinstance(n, str) or n not in strategies:
             raise ConfigError(f"{where}: strategy {n!r} is not configured; configured: {', '.join(strategies)}")
+        if not finite_number(w) or w < 0:
+            raise ConfigError(f"{where}.weights.{n} must be a finite number >= 0, not {w!r}")
 
 
 @dataclass
@@ -181,11 +188,14 @@ class LearnedSelector:
     def load(cls, path: str | Path, output: str | None = None) -> "LearnedSelector":
         path = Path(path)
         try:
+            if path.stat().st_size > MAX_MODEL_BYTES:
+                raise ConfigError(f"{path}: not a selector model file (larger than {MAX_MODEL_BYTES} bytes)")
             doc = json.loads(path.read_text(encoding="utf-8"))
         except FileNotFoundError:
             raise ConfigError(f"selector model not found: {path} (make one with vcbr meta fit)") from None
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise ConfigError(f"{path}: not a selector model file (corrupt JSON: {exc})") from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
+            reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
+            raise ConfigError(f"{path}: not a selector model file (corrupt JSON: {reason})") from None
         try:
             payload = doc["payload"]
             body = json.dumps(payload, sort_keys=True)
@@ -201,10 +211,17 @@ class LearnedSelector:
             mean = np.array(payload["scaler"]["mean"], dtype=np.float64)
             scale = np.array(payload["scaler"]["scale"], dtype=np.float64)
             nf = len(payload["features"])
-            if coef.shape != (len(strategies), nf) or mean.shape != (nf,) or scale.shape != (nf,):
+            if coef.shape != (len(strategies), nf) or mean.shape != (nf,) or scale.shape != (nf,) \
+                    or intercept.shape != (len(strategies),):
                 raise ConfigError(f"{path}: the model file has arrays of the wrong shape")
-        except (KeyError, TypeError, ValueError) as exc:
-            raise ConfigError(f"{path}: the model file is incomplete or corrupted ({exc!r})") from None
+            if not all(np.isfinite(a).all() for a in (coef, intercept, mean, scale)) or \
+                    (scale <= 0).any():
+                raise ConfigError(f"{path}: the model file holds NaN, infinite or non-positive "
+                                  "scale values; fit it again")
+            if payload.get("output", "weights") not in ("weights", "pick"):
+                raise ConfigError(f"{path}: output must be weights or pick")
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            raise ConfigError(f"{path}: the model file is incomplete or corrupted ({exc!r})"[:300]) from None
         return cls(strategies, mean, scale, coef, intercept, output or payload.get("output", "weights"),
                    dict(payload.get("meta") or {}))
 
