@@ -1,20 +1,32 @@
 """The representation cache beside a library: one SQLite file, safe to delete.
 
 Representations are keyed by (case, encoder, parameter hash, image-content hash), so a changed
-parameter or image never serves a stale entry, and each is checked against the encoder's
-declared layout when read: a blob of another layout (an older version, a damaged entry) is a
-miss and is recomputed. WAL journaling plus one transaction per write keep the file openable
-after a crash at any point. What cannot be recomputed (feedback) lives elsewhere
-(cbr/feedback.py).
+parameter or image never serves a stale entry, and each is checked when read: a blob larger
+than ``MAX_BLOB_BYTES``, whose arrays declare more than ``MAX_REPRESENTATION_BYTES`` (checked
+in the archive's directory and each array's header before anything is inflated), that holds
+NaN or Inf, or that has another layout than the encoder declares (an older version, a damaged
+entry) is a miss and is recomputed.
+
+The cache is disposable; nothing precious lives in it (feedback is cbr/feedback.py). A cache
+that SQLite reports damaged (on open or on any read or write), or that another schema version
+wrote, is set aside as ``.vcbr-cache.sqlite.damaged-<time>`` with one warning and rebuilt; the
+command goes on. WAL journaling plus one transaction per write keep the file openable after a
+crash at any point. A read-only cache (``read_only=True``, or a library folder that is not
+writable) is opened ``immutable``: nothing is written beside it, new representations are kept
+in memory.
 """
 
 from __future__ import annotations
 
 import io
+import logging
+import os
 import sqlite3
 import time
+import urllib.parse
+import zipfile
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 import numpy as np
 
@@ -22,8 +34,14 @@ from cbr.errors import StoreError
 from cbr.protocols import Encoder, Representation, check_layout
 from cbr.registry import params_hash
 
+log = logging.getLogger(__name__)
+
 STORE_NAME = ".vcbr-cache.sqlite"
 SCHEMA_VERSION = "1"
+SIDE_FILES = ("-wal", "-shm")
+MAX_BLOB_BYTES = 256 << 20
+MAX_REPRESENTATION_BYTES = 256 << 20
+MAX_FIELDS = 4096
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -48,51 +66,170 @@ def dumps_representation(rep: Mapping[str, np.ndarray]) -> bytes:
 
 
 def loads_representation(blob: bytes) -> Representation:
-    """Inverse of ``dumps_representation``; refuses pickled content."""
+    """Inverse of ``dumps_representation``; refuses pickled content, NaN and Inf, and arrays
+    that declare more than ``MAX_REPRESENTATION_BYTES`` (before reading them)."""
+    if not isinstance(blob, bytes) or len(blob) > MAX_BLOB_BYTES:
+        raise StoreError("corrupt cached representation: not bytes, or too large")
+    out: Representation = {}
     try:
-        with np.load(io.BytesIO(blob), allow_pickle=False) as npz:
-            return {k: npz[k] for k in npz.files}
-    except (ValueError, OSError, EOFError) as exc:
-        raise StoreError(f"corrupt cached representation: {exc}") from None
+        with zipfile.ZipFile(io.BytesIO(blob)) as zf:
+            infos = zf.infolist()
+            if len(infos) > MAX_FIELDS or sum(i.file_size for i in infos) > MAX_REPRESENTATION_BYTES:
+                raise StoreError("corrupt cached representation: it declares too much data")
+            for info in infos:
+                with zf.open(info) as fh:
+                    version = np.lib.format.read_magic(fh)
+                    shape, fortran, dtype = (np.lib.format.read_array_header_1_0(fh) if version == (1, 0)
+                                             else np.lib.format.read_array_header_2_0(fh))
+                    if dtype.hasobject or int(np.prod(shape, dtype=np.float64)) * dtype.itemsize > info.file_size:
+                        raise StoreError(f"corrupt cached representation: field {info.filename!r} "
+                                         "declares more data than it holds")
+                with zf.open(info) as fh:
+                    arr = np.lib.format.read_array(fh, allow_pickle=False)
+                if arr.dtype.kind in "fc" and not np.isfinite(arr).all():
+                    raise StoreError(f"corrupt cached representation: field {info.filename!r} holds NaN or Inf")
+                name = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
+                out[name] = arr
+    except StoreError:
+        raise
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile, zipfile.LargeZipFile, KeyError,
+            TypeError, NotImplementedError, RuntimeError, OverflowError, MemoryError) as exc:
+        raise StoreError(f"corrupt cached representation: {str(exc)[:200]}") from None
+    return out
+
+
+def _damage(exc: sqlite3.Error) -> bool:
+    """Whether an SQLite error says the file itself is bad (not busy, locked or read-only)."""
+    if not isinstance(exc, sqlite3.OperationalError):
+        return isinstance(exc, sqlite3.DatabaseError)
+    text = str(exc).lower()
+    return any(s in text for s in ("no such table", "no such column", "has no column", "columns but",
+                                   "malformed", "not a database"))
 
 
 class Store:
     """One SQLite file (or ``:memory:``) caching representations."""
 
-    def __init__(self, path: str | Path | None = None):
+    def __init__(self, path: str | Path | None = None, read_only: bool = False):
         self.path = str(path) if path is not None else ":memory:"
+        self.read_only = read_only and self.path != ":memory:"
+        self._overlay: dict[tuple[str, str, str, str], Representation] = {}
+        self._warned = False
+        self.db: sqlite3.Connection | None = self._connect()
+
+    # -- connection, damage -----------------------------------------------------------------
+    def _connect(self) -> sqlite3.Connection | None:
+        if self.read_only:
+            if not os.path.isfile(self.path):
+                return None
+            uri = f"file:{urllib.parse.quote(os.path.abspath(self.path))}?mode=ro&immutable=1"
+            try:
+                db = sqlite3.connect(uri, uri=True, check_same_thread=False)
+                self._check_schema(db)
+                return db
+            except sqlite3.Error as exc:
+                self._warn(f"the representation cache {self.path} cannot be read ({exc}); "
+                           "it is left as it is and representations are computed in memory")
+                return None
         try:
-            self.db = sqlite3.connect(self.path, timeout=30.0)
+            return self._open_writable()
+        except sqlite3.Error as exc:
+            if not _damage(exc):
+                self._warn(f"the representation cache {self.path} cannot be opened ({exc}); "
+                           "representations are computed without it")
+                return None
+            self._set_aside(exc)
+            try:
+                return self._open_writable()
+            except sqlite3.Error as exc2:
+                self._warn(f"the representation cache {self.path} cannot be rebuilt ({exc2}); "
+                           "representations are computed without it")
+                return None
+
+    def _open_writable(self) -> sqlite3.Connection:
+        db = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
+        try:
             if self.path != ":memory:":
-                self.db.execute("PRAGMA journal_mode=WAL")
-            self.db.execute("PRAGMA synchronous=NORMAL")
-            with self.db:
-                self.db.executescript(_SCHEMA)
-                self.db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
-        except sqlite3.DatabaseError as exc:
-            raise StoreError(f"cannot open the representation cache {self.path}: {exc}") from None
+                db.execute("PRAGMA journal_mode=WAL")
+            db.execute("PRAGMA synchronous=NORMAL")
+            with db:
+                db.executescript(_SCHEMA)
+                db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
+            self._check_schema(db)
+        except BaseException:
+            db.close()
+            raise
+        return db
+
+    @staticmethod
+    def _check_schema(db: sqlite3.Connection) -> None:
+        row = db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()
+        if row is None or row[0] != SCHEMA_VERSION:
+            raise sqlite3.DatabaseError(f"schema {row[0] if row else None!r}, not {SCHEMA_VERSION!r}: "
+                                        "written by another version")
+
+    def _warn(self, message: str) -> None:
+        if not self._warned:
+            log.warning(message)
+            self._warned = True
+
+    def _set_aside(self, exc: BaseException) -> None:
+        """Rename the damaged file (and its WAL side files) out of the way, with one warning."""
+        stamp = time.strftime("%Y%m%dT%H%M%S") + f".{time.time_ns() % 10**9:09d}"
+        aside = f"{self.path}.damaged-{stamp}"
+        for suffix in ("", *SIDE_FILES):
+            if os.path.lexists(self.path + suffix):
+                os.replace(self.path + suffix, aside + suffix)
+        log.warning(f"the representation cache {self.path} is damaged ({exc}); set aside as "
+                    f"{os.path.basename(aside)} and rebuilt")
+
+    def _guard(self, work: Callable[[sqlite3.Connection], Any], default: Any, writes: bool) -> Any:
+        """``work(db)``; on damage the cache is set aside and rebuilt (a write is retried on the
+        new file, a read is a miss); on other SQLite errors the cache is skipped."""
+        if self.db is None:
+            return default
+        try:
+            return work(self.db)
+        except sqlite3.Error as exc:
+            if self.read_only or not _damage(exc):
+                self._warn(f"the representation cache {self.path} is not usable now ({exc}); "
+                           "going on without it")
+                return default
+            self.db.close()
+            self._set_aside(exc)
+            self.db = self._connect()
+            if writes and self.db is not None:
+                try:
+                    return work(self.db)
+                except sqlite3.Error as exc2:
+                    self._warn(f"the representation cache {self.path} is not usable ({exc2})")
+            return default
 
     def close(self) -> None:
-        self.db.close()
+        if self.db is not None:
+            self.db.close()
+            self.db = None
 
+    # -- representations --------------------------------------------------------------------
     def get_many(self, encoder: Encoder,
                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
         """Cached representations for (case_id, content_hash) keys; missing keys are absent, and
         so is an entry that does not decode or has another layout than the encoder declares."""
         wanted = set(keys)
         name, ph = encoder.name, params_hash(encoder)
-        out: dict[tuple[str, str], Representation] = {}
-        if len(wanted) <= 64:  # a few keys (a target): primary-key look-ups, no scan
-            rows = [r for cid, content in wanted for r in self.db.execute(
-                "SELECT case_id, content_hash, blob FROM representations WHERE case_id = ? AND "
-                "strategy = ? AND params_hash = ? AND content_hash = ?",
-                (cid, name, ph, content))]
-        else:
-            rows = self.db.execute(
-                "SELECT case_id, content_hash, blob FROM representations "
-                "WHERE strategy = ? AND params_hash = ?", (name, ph))
+
+        def read(db: sqlite3.Connection) -> list[tuple[str, str, bytes]]:
+            if len(wanted) <= 64:  # a few keys (a target): primary-key look-ups, no scan
+                return [r for cid, content in wanted for r in db.execute(
+                    "SELECT case_id, content_hash, blob FROM representations WHERE case_id = ? AND "
+                    "strategy = ? AND params_hash = ? AND content_hash = ?",
+                    (cid, name, ph, content))]
+            return db.execute("SELECT case_id, content_hash, blob FROM representations "
+                              "WHERE strategy = ? AND params_hash = ?", (name, ph)).fetchall()
+
         layout = encoder.layout()
-        for case_id, content, blob in rows:
+        out: dict[tuple[str, str], Representation] = {}
+        for case_id, content, blob in self._guard(read, [], writes=False):
             if (case_id, content) in wanted:
                 try:
                     rep = loads_representation(blob)
@@ -100,17 +237,65 @@ class Store:
                     continue  # a corrupt entry is recomputed
                 if check_layout(rep, layout) is None:
                     out[(case_id, content)] = rep
+        for cid, content in wanted - set(out):
+            rep = self._overlay.get((cid, name, ph, content))
+            if rep is not None:
+                out[(cid, content)] = rep
         return out
 
     def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
         ph = params_hash(encoder)
+        items = list(items)
+        if self.read_only or self.db is None:
+            for cid, content, rep in items:
+                self._overlay[(cid, encoder.name, ph, content)] = rep
+            return
         rows = [(cid, encoder.name, ph, content, dumps_representation(rep), time.time())
                 for cid, content, rep in items]
-        with self.db:
-            self.db.executemany("INSERT OR REPLACE INTO representations VALUES (?,?,?,?,?,?)", rows)
+
+        def write(db: sqlite3.Connection) -> bool:
+            with db:
+                db.executemany("INSERT OR REPLACE INTO representations VALUES (?,?,?,?,?,?)", rows)
+            return True
+
+        if not self._guard(write, False, writes=True):
+            for cid, content, rep in items:
+                self._overlay[(cid, encoder.name, ph, content)] = rep
 
     def count(self, strategy: str | None = None) -> int:
-        if strategy is None:
-            return self.db.execute("SELECT COUNT(*) FROM representations").fetchone()[0]
-        return self.db.execute("SELECT COUNT(*) FROM representations WHERE strategy = ?",
-                               (strategy,)).fetchone()[0]
+        def read(db: sqlite3.Connection) -> int:
+            if strategy is None:
+                return db.execute("SELECT COUNT(*) FROM representations").fetchone()[0]
+            return db.execute("SELECT COUNT(*) FROM representations WHERE strategy = ?",
+                              (strategy,)).fetchone()[0]
+
+        return self._guard(read, 0, writes=False)
+
+    # -- maintenance (vcbr cache verify | clear) ----------------------------------------------
+    def verify(self) -> list[str]:
+        """Problems found by SQLite's ``quick_check`` and by decoding every stored blob; [] when
+        the cache is sound. Reads only."""
+        if self.db is None:
+            return [] if not os.path.exists(self.path) else [f"{self.path} cannot be opened"]
+        try:
+            problems = [r[0] for r in self.db.execute("PRAGMA quick_check").fetchall() if r[0] != "ok"]
+            bad = 0
+            total = 0
+            for (blob,) in self.db.execute("SELECT blob FROM representations"):
+                total += 1
+                try:
+                    loads_representation(blob)
+                except StoreError:
+                    bad += 1
+        except sqlite3.Error as exc:
+            return [f"SQLite: {exc}"]
+        if bad:
+            problems.append(f"{bad} of {total} stored representations do not decode")
+        return problems[:20]
+
+
+def cache_files(path: str | Path) -> list[Path]:
+    """The cache file, its WAL side files and the damaged copies set aside beside it."""
+    path = Path(path)
+    found = [Path(str(path) + s) for s in ("", *SIDE_FILES) if os.path.lexists(str(path) + s)]
+    return found + sorted(path.parent.glob(path.name + ".damaged-*"))
