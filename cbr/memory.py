@@ -296,16 +296,37 @@ class CaseMemory:
     # -- reuse ------------------------------------------------------------------------------
     def reuse(self, retrieval: Retrieval, target: Demonstration, rank: int = 1) -> Reuse:
         """The retrieved case's action model mapped into the target's frame by the configured
-        reuse step (``reuse:`` in the config; docs/configuration.md)."""
+        reuse step (``reuse:`` in the config; docs/configuration.md).
+
+        When the step cannot trust its transform for the case at ``rank`` (or that case has no
+        action model), the next candidates are tried in order; when none can be trusted, the
+        first action model is used unmapped (the identity). ``Reuse.reason`` says which case was
+        used and why the ones before it were not; ``Reuse.case_id`` names the case."""
         if not 1 <= rank <= len(retrieval.candidates):
             raise InputError(f"rank {rank} is not in the retrieval (1..{len(retrieval.candidates)})")
-        case = retrieval.candidates[rank - 1].case
-        if case.trajectory is None:
-            raise InputError(f"case {case.id} has no action model (trajectory) to reuse")
         if self.reuser is None:
             raise ConfigError(f"{self.config.source or 'the config'} has no 'reuse' section: no "
                               "reuse step is configured")
-        return self.reuser.reuse(case, target)
+        refused: list[str] = []
+        fallback: Reuse | None = None
+        for cand in retrieval.candidates[rank - 1:]:
+            case = cand.case
+            if case.trajectory is None:
+                refused.append(f"case {case.id} has no action model")
+                continue
+            out = self.reuser.reuse(case, target)
+            out.case_id = case.id
+            if out.estimated:
+                if refused:
+                    out.reason = f"{'; '.join(refused)}; used case {case.id} (rank {cand.rank})"
+                return out
+            refused.append(f"case {case.id}: {out.reason}")
+            fallback = fallback or out
+        if fallback is None:
+            raise InputError(f"no action model (trajectory) to reuse: {'; '.join(refused)}")
+        fallback.reason = (f"no transform could be trusted ({'; '.join(refused)}); the action "
+                           f"model of case {fallback.case_id} is used unmapped (identity)")
+        return fallback
 
     # -- revise -----------------------------------------------------------------------------
     def revise(self, target: Demonstration, retrieval: Retrieval, label: str | None = None,

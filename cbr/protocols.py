@@ -188,7 +188,8 @@ class Reuse:
     transform: np.ndarray      # 2 x 3 transform, case initial image -> target initial image
     inliers: int
     estimated: bool            # False: no transform could be trusted, the identity was used
-    reason: str = ""           # why the identity was used, when it was
+    reason: str = ""           # why a candidate's transform was not used, when one was not
+    case_id: str = ""          # the case whose action model this is
 
 
 @runtime_checkable
