@@ -14,6 +14,7 @@ strategies and their per-strategy indexes (cbr/segments.py), the representation 
 from __future__ import annotations
 
 import logging
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -23,7 +24,7 @@ from tqdm import tqdm
 
 from cbr.case import Case, Demonstration
 from cbr.config import Config
-from cbr.errors import ConfigError, InputError
+from cbr.errors import ConfigError, InputError, StoreError
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
 from cbr.fusion import fuse
 from cbr.library import MANIFEST, load_library, write_manifest
@@ -77,20 +78,29 @@ class CaseMemory:
     Open one with ``CaseMemory.open(library_dir, config=...)`` (persistent: manifest, cache and
     feedback log beside it) or ``CaseMemory.from_cases(cases, config=...)`` (in memory). The
     selector and reuse step default to the config's; pass them to use others.
+
+    A persistent memory follows its manifest: ``retrieve`` and ``retain`` first take in what
+    other processes wrote since (``refresh``). A read-only one (``read_only=True``, or a library
+    folder this process cannot write) retrieves from its cache without writing anything and
+    refuses ``retain`` and ``revise``.
     """
 
     def __init__(self, cases: Sequence[Case], config: Config, store: Store,
                  root: Path | None = None, name: str = "memory", show_progress: bool = True,
                  selector: Selector | None = None, reuser: Reuser | None = None,
-                 feedback: FeedbackLog | None = None):
+                 feedback: FeedbackLog | None = None, read_only: bool = False):
         self.config = config
         self.strategies: dict[str, Strategy] = config.build()
         self.store = store
         self.root = root
         self.name = name
         self.show_progress = show_progress
+        self.read_only = read_only
         self.writer = LibraryWriter(root, name) if root is not None else None
-        self.feedback_log = feedback or FeedbackLog(root / FEEDBACK_NAME if root is not None else None)
+        self.feedback_log = feedback or FeedbackLog(
+            root / FEEDBACK_NAME if root is not None else None,
+            self.writer.locked if self.writer is not None else None)
+        self._manifest_stat = self._stat_manifest()
         self._selector = selector
         self._reuser = reuser
         self.cases: list[Case] = []
@@ -103,10 +113,19 @@ class CaseMemory:
     # -- construction -----------------------------------------------------------------------
     @classmethod
     def open(cls, library_dir: str | Path, config: Config | str | Path | None = None,
-             show_progress: bool = True) -> "CaseMemory":
+             show_progress: bool = True, read_only: bool | None = None) -> "CaseMemory":
+        """A library folder's memory. ``read_only`` None: read-only when the folder is not
+        writable by this process."""
         root = Path(library_dir)
+        config = _config(config)
+        stat = _stat(root / MANIFEST)
         name, cases = load_library(root)
-        return cls(cases, _config(config), Store(root / STORE_NAME), root, name, show_progress)
+        if read_only is None:
+            read_only = not os.access(root, os.W_OK)
+        memory = cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
+                     show_progress, read_only=read_only)
+        memory._manifest_stat = stat
+        return memory
 
     @classmethod
     def from_cases(cls, cases: Iterable[Case], config: Config | str | Path | None = None,
@@ -124,6 +143,41 @@ class CaseMemory:
 
     def __len__(self) -> int:
         return len(self.cases)
+
+    # -- following the manifest on disk -----------------------------------------------------
+    def _stat_manifest(self) -> tuple[int, int, int] | None:
+        return _stat(self.root / MANIFEST) if self.root is not None else None
+
+    def refresh(self) -> bool:
+        """Take in the cases other processes retained (or removed, relabelled) since this
+        memory last read its manifest; True when anything changed. One ``stat`` when nothing did."""
+        if self.root is None:
+            return False
+        stat = self._stat_manifest()
+        if stat == self._manifest_stat:
+            return False
+        _, disk = load_library(self.root, check_images=False)
+        self._manifest_stat = stat
+        same = [a.id == b.id and _same_files(a, b) for a, b in zip(self.cases, disk)]
+        if len(disk) >= len(self.cases) and all(same):
+            for i, case in enumerate(disk[:len(self.cases)]):   # labels, metadata as on disk now
+                if not _same_entry(self.cases[i], case):
+                    self.cases[i] = case
+            for case in disk[len(self.cases):]:
+                self._add(case)
+            return True
+        old = {c.id: (i, c) for i, c in enumerate(self.cases)}
+        old_reprs = self._reprs
+        self.cases, self._index = [], {}
+        self._reprs = {n: [] for n in self.strategies}
+        for case in disk:
+            i = self._add(case)
+            if case.id in old and _same_files(old[case.id][1], case):
+                for n in self.strategies:
+                    self._reprs[n][i] = old_reprs[n][old[case.id][0]]
+        for index in self._indexes.values():
+            index.invalidate()
+        return True
 
     def case(self, case_id: str) -> Case:
         if case_id not in self._index:
@@ -226,6 +280,14 @@ class CaseMemory:
             raise InputError(f"a target must be a Demonstration, not {type(target).__name__}")
         if isinstance(k, bool) or not isinstance(k, int) or k < 1:
             raise InputError(f"k must be a positive integer, not {k!r}")
+        if candidates is not None:
+            if isinstance(candidates, str) or not all(isinstance(c, str) for c in candidates):
+                raise InputError("candidates must be a list of case ids")
+            if len(candidates) == 0:
+                raise InputError("candidates is empty: give at least one case id (or None for all)")
+            if len(set(candidates)) != len(candidates):
+                raise InputError("candidates holds a case id twice")
+        self.refresh()
         if not self.cases:
             raise InputError(f"the case memory {self.name} is empty: retain a case first")
         reps = {n: self.encode(target, n) for n in self.strategies}
@@ -257,29 +319,34 @@ class CaseMemory:
     def retain(self, case: Case) -> Case:
         """Add a case, persist it and cache its representations.
 
-        On disk the images (and action model) are written under ``retained/<id>/`` first, then
-        the manifest is replaced atomically under the library's lock (cbr/retained.py), so a
-        crash at any point leaves a library that opens with every case retained before, and
-        cases other processes retained meanwhile join this memory too. Returns the case as stored.
+        On disk the images (and action model) are written under ``retained/<id>/`` and the
+        manifest is replaced atomically, under the library's lock (cbr/retained.py), so a crash
+        at any point leaves a library that opens with every case retained before, and cases
+        other processes retained meanwhile join this memory too. Returns the case as stored.
         """
         if not isinstance(case, Case):
             raise InputError(f"retain needs a Case, not {type(case).__name__}")
+        self._writable("retain")
+        self.refresh()
         if case.id in self._index:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written
         reps = {name: s.encode(case) for name, s in self.strategies.items()}
         if self.writer is not None:
-            stored, on_disk = self.writer.retain(case)
-            for other in on_disk:           # what other writers added since we read the manifest
-                if other.id not in self._index:
-                    self._add(other)
+            self.writer.retain(case)
+            self.refresh()
+            i = self._index[case.id]
         else:
-            stored = case
-        i = self._add(stored)
+            i = self._add(case)
+        stored = self.cases[i]
         for name, rep in reps.items():
             self._reprs[name][i] = rep
             self.store.put_many(self.strategies[name], [(stored.id, stored.digest(), rep)])
         return stored
+
+    def _writable(self, what: str) -> None:
+        if self.read_only:
+            raise StoreError(f"{self.root} is opened read-only: cannot {what}")
 
     def save(self, library_dir: str | Path) -> "CaseMemory":
         """Write this memory's cases as a new library folder (images copied in) and open it."""
@@ -339,16 +406,31 @@ class CaseMemory:
         on. With ``retain_as`` (a new case id) and a label, the target joins the memory.
         Returns correctness.
         """
+        self._writable("revise")
         if label is None and correct is None:
             raise InputError("revise needs the true label or correct=True/False")
+        if label is not None and (not isinstance(label, str) or not label):
+            raise InputError("a label must be a non-empty string")
         best = retrieval.best.case
         if correct is None:
             correct = best.label == label
         elif label is not None and (best.label == label) != correct:
             raise InputError(f"correct={correct} contradicts label {label!r} "
                              f"(the retrieved case is {best.label!r})")
+        if correct is not None and not isinstance(correct, (bool, np.bool_)):
+            raise InputError(f"correct must be True or False, not {correct!r}")
         if retain_as is not None and label is None:
             raise InputError("retaining a revised target needs its label")
+        new_case = None
+        if retain_as is not None:   # every check before the feedback record is written
+            new_case = Case(target.initial, target.final, objects=list(target.objects),
+                            object_features=dict(target.object_features),
+                            parameters=dict(target.parameters), trajectory=target.trajectory,
+                            id=retain_as, label=label)
+            self.refresh()
+            if retain_as in self._index:
+                raise InputError(f"case {retain_as}: field 'id' is a duplicate")
+            new_case.load()
         per_strategy = {}
         if label is not None:
             per_strategy = {n: self.case(cid).label == label
@@ -360,15 +442,31 @@ class CaseMemory:
         record = {"strategy_best": retrieval.strategy_best, "strategy_correct": per_strategy,
                   "signals": signals, "retrieved_label": best.label}
         self.feedback_log.add(target.digest(), best.id, bool(correct), label, record)
-        if retain_as is not None:
-            self.retain(Case(target.initial, target.final, objects=list(target.objects),
-                             object_features=dict(target.object_features),
-                             parameters=dict(target.parameters), trajectory=target.trajectory,
-                             id=retain_as, label=label))
+        if new_case is not None:
+            self.retain(new_case)
         return bool(correct)
 
     def feedback(self) -> list[dict[str, Any]]:
         return self.feedback_log.records()
+
+
+def _stat(path: Path) -> tuple[int, int, int] | None:
+    """What changes when a manifest is replaced: inode, modification time, size."""
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return st.st_ino, st.st_mtime_ns, st.st_size
+
+
+def _same_files(a: Case, b: Case) -> bool:
+    return (a.initial.path, a.final.path) == (b.initial.path, b.final.path)
+
+
+def _same_entry(a: Case, b: Case) -> bool:
+    return _same_files(a, b) and (a.label, a.group, a.objects, a.object_features, a.parameters,
+                                  a.metadata) == (b.label, b.group, b.objects, b.object_features,
+                                                  b.parameters, b.metadata)
 
 
 def _config(config: Config | str | Path | None) -> Config:

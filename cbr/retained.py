@@ -1,10 +1,19 @@
-"""Persistence of retained cases: their files under ``retained/`` and the manifest.
+"""Every write to a library folder: retained cases' files under ``retained/`` and the manifest.
 
-Every write takes the library's inter-process lock (``.vcbr.lock``, the ``filelock`` package),
-re-reads the manifest from disk, adds the change and replaces the manifest atomically, so writers
-in several processes never lose each other's cases. A case's files go to
+``LibraryWriter.transaction()`` is the one way to change a manifest: it takes the library's
+inter-process lock (``.vcbr.lock``, the ``filelock`` package), re-reads the manifest from disk,
+hands its entries to the caller to change, checks that the result still loads, and replaces the
+manifest atomically (cbr/library.py ``write_manifest``). So writers in several processes never
+lose each other's cases, and a crash at any point leaves either the old or the new manifest.
+``retain``, ``remove`` and ``relabel`` are written with it; a new kind of change should be too::
+
+    with writer.transaction() as manifest:      # the lock is held inside the block
+        manifest.entries = [e for e in manifest.entries if e["id"] != "box/7"]
+
+The feedback log (cbr/feedback.py) appends under the same lock. A case's files go to
 ``retained/<escaped id>/``, where the escape is reversible (every byte outside ``A-Za-z0-9_-``
-becomes ``%XX``), so two ids never share a folder.
+becomes ``%XX``), so two ids never share a folder. A retain that fails removes the folder it
+created: no orphan files.
 
 >>> escape_id("box/p1/003"), escape_id("x_y"), escape_id("..")
 ('box%2Fp1%2F003', 'x_y', '%2E%2E')
@@ -16,17 +25,20 @@ import hashlib
 import re
 import shutil
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator
+from typing import Any, Iterator
 
 import cv2
-from filelock import FileLock
+from filelock import FileLock, Timeout
 
 from cbr.case import Case, ImageSource
-from cbr.errors import InputError, VCBRError
-from cbr.library import MANIFEST, case_entry, load_library, write_manifest, write_trajectory
+from cbr.errors import InputError, StoreError
+from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, read_manifest,
+                         write_manifest, write_trajectory)
 
 LOCK_NAME = ".vcbr.lock"
+LOCK_TIMEOUT = 120.0   # seconds a writer waits for another before giving up with a StoreError
 RETAINED = "retained"
 _MAX_NAME = 120
 
@@ -40,63 +52,125 @@ def escape_id(case_id: str) -> str:
     return out
 
 
+@dataclass
+class Manifest:
+    """A manifest as read under the lock: change ``entries`` (plain dicts, as in cases.yaml)."""
+
+    name: str
+    entries: list[dict[str, Any]]
+    description: Any = None
+
+    def find(self, case_id: str) -> dict[str, Any]:
+        for entry in self.entries:
+            if entry.get("id") == case_id:
+                return entry
+        raise InputError(f"no case with id {case_id!r} in the library")
+
+
 class LibraryWriter:
-    """Writes cases into a library folder under its lock."""
+    """Writes a library folder under its lock. ``lock`` is re-entrant within a process."""
 
     def __init__(self, root: Path, name: str):
         self.root = Path(root)
         self.name = name
-        self.lock = FileLock(str(self.root / LOCK_NAME), timeout=120)
+        self.lock = FileLock(str(self.root / LOCK_NAME), timeout=LOCK_TIMEOUT)
 
     @contextmanager
-    def locked(self) -> Iterator[list[Case]]:
-        """Hold the library lock; yields the cases on disk now (a fresh read of the manifest)."""
-        with self.lock:
+    def locked(self) -> Iterator[None]:
+        """Hold the library lock (one-line StoreErrors when it cannot be taken)."""
+        try:
+            self.lock.acquire()
+        except Timeout:
+            raise StoreError(f"{self.root}: another writer has held the lock {LOCK_NAME} for "
+                             f"more than {LOCK_TIMEOUT:.0f} s") from None
+        except OSError as exc:
+            raise StoreError(f"{self.root}: cannot take the lock {LOCK_NAME} "
+                             f"({exc.strerror or exc}); is the library read-only?") from None
+        try:
+            yield
+        finally:
+            self.lock.release()
+
+    @contextmanager
+    def transaction(self) -> Iterator[Manifest]:
+        """Under the lock, the manifest as on disk now; when the block ends without an
+        exception, the changed manifest is checked (every entry loads, its files exist) and
+        written atomically. An exception leaves the manifest as it was."""
+        with self.locked():
             if (self.root / MANIFEST).is_file():
-                _, cases = load_library(self.root, check_images=False)
+                doc = read_manifest(self.root)
             else:
-                cases = []
-            yield cases
+                doc = {"name": self.name, "cases": []}
+            manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
+                                doc.get("description"))
+            yield manifest
+            parse_cases(self.root, manifest.entries, check_images=False)
+            write_manifest(self.root, manifest.name, manifest.entries, manifest.description)
 
-    def retain(self, case: Case) -> tuple[Case, list[Case]]:
-        """Write ``case``'s files and add it to the manifest; returns (the case as stored, every
-        case on disk before it). A duplicate id, here or written by another process, is refused
-        and nothing is written."""
-        with self.locked() as on_disk:
-            if any(c.id == case.id for c in on_disk):
-                raise InputError(f"case {case.id}: field 'id' is a duplicate")
-            folder = self.root / RETAINED / escape_id(case.id)
-            created = not folder.exists()
-            try:
-                stored = self._write_files(case, folder)
-                write_manifest(self.root, self.name,
-                               [case_entry(c, self.root) for c in on_disk] + [case_entry(stored, self.root)])
-            except BaseException:
-                if created and folder.exists():
-                    shutil.rmtree(folder, ignore_errors=True)  # no orphan files
-                raise
-            return stored, on_disk
+    def retain(self, case: Case) -> Case:
+        """Write ``case``'s files and add it to the manifest; returns the case as stored. A
+        duplicate id, here or written by another process, or a field the manifest cannot hold
+        is refused before anything is written."""
+        folder = self.root / RETAINED / escape_id(case.id)
+        created = False
+        try:
+            with self.transaction() as manifest:
+                if any(e.get("id") == case.id for e in manifest.entries):
+                    raise InputError(f"case {case.id}: field 'id' is a duplicate")
+                stored = self._stored(case, folder)
+                entry = case_entry(stored, self.root)
+                case_from_entry(self.root, entry, len(manifest.entries), False, check_files=False)
+                created = not folder.exists()
+                self._write_files(case, stored, folder)
+                manifest.entries.append(entry)
+        except BaseException:
+            if created and folder.exists():
+                shutil.rmtree(folder, ignore_errors=True)  # no orphan files
+            raise
+        return stored
 
-    def _write_files(self, case: Case, folder: Path) -> Case:
-        folder.mkdir(parents=True, exist_ok=True)
+    def remove(self, case_id: str) -> dict[str, Any]:
+        """Take a case out of the manifest; returns its entry. Its files stay where they are."""
+        with self.transaction() as manifest:
+            entry = manifest.find(case_id)
+            manifest.entries = [e for e in manifest.entries if e is not entry]
+        return entry
+
+    def relabel(self, case_id: str, label: str) -> dict[str, Any]:
+        """Give a case a new label; returns its entry as written."""
+        if not isinstance(label, str) or not label:
+            raise InputError(f"case {case_id}: a label must be a non-empty string")
+        with self.transaction() as manifest:
+            entry = manifest.find(case_id)
+            entry["label"] = label
+        return entry
+
+    def _stored(self, case: Case, folder: Path) -> Case:
+        """The case as it will be stored: its files' paths inside the library."""
         paths = {}
         for key, src in (("initial", case.initial), ("final", case.final)):
             if src.path is not None and src.path.resolve().is_relative_to(self.root.resolve()):
                 paths[key] = src.path
-                continue
-            ext = src.path.suffix.lower() if src.path is not None else ".png"
-            dest = folder / f"{key}{ext}"
-            if src.path is not None:
-                shutil.copyfile(src.path, dest)
-            elif not cv2.imwrite(str(dest), src.image):
-                raise VCBRError(f"case {case.id}: cannot write {dest}")
-            paths[key] = dest
+            else:
+                ext = src.path.suffix.lower() if src.path is not None and src.path.suffix else ".png"
+                paths[key] = folder / f"{key}{ext}"
         metadata = dict(case.metadata)
         if case.trajectory is not None:
-            tpath = folder / "trajectory.csv"
-            write_trajectory(tpath, case.trajectory)
-            metadata["_trajectory_path"] = tpath.relative_to(self.root).as_posix()
+            metadata["_trajectory_path"] = (folder / "trajectory.csv").relative_to(self.root).as_posix()
         return Case(ImageSource(paths["initial"]), ImageSource(paths["final"]),
                     objects=list(case.objects), object_features=dict(case.object_features),
                     parameters=dict(case.parameters), trajectory=case.trajectory,
                     id=case.id, label=case.label, group=case.group, metadata=metadata)
+
+    def _write_files(self, case: Case, stored: Case, folder: Path) -> None:
+        folder.mkdir(parents=True, exist_ok=True)
+        for src, dest in ((case.initial, stored.initial.path), (case.final, stored.final.path)):
+            assert dest is not None
+            if src.path is not None and src.path == dest:
+                continue
+            if src.path is not None:
+                shutil.copyfile(src.path, dest)
+            elif not cv2.imwrite(str(dest), src.image):
+                raise StoreError(f"case {case.id}: cannot write {dest}")
+        if case.trajectory is not None:
+            write_trajectory(folder / "trajectory.csv", case.trajectory)
