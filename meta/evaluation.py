@@ -6,6 +6,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from cbr.errors import InputError
 from cbr.evaluation import Protocol, score_matrices
 from meta.learn import OutcomeTable, fit_selector
 from meta.ranking import ranking_signals
@@ -72,6 +73,8 @@ def selector_weights_fn(memory, matrices: dict[str, np.ndarray], names: Sequence
 def fit_from_library(memory, names: Sequence[str], protocol: str = "loo", feedback: bool = False,
                      output: str = "weights"):
     """Fit the learned selector on a library's outcomes (and, optionally, revise() feedback)."""
+    if len(memory.cases) < 4:
+        raise InputError(f"{memory.name} has {len(memory.cases)} case(s): too few to fit a selector (4 at least)")
     memory.encode_all(names)
     matrices = score_matrices(memory, names)
     targets, mask, labels = training_rows(memory, protocol)

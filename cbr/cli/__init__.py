@@ -1,8 +1,9 @@
 """The ``vcbr`` command line, the top layer: the only code that sees an argparse ``Namespace``;
 every command calls library functions with typed arguments.
 
-Bad input: one line on stderr, exit status 2, no traceback. ``-v`` shows diagnostics (logging
-at INFO, ``-vv`` DEBUG), ``-q`` only errors.
+Bad input: one line on stderr, exit status 2, no traceback, nothing changed. An unexpected
+exception (a bug) is one line too, with exit status 70; ``-vv`` prints its traceback. ``-v``
+shows diagnostics (logging at INFO, ``-vv`` DEBUG), ``-q`` only errors.
 """
 
 from __future__ import annotations
@@ -51,7 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("library")
     _demo_args(p)
     p.add_argument("--label", required=True)
-    p.add_argument("--id", help="case id (default: retained/<n>)")
+    p.add_argument("--id", help="case id (default: retained/<first 12 hex digits of the images' "
+                   "content hash>, unique without coordination between processes)")
     p.add_argument("--group", help="who demonstrated (participant)")
     p.add_argument("--objects", nargs="*", default=[], help="objects involved")
     p.add_argument("--trajectory", help="action model CSV (header line, then x,y[,...] rows)")
@@ -64,6 +66,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("info", help="describe a library and its cache")
     p.add_argument("library")
     _config_arg(p)
+
+    p = sub.add_parser("cache", help="check or delete a library's representation cache")
+    csub = p.add_subparsers(dest="cache_command", required=True, parser_class=_Parser)
+    q = csub.add_parser("verify", help="SQLite's quick_check and a decode of every stored "
+                        "representation, reading only; exit status 1 when damaged")
+    q.add_argument("library")
+    q = csub.add_parser("clear", help="delete the cache and damaged copies set aside (it is "
+                        "rebuilt on use; cases and feedback are kept)")
+    q.add_argument("library")
 
     p = sub.add_parser("evaluate", help="leave-one-out evaluation under the paper's protocols")
     p.add_argument("library")
@@ -157,7 +168,7 @@ def cmd_retain(args: argparse.Namespace) -> int:
 
     demo = _target(args)
     memory = _open(args)
-    cid = args.id or f"retained/{len(memory) + 1:05d}"
+    cid = args.id if args.id is not None else f"retained/{demo.digest()[:12]}"
     traj = read_trajectory(Path(args.trajectory)) if args.trajectory else None
     case = memory.retain(Case(demo.initial, demo.final, objects=list(args.objects), trajectory=traj,
                               id=cid, label=args.label, group=args.group))
@@ -192,6 +203,33 @@ def cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_cache(args: argparse.Namespace) -> int:
+    from cbr.library import read_manifest
+    from cbr.store import STORE_NAME, Store, cache_files
+
+    root = Path(args.library)
+    read_manifest(root)   # a library folder, or one clear line
+    path = root / STORE_NAME
+    if args.cache_command == "clear":
+        files = cache_files(path)
+        for f in files:
+            f.unlink()
+        print(f"removed {len(files)} file(s): {', '.join(f.name for f in files) or 'no cache'}")
+        return 0
+    if not path.exists():
+        print(f"no cache at {path} (it is built on first use)")
+        return 0
+    store = Store(path, read_only=True)
+    problems = store.verify()
+    if problems:
+        print(f"cache damaged: {path}: {'; '.join(problems)}; `vcbr cache clear {root}` deletes "
+              "it (it is rebuilt on use)")
+        return 1
+    print(f"cache ok: {path}: {store.count()} representations, "
+          f"{path.stat().st_size / 2**20:.1f} MiB")
+    return 0
+
+
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from cbr.evaluation import DEFAULT_PROTOCOLS, Protocol, evaluate_memory, format_table
 
@@ -201,9 +239,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         if n not in memory.strategies:
             raise InputError(f"--strategy {n!r} is not in the config; configured: "
                              f"{', '.join(memory.strategies)}")
+    if not memory.cases:
+        raise InputError(f"the library {memory.name} is empty: nothing to evaluate")
     if args.label_field or args.same or args.differ:
         if args.protocol:
             raise InputError("give either --protocol or --label-field/--same/--differ, not both")
+        for field in [args.label_field or "label", *args.same, *args.differ]:
+            if all(c.attribute(field) is None for c in memory.cases):
+                raise InputError(f"no case of {memory.name} has the field {field!r}")
         protocols = [Protocol("custom", label_field=args.label_field or "label",
                               same=tuple(args.same), differ=tuple(args.differ))]
     else:
@@ -239,6 +282,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from cbr.bench.speed import run_bench
 
+    if not 10 <= args.cases <= 100_000 or not 1 <= args.repeat <= 100:
+        raise InputError("bench: --cases must be 10..100000 and --repeat 1..100")
     return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check)
 
 
@@ -259,9 +304,16 @@ def cmd_meta(args: argparse.Namespace) -> int:
     if args.meta_command == "show":
         print(LearnedSelector.load(args.model).describe())
         return 0
+    from cbr.evaluation import Protocol
     from meta.evaluation import fit_from_library
 
+    Protocol.load(args.protocol or "loo")             # a bad protocol or output: before any work
+    if not Path(args.output).resolve().parent.is_dir():
+        raise InputError(f"-o: the folder of {args.output} does not exist")
     memory = _open(args)
+    if len(memory) < 4:
+        raise InputError(f"the library {memory.name} has {len(memory)} case(s); fitting the "
+                         "selector needs 4 at least")
     model = fit_from_library(memory, list(memory.strategies), protocol=args.protocol or "loo",
                              feedback=args.feedback)
     model.save(Path(args.output))
@@ -271,7 +323,7 @@ def cmd_meta(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "encode": cmd_encode,
-            "info": cmd_info, "evaluate": cmd_evaluate, "generate": cmd_generate,
+            "info": cmd_info, "cache": cmd_cache, "evaluate": cmd_evaluate, "generate": cmd_generate,
             "bench": cmd_bench, "explain": cmd_explain, "meta": cmd_meta}
 
 
@@ -282,7 +334,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return COMMANDS[args.command](args)
     except VCBRError as exc:
-        print(f"vcbr: error: {exc}", file=sys.stderr)
+        print(f"vcbr: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     except OSError as exc:
         print(f"vcbr: error: {exc.strerror or exc}: {exc.filename or ''}".rstrip(": "), file=sys.stderr)
@@ -290,3 +342,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("vcbr: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # a bug: still one line (the traceback with -vv)
+        logging.getLogger("vcbr").debug("traceback", exc_info=True)
+        first = (str(exc).splitlines() or [""])[0][:300]
+        print(f"vcbr: internal error (please report it): {type(exc).__name__}: {first}",
+              file=sys.stderr)
+        return INTERNAL_ERROR
+
+
+INTERNAL_ERROR = 70  # EX_SOFTWARE

@@ -12,6 +12,7 @@ from typing import Callable, Sequence
 import numpy as np
 from tqdm import tqdm
 
+from cbr.errors import InputError
 from cbr.evaluation.metrics import Outcome, ProtocolResult, StrategyResult, rank_outcome
 from cbr.evaluation.protocol import Protocol, value
 from cbr.fusion import fuse
@@ -41,6 +42,8 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
     ``weights_fn(protocol, target_index, candidate_indices) -> weights or None`` supplies
     per-target ensemble weights (the meta-selector); by default the config's combination is used.
     """
+    if not memory.cases:
+        raise InputError(f"the case memory {memory.name} is empty: nothing to evaluate")
     names = list(strategies or memory.strategies)
     memory.encode_all(names)
     matrices = matrices or score_matrices(memory, names)
