@@ -110,10 +110,10 @@ def _inside(root: Path, rel: Any, where: str) -> Path:
         raise InputError(f"{where}: must be a relative path string")
     if os.path.isabs(rel):
         raise InputError(f"{where}: path {rel!r} must be relative to the library folder")
-    path = (root / rel).resolve()
-    if not path.is_relative_to(root.resolve()):
+    norm = os.path.normpath(rel)      # lexical: no system call per path component
+    if norm == ".." or norm.startswith(".." + os.sep) or "\x00" in norm:
         raise InputError(f"{where}: path {rel!r} leaves the library folder")
-    return path
+    return Path(os.path.abspath(root), norm)
 
 
 def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,

@@ -27,7 +27,7 @@ from cbr.config import Config
 from cbr.errors import ConfigError, InputError, StoreError
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
 from cbr.fusion import fuse
-from cbr.library import MANIFEST, load_library, write_manifest
+from cbr.library import MANIFEST, load_library, parse_cases, write_manifest
 from cbr.protocols import Encoder, Representation, Reuse, Reuser, Selector, Strategy
 from cbr.retained import LibraryWriter
 from cbr.segments import StrategyIndex
@@ -157,6 +157,12 @@ class CaseMemory:
         if stat == self._manifest_stat:
             return False
         _, disk = load_library(self.root, check_images=False)
+        self._take(disk, stat)
+        return True
+
+    def _take(self, disk: list[Case], stat: tuple[int, int, int] | None) -> None:
+        """Make ``disk`` (the manifest's cases, read when it had ``stat``) this memory's cases,
+        keeping every representation whose case kept its files."""
         self._manifest_stat = stat
         same = [a.id == b.id and _same_files(a, b) for a, b in zip(self.cases, disk)]
         if len(disk) >= len(self.cases) and all(same):
@@ -165,7 +171,7 @@ class CaseMemory:
                     self.cases[i] = case
             for case in disk[len(self.cases):]:
                 self._add(case)
-            return True
+            return
         old = {c.id: (i, c) for i, c in enumerate(self.cases)}
         old_reprs = self._reprs
         self.cases, self._index = [], {}
@@ -177,7 +183,6 @@ class CaseMemory:
                     self._reprs[n][i] = old_reprs[n][old[case.id][0]]
         for index in self._indexes.values():
             index.invalidate()
-        return True
 
     def case(self, case_id: str) -> Case:
         if case_id not in self._index:
@@ -327,14 +332,16 @@ class CaseMemory:
         if not isinstance(case, Case):
             raise InputError(f"retain needs a Case, not {type(case).__name__}")
         self._writable("retain")
-        self.refresh()
         if case.id in self._index:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written
         reps = {name: s.encode(case) for name, s in self.strategies.items()}
         if self.writer is not None:
             self.writer.retain(case)
-            self.refresh()
+            st, entries = self.writer.written                   # the manifest just written
+            assert self.root is not None
+            self._take(parse_cases(self.root, entries, check_images=False),
+                       (st.st_ino, st.st_mtime_ns, st.st_size))
             i = self._index[case.id]
         else:
             i = self._add(case)

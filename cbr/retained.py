@@ -22,6 +22,7 @@ created: no orphan files.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import shutil
 from contextlib import contextmanager
@@ -74,12 +75,14 @@ class LibraryWriter:
         self.root = Path(root)
         self.name = name
         self.lock = FileLock(str(self.root / LOCK_NAME), timeout=LOCK_TIMEOUT)
+        #: (os.stat of the manifest, its entries) as this writer last wrote them
+        self.written: tuple[os.stat_result, list[dict[str, Any]]] | None = None
 
     @contextmanager
     def locked(self) -> Iterator[None]:
         """Hold the library lock (one-line StoreErrors when it cannot be taken)."""
         try:
-            self.lock.acquire()
+            self.lock.acquire(poll_interval=0.005)
         except Timeout:
             raise StoreError(f"{self.root}: another writer has held the lock {LOCK_NAME} for "
                              f"more than {LOCK_TIMEOUT:.0f} s") from None
@@ -95,7 +98,8 @@ class LibraryWriter:
     def transaction(self) -> Iterator[Manifest]:
         """Under the lock, the manifest as on disk now; when the block ends without an
         exception, the changed manifest is checked (every entry loads, its files exist) and
-        written atomically. An exception leaves the manifest as it was."""
+        written atomically. An exception leaves the manifest as it was. Only new or edited
+        entries are checked again: the others were checked when they were written."""
         with self.locked():
             if (self.root / MANIFEST).is_file():
                 doc = read_manifest(self.root)
@@ -103,9 +107,15 @@ class LibraryWriter:
                 doc = {"name": self.name, "cases": []}
             manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
                                 doc.get("description"))
+            read = {id(e): dict(e) for e in manifest.entries}
             yield manifest
-            parse_cases(self.root, manifest.entries, check_images=False)
+            changed = [e for e in manifest.entries if read.get(id(e)) != e]   # new or edited
+            ids = [e.get("id") if isinstance(e, dict) else None for e in manifest.entries]
+            if len(set(ids)) != len(ids):
+                raise InputError("the change would give two cases the same id")
+            parse_cases(self.root, changed, check_images=False)
             write_manifest(self.root, manifest.name, manifest.entries, manifest.description)
+            self.written = ((self.root / MANIFEST).stat(), manifest.entries)
 
     def retain(self, case: Case) -> Case:
         """Write ``case``'s files and add it to the manifest; returns the case as stored. A
