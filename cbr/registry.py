@@ -174,7 +174,7 @@ def allowed(f: dataclasses.Field) -> str:
             n_lo, n_hi = f.metadata["length"]
             out = f"{n_lo if n_lo == n_hi else f'{n_lo}-{n_hi}'} items, each in {out}"
         return out
-    return "see its page"
+    return "see the plugin's page"
 
 
 def parameter_table(cls: type) -> str:
@@ -183,7 +183,9 @@ def parameter_table(cls: type) -> str:
     rows = ["| parameter | default | allowed |", "|---|---|---|"]
     for f in dataclasses.fields(cls):
         if f.init and f.repr:
-            rows.append(f"| `{f.name}` | `{json.dumps(getattr(defaults, f.name))}` | {allowed(f)} |")
+            default = getattr(defaults, f.name)
+            ok = "`true` \\| `false`" if isinstance(default, bool) else allowed(f)
+            rows.append(f"| `{f.name}` | `{json.dumps(default)}` | {ok} |")
     return "\n".join(rows)
 
 
