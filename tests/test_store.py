@@ -1,0 +1,160 @@
+"""The representation cache is disposable: damage is set aside with one warning and rebuilt,
+blobs are bounded before they are inflated, a read-only library is queried without writing."""
+
+from __future__ import annotations
+
+import io
+import logging
+import os
+import sqlite3
+import stat
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cbr import CaseMemory, Config, Demonstration
+from cbr.case import VCBRError
+from cbr.cli import main
+from cbr.store import STORE_NAME, Store, cache_files, dumps_representation, loads_representation
+from tests.conftest import TOY_CONFIG, scene
+from tests.hostile import _lying_header, _overwrite_pages, zip_bomb
+
+TOY = Config.from_dict(TOY_CONFIG)
+
+
+def _target() -> Demonstration:
+    return Demonstration(scene(71, 140), scene(72, 60, shift=20))
+
+
+def _filled(lib: Path) -> tuple[list[str], bytes]:
+    """Fill the cache and write one feedback record; returns the retrieval's ids and the log."""
+    memory = CaseMemory.open(lib, config=TOY, show_progress=False)
+    r = memory.retrieve(_target(), k=3)
+    memory.revise(_target(), r, label="dark")
+    memory.store.close()
+    return [c.case.id for c in r.candidates], (lib / "feedback.jsonl").read_bytes()
+
+
+@pytest.mark.parametrize("damage", ["pages", "header", "schema"])
+def test_a_damaged_cache_is_set_aside_with_one_warning_and_rebuilt(toy_library, caplog, damage):
+    expected, feedback = _filled(toy_library)
+    cache = toy_library / STORE_NAME
+    if damage == "pages":
+        _overwrite_pages(cache)
+    elif damage == "header":
+        cache.write_bytes(b"\x13" * 100 + cache.read_bytes()[100:])
+    else:
+        db = sqlite3.connect(cache)
+        with db:
+            db.execute("UPDATE meta SET value = '0'")
+        db.close()
+    with caplog.at_level(logging.WARNING, logger="cbr.store"):
+        memory = CaseMemory.open(toy_library, config=TOY, show_progress=False)
+        got = [c.case.id for c in memory.retrieve(_target(), k=3).candidates]
+    assert got == expected
+    warnings = [r for r in caplog.records if r.levelno == logging.WARNING]
+    assert len(warnings) == 1 and "set aside" in warnings[0].getMessage()
+    aside = list(toy_library.glob(STORE_NAME + ".damaged-*"))
+    assert len(aside) >= 1 and not aside[0].name.endswith(("-wal", "-shm"))
+    assert memory.store.count("test-histogram") == 7          # rebuilt: 6 cases + the target
+    assert Store(cache).verify() == []
+    assert (toy_library / "feedback.jsonl").read_bytes() == feedback
+
+
+def test_blobs_are_bounded_before_they_are_inflated():
+    start = time.perf_counter()
+    for blob in (zip_bomb(), _lying_header()):
+        with pytest.raises(VCBRError, match="declares"):
+            loads_representation(blob)
+    assert time.perf_counter() - start < 5.0                 # refused without inflating
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:   # a real 300 MB inflation
+        zf.writestr("a.npy", bytes(300 << 20))
+    with pytest.raises(VCBRError, match="too much data"):
+        loads_representation(buf.getvalue())
+    with pytest.raises(VCBRError, match="NaN"):
+        loads_representation(dumps_representation({"a": np.array([1.0, np.nan])}))
+    rep = {"a": np.arange(4, dtype=np.int32), "b/c": np.ones((2, 3), np.float32)}
+    back = loads_representation(dumps_representation(rep))
+    assert set(back) == set(rep) and all(np.array_equal(back[k], rep[k]) for k in rep)
+
+
+def test_verify_and_clear(toy_library, capsys):
+    _filled(toy_library)
+    assert main(["cache", "verify", str(toy_library)]) == 0
+    assert "cache ok" in capsys.readouterr().out
+    db = sqlite3.connect(toy_library / STORE_NAME)
+    with db:
+        db.execute("UPDATE representations SET blob = X'00112233' WHERE rowid = 1")
+    db.close()
+    assert main(["cache", "verify", str(toy_library)]) == 1
+    assert "1 of 7 stored representations do not decode" in capsys.readouterr().out
+    (toy_library / (STORE_NAME + ".damaged-x")).write_bytes(b"old")
+    assert len(cache_files(toy_library / STORE_NAME)) == 2
+    assert main(["cache", "clear", str(toy_library)]) == 0
+    assert cache_files(toy_library / STORE_NAME) == []
+    assert (toy_library / "feedback.jsonl").is_file() and (toy_library / "cases.yaml").is_file()
+
+
+def _listing(root: Path) -> dict[str, tuple[int, int]]:
+    return {str(p.relative_to(root)): (p.stat().st_mtime_ns, p.stat().st_size)
+            for p in root.rglob("*")}
+
+
+def test_a_library_opened_read_only_is_queried_without_writing_anything(toy_library):
+    expected, _ = _filled(toy_library)
+    before = _listing(toy_library)
+    memory = CaseMemory.open(toy_library, config=TOY, read_only=True, show_progress=False)
+    assert memory.read_only
+    got = [c.case.id for c in memory.retrieve(_target(), k=3).candidates]
+    other = Demonstration(scene(5, 250), scene(6, 10))     # not cached: encoded in memory
+    memory.retrieve(other)
+    assert memory.store.count() == 7 and len(memory.store._overlay) == 1   # 6 cases, a target
+    assert got == expected
+    with pytest.raises(VCBRError, match="read-only"):
+        memory.retain(memory.cases[0].__class__(scene(1, 1), scene(2, 2), id="x", label="x"))
+    with pytest.raises(VCBRError, match="read-only"):
+        memory.revise(_target(), memory.retrieve(_target()), label="dark")
+    memory.store.close()
+    assert _listing(toy_library) == before
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes to a chmod-ed folder anyway")
+def test_a_folder_without_write_permission_is_opened_read_only(toy_library):
+    expected, _ = _filled(toy_library)
+    before = _listing(toy_library)
+    mode = toy_library.stat().st_mode
+    os.chmod(toy_library, stat.S_IRUSR | stat.S_IXUSR)
+    try:
+        memory = CaseMemory.open(toy_library, config=TOY, show_progress=False)
+        assert memory.read_only
+        assert [c.case.id for c in memory.retrieve(_target(), k=3).candidates] == expected
+        memory.store.close()
+    finally:
+        os.chmod(toy_library, mode)
+    assert _listing(toy_library) == before
+
+
+def test_read_only_is_automatic_when_the_folder_is_not_writable(toy_library, monkeypatch):
+    """Root writes anywhere, so the permission check is faked here; the chmod test above
+    covers the real thing for other users."""
+    _filled(toy_library)
+    real = os.access
+    monkeypatch.setattr(os, "access", lambda p, m: False if Path(p) == toy_library and m == os.W_OK
+                        else real(p, m))
+    assert CaseMemory.open(toy_library, config=TOY, show_progress=False).read_only
+    assert not CaseMemory.open(toy_library, config=TOY, show_progress=False, read_only=False).read_only
+
+
+def test_a_damaged_cache_in_a_read_only_library_is_left_alone(toy_library, caplog):
+    expected, _ = _filled(toy_library)
+    (toy_library / STORE_NAME).write_bytes(b"junk" * 1000)
+    before = _listing(toy_library)
+    with caplog.at_level(logging.WARNING, logger="cbr.store"):
+        memory = CaseMemory.open(toy_library, config=TOY, read_only=True, show_progress=False)
+        assert [c.case.id for c in memory.retrieve(_target(), k=3).candidates] == expected
+    assert "left as it is" in caplog.text
+    assert _listing(toy_library) == before

@@ -1,0 +1,106 @@
+"""LibraryWriter: one locked transaction per change; retain, remove and relabel are written
+with it; a failed retain leaves nothing behind; a memory follows the manifest."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+
+from cbr import CaseMemory, Config
+from cbr.case import Case, VCBRError
+from cbr.library import MANIFEST
+from cbr.retained import RETAINED, LibraryWriter, escape_id
+from tests.conftest import TOY_CONFIG, scene
+
+TOY = Config.from_dict(TOY_CONFIG)
+
+
+def _doc(lib):
+    return yaml.safe_load((lib / MANIFEST).read_text())
+
+
+def test_remove_and_relabel_keep_every_other_entry_verbatim(toy_library):
+    doc = _doc(toy_library)
+    doc["description"] = "kept"
+    doc["cases"][2]["group"] = 7          # an int group: kept as written, not rewritten as "7"
+    (toy_library / MANIFEST).write_text(yaml.safe_dump(doc, sort_keys=False))
+    writer = LibraryWriter(toy_library, "toy")
+    assert writer.relabel("dark/001", "darker")["label"] == "darker"
+    assert writer.remove("bright/000")["id"] == "bright/000"
+    after = _doc(toy_library)
+    assert after["description"] == "kept" and after["cases"][2]["group"] == 7
+    assert [c["id"] for c in after["cases"]] == ["dark/000", "dark/001", "dark/002", "bright/001",
+                                                 "bright/002"]
+    assert after["cases"][1]["label"] == "darker"
+    assert [c for c in after["cases"] if c["id"] != "dark/001"] == \
+        [c for c in doc["cases"] if c["id"] not in ("dark/001", "bright/000")]
+    with pytest.raises(VCBRError, match="no case with id"):
+        writer.remove("nope")
+    with pytest.raises(VCBRError, match="non-empty"):
+        writer.relabel("dark/000", "")
+
+
+def test_a_transaction_that_fails_changes_nothing(toy_library):
+    before = (toy_library / MANIFEST).read_bytes()
+    writer = LibraryWriter(toy_library, "toy")
+    with pytest.raises(RuntimeError):
+        with writer.transaction() as manifest:
+            manifest.entries.clear()
+            raise RuntimeError("midway")
+    with pytest.raises(VCBRError, match="same id"):
+        with writer.transaction() as manifest:
+            manifest.entries.append(dict(manifest.entries[0]))
+    with pytest.raises(VCBRError, match="not found"):
+        with writer.transaction() as manifest:
+            manifest.entries[0]["initial"] = "none.png"
+    assert (toy_library / MANIFEST).read_bytes() == before
+
+
+def test_a_failed_retain_leaves_no_orphan_files(toy_library, monkeypatch):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    before = (toy_library / MANIFEST).read_bytes()
+    bad = Case(scene(1, 100), scene(2, 100), id="new/1", label="x", metadata={"w": float("nan")})
+    with pytest.raises(VCBRError, match="not a finite number"):
+        memory.retain(bad)
+    import cv2
+    calls = []
+
+    def failing_imwrite(path, img):        # the second image cannot be written
+        calls.append(path)
+        return len(calls) == 1 and cv2.imencode(".png", img)[1].tofile(path) is None
+    monkeypatch.setattr("cbr.retained.cv2.imwrite", failing_imwrite)
+    with pytest.raises(VCBRError, match="cannot write"):
+        memory.retain(Case(scene(1, 100), scene(2, 100), id="new/2", label="x"))
+    assert len(calls) == 2
+    assert not (toy_library / RETAINED).exists() or not any((toy_library / RETAINED).iterdir())
+    assert (toy_library / MANIFEST).read_bytes() == before
+    assert len(memory) == 6
+
+
+def test_numpy_metadata_is_stored_as_plain_values(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.retain(Case(scene(1, 100), scene(2, 100), id="np/1", label="x",
+                       metadata={"w": np.float64(0.5), "n": np.int64(3), "v": np.arange(2)}))
+    entry = _doc(toy_library)["cases"][-1]
+    assert entry["w"] == 0.5 and entry["n"] == 3 and entry["v"] == [0, 1]
+    assert (toy_library / RETAINED / escape_id("np/1") / "initial.png").is_file()
+
+
+def test_a_memory_follows_what_other_writers_did(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.encode_all()
+    other = CaseMemory.open(toy_library, config=TOY)
+    other.retain(Case(scene(5, 250), scene(6, 10), id="odd/1", label="odd"))
+    assert memory.refresh() and len(memory) == 7
+    assert memory.refresh() is False                  # nothing new: one stat, no re-read
+    LibraryWriter(toy_library, "toy").relabel("dark/000", "renamed")
+    memory.retrieve(memory.cases[0])
+    assert memory.case("dark/000").label == "renamed"
+    assert memory._indexes["test-histogram"].segments   # a relabel keeps the index
+    LibraryWriter(toy_library, "toy").remove("dark/001")
+    r = memory.retrieve(memory.cases[0], k=7)
+    assert len(memory) == 6 and "dark/001" not in {c.case.id for c in r.candidates}
+    fresh = CaseMemory.from_cases(memory.cases, config=TOY)
+    np.testing.assert_allclose(memory.scores(memory.cases[0])["test-histogram"],
+                               fresh.scores(memory.cases[0])["test-histogram"])
