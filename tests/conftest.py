@@ -16,6 +16,7 @@ import yaml
 
 from cbr.case import Demonstration
 from cbr.protocols import Field, StrategyBase
+from cbr.registry import ranged
 
 
 def plugin_dir(name: str, entry_points: str) -> Path:
@@ -35,7 +36,7 @@ class HistogramStrategy(StrategyBase):
 
     name: ClassVar[str] = "test-histogram"
     version: ClassVar[str] = "1"
-    bins: int = 16
+    bins: int = ranged(16, 2, 4096)
 
     def encode(self, demonstration: Demonstration):
         out = {}

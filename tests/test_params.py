@@ -82,9 +82,21 @@ def test_the_memory_budget_can_be_raised(monkeypatch):
         make_strategy("fractal", {})
 
 
-def test_a_third_party_float_parameter_without_a_range_must_still_be_finite():
-    with pytest.raises(ConfigError, match="'bins' must be an integer"):
-        make_strategy("test-histogram", {"bins": math.nan})
+def test_a_third_party_parameter_without_a_range_must_still_be_finite():
+    import dataclasses
+
+    from cbr.registry import build
+
+    @dataclasses.dataclass
+    class Loose:
+        scale: float = 1.0
+        sizes: list = dataclasses.field(default_factory=list)
+
+    with pytest.raises(ConfigError, match="strategy loose: parameter 'scale' = nan must be finite"):
+        build(Loose, {"scale": math.nan}, "strategy loose")
+    with pytest.raises(ConfigError, match="parameter 'sizes' = \\[1.0, inf\\] must be finite"):
+        build(Loose, {"sizes": [1.0, math.inf]}, "strategy loose")
+    assert build(Loose, {"scale": 2}, "strategy loose").scale == 2.0
 
 
 def test_every_numeric_parameter_of_the_builtins_has_a_range():

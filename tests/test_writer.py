@@ -104,3 +104,18 @@ def test_a_memory_follows_what_other_writers_did(toy_library):
     fresh = CaseMemory.from_cases(memory.cases, config=TOY)
     np.testing.assert_allclose(memory.scores(memory.cases[0])["test-histogram"],
                                fresh.scores(memory.cases[0])["test-histogram"])
+
+
+def test_ids_that_differ_never_share_a_folder(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    ids = ["a/b", "a%2Fb", "a_b", "a-b", "a b", "..", ".", "é/1", "x" * 300, "x" * 301]
+    for k, cid in enumerate(ids):
+        memory.retain(Case(scene(k, 30 + 20 * k), scene(k + 50, 40), id=cid, label="x"))
+    folders = {escape_id(cid) for cid in ids}
+    assert len(folders) == len(ids) and all("/" not in f and f not in (".", "..") for f in folders)
+    assert all(len(f) <= 120 for f in folders)
+    reopened = CaseMemory.open(toy_library, config=TOY)
+    for k, cid in enumerate(ids):
+        case = reopened.case(cid)
+        np.testing.assert_array_equal(case.initial.image, scene(k, 30 + 20 * k))
+        assert case.initial.path.parent.name == escape_id(cid)

@@ -180,6 +180,8 @@ def cmd_encode(args: argparse.Namespace) -> int:
     memory = _open(args)
     memory.encode_all()
     print(f"{memory.name}: {len(memory)} cases encoded for {', '.join(memory.strategies)}")
+    if memory.read_only:
+        print(f"note: {memory.root} is read-only: the new encodings were not cached", file=sys.stderr)
     return 0
 
 
