@@ -123,7 +123,10 @@ class StrategyBase:
     """Convenience base for dataclass strategies: parameters are the dataclass fields.
 
     Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
-    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written.
+    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written. Parameters
+    state their allowed values in field metadata (``cbr.registry.ranged``/``choice``), and a
+    plugin whose parameters decide its memory use may add ``memory_estimate() -> bytes``:
+    ``cbr.registry.build`` checks both.
     """
 
     name: ClassVar[str] = ""
