@@ -138,8 +138,8 @@ class Store:
                 self._warn(f"the representation cache {self.path} cannot be opened ({exc}); "
                            "representations are computed without it")
                 return None
-            self._set_aside(exc)
             try:
+                self._set_aside(exc)
                 return self._open_writable()
             except sqlite3.Error as exc2:
                 self._warn(f"the representation cache {self.path} cannot be rebuilt ({exc2}); "
@@ -178,8 +178,14 @@ class Store:
         stamp = time.strftime("%Y%m%dT%H%M%S") + f".{time.time_ns() % 10**9:09d}"
         aside = f"{self.path}.damaged-{stamp}"
         for suffix in ("", *SIDE_FILES):
-            if os.path.lexists(self.path + suffix):
+            try:
                 os.replace(self.path + suffix, aside + suffix)
+            except FileNotFoundError:
+                pass   # no such side file, or another process set it aside first
+            except OSError as err:
+                self._warn(f"the representation cache {self.path} is damaged ({exc}) and cannot "
+                           f"be set aside ({err.strerror or err}); going on without it")
+                raise sqlite3.OperationalError("cannot set the damaged cache aside") from None
         log.warning(f"the representation cache {self.path} is damaged ({exc}); set aside as "
                     f"{os.path.basename(aside)} and rebuilt")
 
@@ -196,7 +202,11 @@ class Store:
                            "going on without it")
                 return default
             self.db.close()
-            self._set_aside(exc)
+            try:
+                self._set_aside(exc)
+            except sqlite3.OperationalError:
+                self.db = None
+                return default
             self.db = self._connect()
             if writes and self.db is not None:
                 try:

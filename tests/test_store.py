@@ -65,11 +65,11 @@ def test_a_damaged_cache_is_set_aside_with_one_warning_and_rebuilt(toy_library, 
 
 
 def test_blobs_are_bounded_before_they_are_inflated():
-    start = time.perf_counter()
     for blob in (zip_bomb(), _lying_header()):
+        start = time.perf_counter()
         with pytest.raises(VCBRError, match="declares"):
             loads_representation(blob)
-    assert time.perf_counter() - start < 5.0                 # refused without inflating
+        assert time.perf_counter() - start < 2.0             # refused without inflating
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:   # a real 300 MB inflation
         zf.writestr("a.npy", bytes(300 << 20))
@@ -158,3 +158,21 @@ def test_a_damaged_cache_in_a_read_only_library_is_left_alone(toy_library, caplo
         assert [c.case.id for c in memory.retrieve(_target(), k=3).candidates] == expected
     assert "left as it is" in caplog.text
     assert _listing(toy_library) == before
+
+
+def test_a_damaged_cache_that_cannot_be_renamed_is_skipped_not_fatal(toy_library, monkeypatch, caplog):
+    expected, feedback = _filled(toy_library)
+    (toy_library / STORE_NAME).write_bytes(b"junk" * 1000)
+    real = os.replace
+
+    def refuse(src, dst):
+        if ".damaged-" in str(dst):
+            raise PermissionError(13, "Permission denied")
+        return real(src, dst)
+    monkeypatch.setattr(os, "replace", refuse)
+    with caplog.at_level(logging.WARNING, logger="cbr.store"):
+        memory = CaseMemory.open(toy_library, config=TOY, show_progress=False)
+        assert [c.case.id for c in memory.retrieve(_target(), k=3).candidates] == expected
+    assert "cannot be set aside" in caplog.text
+    assert (toy_library / STORE_NAME).read_bytes() == b"junk" * 1000
+    assert (toy_library / "feedback.jsonl").read_bytes() == feedback
