@@ -13,12 +13,14 @@ the candidate set of one retrieval:
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 import numpy as np
 from scipy.stats import rankdata
 
 from cbr.config import CombineSpec
+from cbr.errors import ConfigError
 
 
 def ranks(scores: np.ndarray) -> np.ndarray:
@@ -59,7 +61,12 @@ def weights_used(names: list[str] | tuple[str, ...], spec: CombineSpec,
         chosen = spec.strategy or names[0]
         return {n: 1.0 if n == chosen else 0.0 for n in names}
     w = dict(spec.weights) if weights is None else dict(weights)
-    return {n: float(w.get(n, 1.0)) for n in names}
+    out = {n: float(w.get(n, 1.0)) for n in names}
+    for name, weight in out.items():
+        if not math.isfinite(weight) or weight < 0:
+            raise ConfigError(f"combine: the weight of {name} is {weight}; weights must be finite "
+                              "and >= 0")
+    return out
 
 
 def contributions(scores: Mapping[str, np.ndarray], spec: CombineSpec,

@@ -123,7 +123,10 @@ class StrategyBase:
     """Convenience base for dataclass strategies: parameters are the dataclass fields.
 
     Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
-    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written.
+    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written. Parameters
+    state their allowed values in field metadata (``cbr.registry.ranged``/``choice``), and a
+    plugin whose parameters decide its memory use may add ``memory_estimate() -> bytes``:
+    ``cbr.registry.build`` checks both.
     """
 
     name: ClassVar[str] = ""
@@ -188,7 +191,8 @@ class Reuse:
     transform: np.ndarray      # 2 x 3 transform, case initial image -> target initial image
     inliers: int
     estimated: bool            # False: no transform could be trusted, the identity was used
-    reason: str = ""           # why the identity was used, when it was
+    reason: str = ""           # why a candidate's transform was not used, when one was not
+    case_id: str = ""          # the case whose action model this is
 
 
 @runtime_checkable
