@@ -53,13 +53,12 @@ def test_escape_keeps_the_ids_that_shared_a_folder_apart():
 def test_library_writer_refuses_a_duplicate_on_disk_and_leaves_no_orphan(tmp_path):
     write_manifest(tmp_path, "lib", [])
     writer = LibraryWriter(tmp_path, "lib")
-    stored, before = writer.retain(Case(scene(1, 80), scene(2, 160), id="a/1", label="up"))
-    assert before == [] and stored.initial.path.parent.name == "a%2F1"
+    stored = writer.retain(Case(scene(1, 80), scene(2, 160), id="a/1", label="up"))
+    assert stored.initial.path.parent.name == "a%2F1"
     other = LibraryWriter(tmp_path, "lib")                # another process's writer
     with pytest.raises(InputError, match="duplicate"):
         other.retain(Case(scene(3, 80), scene(4, 160), id="a/1", label="up"))
-    _, on_disk = other.retain(Case(scene(3, 80), scene(4, 160), id="a/2", label="up"))
-    assert [c.id for c in on_disk] == ["a/1"]
+    other.retain(Case(scene(3, 80), scene(4, 160), id="a/2", label="up"))
     assert [c.id for c in load_library(tmp_path)[1]] == ["a/1", "a/2"]
     assert sorted(p.name for p in (tmp_path / "retained").iterdir()) == ["a%2F1", "a%2F2"]
 

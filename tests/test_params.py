@@ -68,7 +68,7 @@ def test_the_range_holds_for_plugins_built_in_python_too():
         FractalStrategy(levels=0)
     with pytest.raises(ConfigError, match="'scale_range' = \\[0.5, nan\\] is outside"):
         SiftSimilarityReuse(scale_range=[0.5, math.nan])
-    with pytest.raises(ConfigError, match="reuse sift-similarity: .*'max_side' = 10 is outside"):
+    with pytest.raises(ConfigError, match="reuse method sift-similarity: .*'max_side' = 10 is outside"):
         make_reuser("sift-similarity", {"max_side": 10})
 
 
