@@ -133,7 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
 def _open(args: argparse.Namespace):
     from cbr.memory import CaseMemory
 
-    return CaseMemory.open(args.library, config=args.config)
+    return CaseMemory.open(args.library, config=args.config, show_progress=not args.quiet)
 
 
 def _target(args: argparse.Namespace) -> Demonstration:
@@ -273,7 +273,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
     root = generate_library(args.out, seed=args.seed, participants=args.participants,
                             orientations=args.orientations, skills=args.skills, clutter=args.clutter,
-                            quality=args.quality, jitter=args.jitter)
+                            quality=args.quality, jitter=args.jitter, show_progress=not args.quiet)
     print(f"wrote {root / 'cases.yaml'}")
     if args.sheet:
         cv2.imwrite(args.sheet, contact_sheet(root, group="p1", orientation=1))
