@@ -16,18 +16,31 @@ from __future__ import annotations
 from typing import Mapping
 
 import numpy as np
-from scipy.stats import rankdata
 
 from cbr.config import CombineSpec
 
 
 def ranks(scores: np.ndarray) -> np.ndarray:
-    """1-based ranks, best (highest) first, ties sharing their mean rank (scipy's rankdata).
+    """1-based ranks, best (highest) first, ties sharing their mean rank (what scipy's
+    ``rankdata(-scores, method="average")`` gives; numpy only, since importing scipy.stats
+    costs a cold command-line retrieval about a second).
 
     >>> ranks(np.array([0.2, 0.9, 0.2])).tolist()
     [2.5, 1.0, 2.5]
     """
-    return rankdata(-np.asarray(scores, dtype=np.float64), method="average")
+    s = -np.asarray(scores, dtype=np.float64)
+    n = len(s)
+    if n == 0:
+        return np.zeros(0)
+    order = np.argsort(s, kind="mergesort")
+    ordered = s[order]
+    first = np.ones(n, bool)
+    first[1:] = ordered[1:] != ordered[:-1]
+    starts = np.flatnonzero(first)
+    ends = np.append(starts[1:], n)
+    out = np.empty(n)
+    out[order] = ((starts + ends + 1) / 2.0)[np.cumsum(first) - 1]
+    return out
 
 
 def normalise(scores: np.ndarray, method: str) -> np.ndarray:
