@@ -40,7 +40,14 @@ except AttributeError:  # pragma: no cover - PyYAML built without libyaml
 
 def read_trajectory(path: Path) -> np.ndarray:
     """An action model from CSV: a header line of column names, then one row per time step."""
-    try:
+    try:  # the plain case parsed directly (np.loadtxt costs ~1 ms a file: a library's open)
+        lines = path.read_text(encoding="utf-8").splitlines()[1:]
+        rows = [[float(v) for v in line.split(",")] for line in lines if line.strip()]
+        if rows and len({len(r) for r in rows}) == 1:
+            return np.array(rows, dtype=np.float64)
+    except (OSError, ValueError, UnicodeDecodeError):
+        pass
+    try:  # anything else: numpy's reader and its error message
         arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     except (OSError, ValueError) as exc:
         raise InputError(f"cannot read trajectory {path}: {exc}") from None
@@ -53,18 +60,27 @@ def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None
     np.savetxt(path, traj, delimiter=",", header=",".join(cols), comments="", fmt="%.4f")
 
 
-def _inside(root: Path, rel: Any, where: str) -> Path:
+def _inside(root: Path, rel: Any, where: str, real: dict[str, str] | None = None) -> Path:
+    """``root / rel`` with every symlink resolved, refused if it leaves ``root``. ``real``
+    caches resolved folders across the calls of one load (most cases share folders)."""
     if not isinstance(rel, str) or not rel:
         raise InputError(f"{where}: must be a relative path string")
     if os.path.isabs(rel):
         raise InputError(f"{where}: path {rel!r} must be relative to the library folder")
-    path = (root / rel).resolve()
-    if not path.is_relative_to(root.resolve()):
+    real = {} if real is None else real
+    top = real.get("") or real.setdefault("", os.path.realpath(root))
+    folder, base = os.path.split(os.path.join(str(root), rel))
+    rfolder = real.get(folder) or real.setdefault(folder, os.path.realpath(folder))
+    full = os.path.join(rfolder, base)
+    if base in ("", ".", "..") or os.path.islink(full):
+        full = os.path.realpath(full)
+    if full != top and not full.startswith(top.rstrip(os.sep) + os.sep):
         raise InputError(f"{where}: path {rel!r} leaves the library folder")
-    return path
+    return Path(full)
 
 
-def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> Case:
+def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
+                     real: dict[str, str] | None = None) -> Case:
     if not isinstance(entry, dict):
         raise InputError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
     cid = entry.get("id")
@@ -87,7 +103,7 @@ def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> 
             raise InputError(f"{where}: field '{key}' must be a mapping")
     images = {}
     for key in ("initial", "final"):
-        path = _inside(root, entry[key], f"{where}: field '{key}'")
+        path = _inside(root, entry[key], f"{where}: field '{key}'", real)
         if not path.is_file():
             raise InputError(f"{where}: field '{key}': image {entry[key]} not found")
         if check_images:
@@ -98,7 +114,7 @@ def _case_from_entry(root: Path, entry: Any, index: int, check_images: bool) -> 
         images[key] = ImageSource(path)
     traj = None
     if entry.get("trajectory") is not None:
-        tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'")
+        tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'", real)
         if not tpath.is_file():
             raise InputError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
         try:
@@ -146,8 +162,9 @@ def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[st
         raise InputError(f"{manifest}: 'cases' must be a list")
     cases: list[Case] = []
     seen: set[str] = set()
+    real: dict[str, str] = {}
     for i, entry in enumerate(entries):
-        case = _case_from_entry(root, entry, i, check_images)
+        case = _case_from_entry(root, entry, i, check_images, real)
         if case.id in seen:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         seen.add(case.id)
