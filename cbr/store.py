@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import io
 import sqlite3
+import threading
 import time
 from pathlib import Path
 from typing import Iterable, Mapping
@@ -61,8 +62,9 @@ class Store:
 
     def __init__(self, path: str | Path | None = None):
         self.path = str(path) if path is not None else ":memory:"
+        self.lock = threading.RLock()  # a server's threads share the one connection, in turn
         try:
-            self.db = sqlite3.connect(self.path, timeout=30.0)
+            self.db = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
             if self.path != ":memory:":
                 self.db.execute("PRAGMA journal_mode=WAL")
             self.db.execute("PRAGMA synchronous=NORMAL")
@@ -77,6 +79,19 @@ class Store:
 
     def get_many(self, encoder: Encoder,
                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
+        with self.lock:
+            return self._get_many(encoder, keys)
+
+    def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
+        with self.lock:
+            self._put_many(encoder, items)
+
+    def count(self, strategy: str | None = None) -> int:
+        with self.lock:
+            return self._count(strategy)
+
+    def _get_many(self, encoder: Encoder,
+                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
         """Cached representations for (case_id, content_hash) keys; missing keys are absent, and
         so is an entry that does not decode or has another layout than the encoder declares."""
         wanted = set(keys)
@@ -102,14 +117,14 @@ class Store:
                     out[(case_id, content)] = rep
         return out
 
-    def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
+    def _put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
         ph = params_hash(encoder)
         rows = [(cid, encoder.name, ph, content, dumps_representation(rep), time.time())
                 for cid, content, rep in items]
         with self.db:
             self.db.executemany("INSERT OR REPLACE INTO representations VALUES (?,?,?,?,?,?)", rows)
 
-    def count(self, strategy: str | None = None) -> int:
+    def _count(self, strategy: str | None = None) -> int:
         if strategy is None:
             return self.db.execute("SELECT COUNT(*) FROM representations").fetchone()[0]
         return self.db.execute("SELECT COUNT(*) FROM representations WHERE strategy = ?",
