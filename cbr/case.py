@@ -15,8 +15,8 @@ import numpy as np
 
 from cbr.errors import InputError, VCBRError
 
-__all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "read_image", "to_grey",
-           "to_working_size"]
+__all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "decode_image", "read_image",
+           "to_grey", "to_working_size"]
 
 
 class ImageSource:
@@ -85,10 +85,17 @@ def read_image(path: Path) -> np.ndarray:
     """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot."""
     if not path.is_file():
         raise InputError(f"image not found: {path}")
-    data = np.fromfile(str(path), dtype=np.uint8)
-    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
+    return decode_image(np.fromfile(str(path), dtype=np.uint8), str(path))
+
+
+def decode_image(data: bytes | np.ndarray, what: str = "image") -> np.ndarray:
+    """Decode encoded image bytes (PNG, JPEG, ... as read from a file or an upload) to a uint8
+    BGR or grey array, as ``read_image`` does; a clear error if they do not decode."""
+    buf = np.frombuffer(data, dtype=np.uint8) if isinstance(data, (bytes, bytearray, memoryview)) \
+        else np.asarray(data, dtype=np.uint8)
+    img = cv2.imdecode(buf, cv2.IMREAD_UNCHANGED) if buf.size else None
     if img is None:
-        raise InputError(f"cannot decode image: {path}")
+        raise InputError(f"cannot decode image: {what}")
     if img.dtype != np.uint8:
         img = cv2.convertScaleAbs(img, alpha=255.0 / max(1, int(img.max())))
     return _check_array(img)

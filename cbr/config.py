@@ -20,6 +20,7 @@ from typing import Any, Mapping
 import yaml
 
 from cbr.errors import ConfigError
+from cbr.novelty import AbstainSpec
 from cbr.protocols import Reuser, Strategy
 from cbr.registry import SELECTORS, STRATEGIES, available, make_reuser, make_strategy, plugin
 
@@ -74,6 +75,7 @@ class Config:
     selector: dict[str, Any] = field(default_factory=dict)
     reuse: dict[str, Any] = field(default_factory=dict)
     source: str | None = None      # the file it was read from; relative paths start there
+    abstain: AbstainSpec | None = None   # when to answer "abstained" (cbr/novelty.py); None: never
 
     @classmethod
     def default(cls) -> "Config":
@@ -94,7 +96,7 @@ class Config:
         where = source or "config"
         if not isinstance(doc, dict):
             raise ConfigError(f"{where}: a config must be a mapping")
-        _check_keys(where, doc, {"strategies", "combine", "selector", "reuse"})
+        _check_keys(where, doc, {"strategies", "combine", "selector", "reuse", "abstain"})
         strategies = doc.get("strategies")
         if not isinstance(strategies, dict) or not strategies:
             raise ConfigError(f"{where}: 'strategies' must map at least one strategy name to its "
@@ -122,8 +124,9 @@ class Config:
             raise ConfigError(f"{where}: 'reuse' must be a mapping with 'method' and its parameters")
         if reuse:
             make_reuser(reuse.get("method"), {k: v for k, v in reuse.items() if k != "method"})
+        abstain = _parse_abstain(where, doc.get("abstain"), list(parsed))
         return cls(strategies=parsed, combine=combine, selector=dict(selector), reuse=dict(reuse),
-                   source=source)
+                   source=source, abstain=abstain)
 
     def build(self) -> dict[str, Strategy]:
         """Fresh strategy objects, in config order."""
@@ -154,8 +157,41 @@ class Config:
         weights = {k: v for k, v in combine.weights.items() if k in names}
         combine = CombineSpec(combine.method, combine.strategy, weights, combine.normalise,
                               combine.rrf_k)
+        abstain = self.abstain
+        if abstain is not None:
+            abstain = AbstainSpec(abstain.alpha, tuple(n for n in abstain.strategies if n in names),
+                                  {k: v for k, v in abstain.min_similarity.items() if k in names})
         return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.reuse,
-                      self.source)
+                      self.source, abstain)
+
+
+def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | None:
+    """``abstain: {alpha: 0.01, strategies: [...], min_similarity: {name: floor}}``; absent or
+    ``false``: never abstain."""
+    if doc is None or doc is False:
+        return None
+    if doc is True:
+        doc = {}
+    if not isinstance(doc, dict):
+        raise ConfigError(f"{source}: 'abstain' must be a mapping (alpha, strategies, min_similarity)")
+    _check_keys(f"{source}: abstain", doc, {"alpha", "strategies", "min_similarity"})
+    alpha = doc.get("alpha", 0.01)
+    if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not 0 < alpha < 1:
+        raise ConfigError(f"{source}: abstain.alpha must be a number between 0 and 1, not {alpha!r}")
+    voters = doc.get("strategies") or []
+    if not isinstance(voters, list) or not all(isinstance(v, str) for v in voters):
+        raise ConfigError(f"{source}: abstain.strategies must be a list of strategy names")
+    floors = doc.get("min_similarity") or {}
+    if not isinstance(floors, dict):
+        raise ConfigError(f"{source}: abstain.min_similarity must map strategy names to numbers")
+    for key in list(voters) + list(floors):
+        if key not in names:
+            raise ConfigError(f"{source}: abstain: strategy {key!r} is not configured; "
+                              f"configured: {', '.join(names)}")
+    for key, v in floors.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ConfigError(f"{source}: abstain.min_similarity.{key} must be a number")
+    return AbstainSpec(float(alpha), tuple(voters), {k: float(v) for k, v in floors.items()})
 
 
 def _parse_combine(source: str, doc: Any, names: list[str]) -> CombineSpec:

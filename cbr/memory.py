@@ -14,6 +14,7 @@ strategies and their per-strategy indexes (cbr/segments.py), the representation 
 from __future__ import annotations
 
 import logging
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -27,9 +28,10 @@ from cbr.errors import ConfigError, InputError
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
 from cbr.fusion import fuse
 from cbr.library import MANIFEST, load_library, write_manifest
+from cbr.novelty import Calibration, judge
 from cbr.protocols import Encoder, Representation, Reuse, Reuser, Selector, Strategy
 from cbr.retained import LibraryWriter
-from cbr.segments import StrategyIndex
+from cbr.segments import INDEX_DIR, StrategyIndex
 from cbr.store import STORE_NAME, Store
 
 log = logging.getLogger(__name__)
@@ -57,6 +59,9 @@ class Retrieval:
     target_representations: dict[str, Representation] = field(repr=False, default_factory=dict)
     signals: dict[str, float] = field(default_factory=dict)
     diagnostics: list[str] = field(default_factory=list)   # strategies' notes on the target
+    abstained: bool = False          # too far from every case (cbr/novelty.py): no label
+    abstain_reason: str = ""
+    novelty: dict[str, float] = field(default_factory=dict)  # per strategy, small = novel
 
     @property
     def best(self) -> Candidate:
@@ -64,8 +69,15 @@ class Retrieval:
             raise InputError("the retrieval is empty: the case memory holds no candidate")
         return self.candidates[0]
 
+    @property
+    def label(self) -> str | None:
+        """The answer: the best case's label, or None when the memory abstained."""
+        return None if self.abstained or not self.candidates else self.candidates[0].case.label
+
     def to_dict(self) -> dict[str, Any]:
-        return {"candidates": [{"rank": c.rank, "id": c.case.id, "label": c.case.label,
+        return {"label": self.label, "abstained": self.abstained,
+                "abstain_reason": self.abstain_reason, "novelty": self.novelty,
+                "candidates": [{"rank": c.rank, "id": c.case.id, "label": c.case.label,
                                 "score": c.score, "scores": c.scores} for c in self.candidates],
                 "strategy_best": self.strategy_best, "weights": self.weights,
                 "signals": self.signals, "diagnostics": self.diagnostics}
@@ -96,7 +108,12 @@ class CaseMemory:
         self.cases: list[Case] = []
         self._index: dict[str, int] = {}
         self._reprs: dict[str, list[Representation | None]] = {n: [] for n in self.strategies}
-        self._indexes = {n: StrategyIndex(s) for n, s in self.strategies.items()}
+        folder = root / INDEX_DIR if root is not None else None
+        self._indexes = {n: StrategyIndex(s, folder) for n, s in self.strategies.items()}
+        self._calibration = {n: Calibration(n, idx.key, folder) for n, idx in self._indexes.items()}
+        self._version = 0                      # bumped whenever the cases change
+        self._digest_cache: tuple[int, list[str]] | None = None
+        self._manifest_sig = _signature(root / MANIFEST) if root is not None else None
         for case in cases:
             self._add(case)
 
@@ -105,7 +122,9 @@ class CaseMemory:
     def open(cls, library_dir: str | Path, config: Config | str | Path | None = None,
              show_progress: bool = True) -> "CaseMemory":
         root = Path(library_dir)
-        name, cases = load_library(root)
+        # images are decoded when first encoded, not here: a library whose representations and
+        # index are saved opens without decoding any (``vcbr encode`` decodes every one)
+        name, cases = load_library(root, check_images=False)
         return cls(cases, _config(config), Store(root / STORE_NAME), root, name, show_progress)
 
     @classmethod
@@ -120,7 +139,57 @@ class CaseMemory:
         self.cases.append(case)
         for name in self.strategies:
             self._reprs[name].append(None)
+        self._version += 1
         return len(self.cases) - 1
+
+    def digests(self) -> list[str]:
+        """Every case's content digest, in case order (what the indexes are keyed by)."""
+        cached = self._digest_cache
+        if cached is None or cached[0] != self._version:
+            cached = (self._version, [c.digest() for c in self.cases])
+            self._digest_cache = cached
+        return cached[1]
+
+    def _reconcile(self, fresh: Sequence[Case]) -> None:
+        """Make this memory's cases ``fresh`` (the library on disk, in its order): cases that are
+        unchanged keep their object and cached representations; changed ones are replaced."""
+        old = {c.id: i for i, c in enumerate(self.cases)}
+        cases: list[Case] = []
+        reprs: dict[str, list[Representation | None]] = {n: [] for n in self.strategies}
+        for case in fresh:
+            i = old.get(case.id)
+            mine = self.cases[i] if i is not None else None
+            keep_reps = False
+            if mine is not None and _same_files(mine, case):
+                keep_reps = True
+                if _same_entry(mine, case):
+                    case = mine
+            cases.append(case)
+            for name in self.strategies:
+                reprs[name].append(self._reprs[name][i] if keep_reps and i is not None else None)
+        self.cases = cases
+        self._index = {c.id: i for i, c in enumerate(cases)}
+        self._reprs = reprs
+        self._version += 1
+
+    def stale(self) -> bool:
+        """Whether the manifest on disk changed since this memory last read or wrote it."""
+        return self.root is not None and _signature(self.root / MANIFEST) != self._manifest_sig
+
+    def refresh(self) -> bool:
+        """Pick up what other processes wrote: if the manifest changed on disk since this memory
+        last read or wrote it, re-read it and reconcile (new cases join, removed ones leave,
+        relabelled ones change). Cheap when nothing changed (one ``stat``). Returns whether
+        anything was re-read."""
+        if self.root is None:
+            return False
+        sig = _signature(self.root / MANIFEST)
+        if sig == self._manifest_sig:
+            return False
+        _, cases = load_library(self.root, check_images=False)
+        self._reconcile(cases)
+        self._manifest_sig = sig
+        return True
 
     def __len__(self) -> int:
         return len(self.cases)
@@ -155,14 +224,22 @@ class CaseMemory:
 
     def representations(self, name: str) -> list[Representation]:
         """All cases' representations for one strategy, aligned with ``self.cases``."""
+        return self._reps_at(name, range(len(self.cases)))
+
+    def _reps_at(self, name: str, positions: Iterable[int]) -> list[Representation]:
+        """The representations of the cases at ``positions`` (from the store or encoded); the
+        others are not loaded."""
         strategy = self._strategy(name)
         reprs = self._reprs[name]
-        missing = [i for i, r in enumerate(reprs) if r is None]
+        positions = list(positions)
+        missing = [i for i in positions if reprs[i] is None]
         if missing:
             found = self.cached_encode(strategy, [self.cases[i] for i in missing])
             for i, rep in zip(missing, found):
                 reprs[i] = rep
-        return reprs  # type: ignore[return-value]
+        if len(positions) == len(reprs):
+            return reprs  # type: ignore[return-value]
+        return [reprs[i] for i in positions]  # type: ignore[misc]
 
     def cached_encode(self, encoder: Encoder,
                       demonstrations: Sequence[Demonstration]) -> list[Representation]:
@@ -180,27 +257,72 @@ class CaseMemory:
         bar = tqdm(todo, desc=f"encode {encoder.name}", unit="demo", leave=True,
                    disable=not (self.show_progress and len(todo) > 1))
         for i in bar:
-            out[i] = encoder.encode(demonstrations[i])
+            try:
+                out[i] = encoder.encode(demonstrations[i])
+            except InputError as exc:
+                d = demonstrations[i]
+                if isinstance(d, Case) and not str(exc).startswith(f"case {d.id}:"):
+                    raise InputError(f"case {d.id}: {exc}") from None
+                raise
             batch.append((keys[i][0], keys[i][1], out[i]))
             if len(batch) >= 50 or i == todo[-1]:
                 self.store.put_many(encoder, batch)
                 batch = []
         return out  # type: ignore[return-value]
 
+    def _fetch(self, name: str):
+        return lambda positions: self._reps_at(name, positions)
+
     def prepared(self, name: str) -> Any:
         """The strategy's index over all case representations, as one object."""
-        return self._indexes[name].prepared(self.representations(name))
+        self._strategy(name)
+        return self._indexes[name].prepared(self.digests(), self._fetch(name))
+
+    def prepare_all(self, strategies: Iterable[str] | None = None) -> None:
+        """Bring every strategy's index (loaded from ``.vcbr-index/`` or prepared, then saved) and
+        its abstention calibration up to the current cases, so that retrievals change nothing."""
+        for name in strategies or self.strategies:
+            self._strategy(name)
+            self._indexes[name].update(self.digests(), self._fetch(name))
+            if self.config.abstain is not None:
+                self.calibration(name)
 
     def similarity(self, name: str, representation: Representation) -> np.ndarray:
         """One strategy's scores of a representation against every case, in case order."""
         self._strategy(name)
-        return self._indexes[name].scores(representation, self.representations(name))
+        return self._indexes[name].scores(representation, self.digests(), self._fetch(name))
+
+    def calibration(self, name: str) -> np.ndarray:
+        """Every case's best score against the other cases under one strategy (cbr/novelty.py);
+        computed once per case and saved beside the index."""
+        def nearest(i: int) -> float:
+            s = self.similarity(name, self._reps_at(name, [i])[0]).copy()
+            s[i] = -np.inf
+            return float(s.max()) if len(s) > 1 else float("nan")
+
+        bar = None
+
+        def progress(n: int) -> None:
+            nonlocal bar
+            bar = tqdm(total=n, desc=f"calibrate {name}", unit="case", leave=True,
+                       disable=not (self.show_progress and n > 1))
+
+        def counted(i: int) -> float:
+            value = nearest(i)
+            if bar is not None:
+                bar.update(1)
+            return value
+
+        out = self._calibration[name].scores(self.digests(), counted, progress)
+        if bar is not None:
+            bar.close()
+        return out[np.isfinite(out)]
 
     def encode(self, demonstration: Demonstration, name: str) -> Representation:
         """One demonstration's representation, cached by image content."""
         if isinstance(demonstration, Case) and demonstration.id in self._index \
                 and self.cases[self._index[demonstration.id]] is demonstration:
-            return self.representations(name)[self._index[demonstration.id]]
+            return self._reps_at(name, [self._index[demonstration.id]])[0]
         return self.cached_encode(self._strategy(name), [demonstration])[0]
 
     def _strategy(self, name: str) -> Strategy:
@@ -217,32 +339,50 @@ class CaseMemory:
         return {name: self.similarity(name, reps[name]) for name in self.strategies}
 
     def retrieve(self, target: Demonstration, k: int = 1,
-                 candidates: Sequence[str] | None = None) -> Retrieval:
+                 candidates: Sequence[str] | None = None, strategy: str | None = None) -> Retrieval:
         """The k best cases for a target, best first.
 
         ``candidates`` restricts the search to those case ids (the evaluation's protocols use it).
+        ``strategy`` ranks by that one strategy's raw scores alone (only it encodes the target).
+        With an ``abstain`` section in the config, a target too far from every case comes back
+        with ``abstained`` set and the reason (cbr/novelty.py); the candidates are still listed.
         """
         if not isinstance(target, Demonstration):
             raise InputError(f"a target must be a Demonstration, not {type(target).__name__}")
         if isinstance(k, bool) or not isinstance(k, int) or k < 1:
             raise InputError(f"k must be a positive integer, not {k!r}")
+        if strategy is not None:
+            self._strategy(strategy)
         if not self.cases:
             raise InputError(f"the case memory {self.name} is empty: retain a case first")
-        reps = {n: self.encode(target, n) for n in self.strategies}
-        raw = self.scores(target, reps)
+        names = [strategy] if strategy is not None else list(self.strategies)
+        reps = {n: self.encode(target, n) for n in names}
+        raw = {n: self.similarity(n, reps[n]) for n in names}
         idx = np.arange(len(self.cases)) if candidates is None else \
             np.array([self.index_of(c) for c in candidates], dtype=np.int64)
         sub = {name: s[idx] for name, s in raw.items()}
-        weights, signals = self.weights_for(target, sub, idx)
-        combined = fuse(sub, self.config.combine, weights)
+        if strategy is not None:
+            weights, signals = {strategy: 1.0}, {}
+            combined = np.asarray(sub[strategy], dtype=np.float64)
+        else:
+            weights, signals = self.weights_for(target, sub, idx)
+            combined = fuse(sub, self.config.combine, weights)
         order = np.lexsort((idx, -combined))[:k]  # ties: library order
         cands = [Candidate(self.cases[idx[j]], float(combined[j]),
                            {n: float(s[j]) for n, s in sub.items()}, r + 1)
                  for r, j in enumerate(order)]
         best = {n: self.cases[idx[int(np.argmax(s))]].id for n, s in sub.items() if len(s)}
-        notes = [note for n, s in self.strategies.items() for note in s.diagnose(reps[n])]
-        return Retrieval(target, cands, best, weights or dict(self.config.combine.weights), reps,
-                         signals, notes)
+        notes = [note for n in names for note in self.strategies[n].diagnose(reps[n])]
+        retrieval = Retrieval(target, cands, best, weights or dict(self.config.combine.weights),
+                              reps, signals, notes)
+        spec = self.config.abstain
+        if spec is not None and len(idx):
+            voters = [n for n in (spec.strategies or names) if n in sub]
+            verdict = judge({n: float(np.max(sub[n])) for n in voters},
+                            {n: self.calibration(n) for n in voters}, spec)
+            retrieval.abstained, retrieval.abstain_reason = verdict.abstained, verdict.reason
+            retrieval.novelty = verdict.novelty
+        return retrieval
 
     def weights_for(self, target: Demonstration, scores: dict[str, np.ndarray],
                     candidates: np.ndarray) -> tuple[dict[str, float] | None, dict[str, float]]:
@@ -270,16 +410,49 @@ class CaseMemory:
         reps = {name: s.encode(case) for name, s in self.strategies.items()}
         if self.writer is not None:
             stored, on_disk = self.writer.retain(case)
-            for other in on_disk:           # what other writers added since we read the manifest
-                if other.id not in self._index:
-                    self._add(other)
+            # the library as written: what other writers changed since we read it, and ours
+            self._reconcile(list(on_disk) + [stored])
+            self._manifest_sig = None       # re-read on the next refresh (cheap, and exact)
+            i = self._index[stored.id]
         else:
             stored = case
-        i = self._add(stored)
+            i = self._add(stored)
         for name, rep in reps.items():
             self._reprs[name][i] = rep
             self.store.put_many(self.strategies[name], [(stored.id, stored.digest(), rep)])
         return stored
+
+    def remove(self, case_id: str) -> Case:
+        """Remove a case: from the manifest under the library's lock (re-read, changed, replaced
+        atomically), its files under ``retained/`` deleted; its index rows become tombstones
+        (cbr/segments.py). Returns the removed case."""
+        case = self.case(case_id)
+        if self.writer is not None:
+            removed, on_disk = self.writer.remove(case_id)
+            self._reconcile(on_disk)
+            self._manifest_sig = None
+            return removed
+        self._reconcile([c for c in self.cases if c.id != case_id])
+        return case
+
+    def relabel(self, case_id: str, label: str | None = None,
+                metadata: Mapping[str, Any] | None = None) -> Case:
+        """Change a case's label and/or metadata (``metadata`` is merged: a key set to None is
+        removed), through the library's lock as ``remove`` does. Its representations and index
+        rows stay (the images did not change). Returns the case as stored."""
+        self.case(case_id)
+        if label is None and metadata is None:
+            raise InputError("relabel needs a label or metadata")
+        if self.writer is not None:
+            changed, on_disk = self.writer.relabel(case_id, label, metadata)
+            self._reconcile(on_disk)
+            self._manifest_sig = None
+            return self.case(changed.id)
+        from cbr.retained import relabelled
+
+        new = relabelled(self.case(case_id), label, metadata)
+        self._reconcile([new if c.id == case_id else c for c in self.cases])
+        return new
 
     def save(self, library_dir: str | Path) -> "CaseMemory":
         """Write this memory's cases as a new library folder (images copied in) and open it."""
@@ -348,6 +521,28 @@ class CaseMemory:
 
     def feedback(self) -> list[dict[str, Any]]:
         return self.feedback_log.records()
+
+
+def _signature(path: Path) -> tuple[int, int, int] | None:
+    """What changes when a file is replaced or written: inode, size, modification time."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_size, st.st_mtime_ns)
+
+
+def _same_files(a: Case, b: Case) -> bool:
+    def same(x, y) -> bool:
+        if x.path is None or y.path is None:
+            return x is y
+        return x.path == y.path or x.path.resolve() == y.path.resolve()
+    return same(a.initial, b.initial) and same(a.final, b.final)
+
+
+def _same_entry(a: Case, b: Case) -> bool:
+    return (a.label, a.group, list(a.objects), a.object_features, a.parameters, a.metadata) == \
+        (b.label, b.group, list(b.objects), b.object_features, b.parameters, b.metadata)
 
 
 def _config(config: Config | str | Path | None) -> Config:

@@ -6,7 +6,10 @@
 - ``Strategy``: an encoder that also scores one target representation against many cases
   (``prepare`` builds an index once, ``similarity`` answers per target), explains itself
   (``diagnose``, ``explain``) and says whether scores over parts of a library may be
-  concatenated (``decomposable``).
+  concatenated (``decomposable``). Its prepared index is saved beside the cache
+  (cbr/segments.py): by the optional hooks ``save_prepared``/``load_prepared``
+  (``PersistentPrepared``), or else generically, instantiating only the dataclasses it lists in
+  ``prepared_types``.
 - ``Selector`` (and the ``SelectorFactory`` a config names): per-target strategy weights.
 - ``Reuser``: the reuse step, a retrieved case's action model brought into the target's frame.
 
@@ -119,11 +122,25 @@ class Strategy(Encoder, Protocol):
                 target: Demonstration, case: Case) -> list[Figure]: ...
 
 
+@runtime_checkable
+class PersistentPrepared(Protocol):
+    """Optional strategy hooks: the prepared index as named numpy arrays and back (no pickle).
+
+    Without them cbr/segments.py saves the prepared object generically (nested dicts, lists,
+    arrays, scalars and the dataclasses in the strategy's ``prepared_types``).
+    """
+
+    def save_prepared(self, prepared: Any) -> Mapping[str, np.ndarray]: ...
+
+    def load_prepared(self, arrays: Mapping[str, np.ndarray]) -> Any: ...
+
+
 class StrategyBase:
     """Convenience base for dataclass strategies: parameters are the dataclass fields.
 
     Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
-    ``diagnose`` and ``explain`` have nothing to say. ``layout`` must be written.
+    ``diagnose`` and ``explain`` have nothing to say, ``prepared_types`` is empty (a prepared
+    index of plain arrays, lists and dicts is saved as it is). ``layout`` must be written.
     """
 
     name: ClassVar[str] = ""
@@ -132,6 +149,8 @@ class StrategyBase:
     #: produces: changing them keeps the cached representations
     score_params: ClassVar[tuple[str, ...]] = ()
     decomposable: bool = True
+    #: the dataclasses a prepared index is made of, which loading a saved index may instantiate
+    prepared_types: ClassVar[tuple[type, ...]] = ()
 
     def get_params(self) -> dict[str, Any]:
         return {f.name: getattr(self, f.name)

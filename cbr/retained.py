@@ -100,3 +100,64 @@ class LibraryWriter:
                     objects=list(case.objects), object_features=dict(case.object_features),
                     parameters=dict(case.parameters), trajectory=case.trajectory,
                     id=case.id, label=case.label, group=case.group, metadata=metadata)
+
+    # -- maintenance: remove, relabel -------------------------------------------------------
+    def remove(self, case_id: str) -> tuple[Case, list[Case]]:
+        """Take a case out of the manifest (re-read under the lock, replaced atomically), then
+        delete its files under ``retained/``; returns (the removed case, the cases on disk
+        after). Files elsewhere in the library (the cases it was made with) are left alone. A
+        crash between the two steps leaves orphan files, never a case without its images."""
+        with self.locked() as on_disk:
+            gone = next((c for c in on_disk if c.id == case_id), None)
+            if gone is None:
+                raise InputError(f"no case with id {case_id!r} in {self.name}")
+            rest = [c for c in on_disk if c.id != case_id]
+            write_manifest(self.root, self.name, [case_entry(c, self.root) for c in rest])
+            folder = self.root / RETAINED / escape_id(case_id)
+            if folder.is_dir() and not folder.is_symlink() and not any(
+                    _inside(src.path, folder) for c in rest for src in (c.initial, c.final)):
+                shutil.rmtree(folder, ignore_errors=True)   # unless another case uses its files
+            return gone, rest
+
+    def relabel(self, case_id: str, label: str | None = None,
+                metadata: dict | None = None) -> tuple[Case, list[Case]]:
+        """Change a case's label and/or merge ``metadata`` into its own (a key set to None is
+        removed), under the lock; returns (the changed case, the cases on disk after)."""
+        with self.locked() as on_disk:
+            at = next((i for i, c in enumerate(on_disk) if c.id == case_id), None)
+            if at is None:
+                raise InputError(f"no case with id {case_id!r} in {self.name}")
+            cases = list(on_disk)
+            cases[at] = relabelled(cases[at], label, metadata)
+            write_manifest(self.root, self.name, [case_entry(c, self.root) for c in cases])
+            return cases[at], cases
+
+
+def _inside(path: Path | None, folder: Path) -> bool:
+    return path is not None and path.resolve().is_relative_to(folder.resolve())
+
+
+#: manifest fields a metadata key may not name (they have their own meaning)
+RESERVED_KEYS = frozenset({"id", "label", "initial", "final", "trajectory", "group", "objects",
+                           "object_features", "parameters"})
+
+
+def relabelled(case: Case, label: str | None = None, metadata: dict | None = None) -> Case:
+    """A copy of ``case`` with a new label and/or metadata merged in (None removes a key)."""
+    if label is not None and (not isinstance(label, str) or not label.strip()):
+        raise InputError(f"case {case.id}: field 'label' must be a non-empty string")
+    meta = dict(case.metadata)
+    if metadata is not None:
+        if not isinstance(metadata, dict) or not all(isinstance(k, str) for k in metadata):
+            raise InputError(f"case {case.id}: metadata must be a mapping with string keys")
+        for key, value in metadata.items():
+            if key in RESERVED_KEYS or key.startswith("_"):
+                raise InputError(f"case {case.id}: metadata key {key!r} is reserved")
+            if value is None:
+                meta.pop(key, None)
+            else:
+                meta[key] = value
+    return Case(case.initial, case.final, objects=list(case.objects),
+                object_features=dict(case.object_features), parameters=dict(case.parameters),
+                trajectory=case.trajectory, id=case.id, label=label or case.label,
+                group=case.group, metadata=meta)

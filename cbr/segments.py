@@ -1,64 +1,451 @@
-"""One strategy's prepared index over a memory's cases, kept in consecutive segments.
+"""One strategy's prepared index over a memory's cases, kept in segments, saved beside the cache.
 
-A retain indexes only the new cases (a small second segment) while that segment stays under a
-tenth of the first, and scores are the segments' scores concatenated; a strategy that is not
-``decomposable`` (its scores depend on every case at once) is always prepared whole.
+A segment is the strategy's ``prepare`` over a run of cases, identified by the cases' content
+digests, with an alive mask: a removed case is a tombstone (its row's scores are dropped), so a
+removal costs nothing, and a retain prepares only the new cases in a small tail segment. Scores
+are the segments' alive scores concatenated, which is exact when the strategy is
+``decomposable`` (a case's score depends on that case alone); one that is not is always prepared
+whole. When the tail outgrows a tenth of the first segment, or tombstones reach a tenth of it,
+everything is prepared anew as one segment.
 
+With a folder (``.vcbr-index/`` beside the representation cache), every segment is saved as
+``<strategy>-<key>.npz`` (numpy arrays only, read with ``allow_pickle=False``) where the key
+hashes the strategy's name, version and every parameter with the segment's digests, and a
+listing ``<strategy>-<params key>.json`` names the segments and their alive rows. A memory
+opened later loads the listing instead of preparing anything: it needs neither the cases'
+representations nor their images, only their digests. A listing or file that is missing,
+damaged or of other cases is a miss, and the index is prepared (and saved) again.
+
+Saving uses the strategy's ``save_prepared``/``load_prepared`` hooks when it has them
+(cbr/protocols.py), otherwise ``dump_tree``/``load_tree`` below: nested dicts, lists, tuples,
+numpy arrays and scalars, plain scalars, and the dataclasses the strategy lists in its
+``prepared_types`` (nothing else is ever instantiated from a file).
+
+>>> from dataclasses import dataclass
 >>> from cbr.protocols import StrategyBase
->>> class Mean(StrategyBase):
+>>> @dataclass
+... class Mean(StrategyBase):
 ...     name, version = "mean", "1"
 ...     def similarity(self, rep, prepared):
 ...         return np.array([-abs(r["v"][0] - rep["v"][0]) for r in prepared])
 >>> reps = [{"v": np.array([float(i)])} for i in range(3)]
 >>> index = StrategyIndex(Mean())
->>> index.scores(reps[0], reps).tolist()
+>>> index.scores(reps[0], ["a", "b", "c"], lambda rows: [reps[i] for i in rows]).tolist()
 [-0.0, -1.0, -2.0]
+>>> index.scores(reps[0], ["a", "c"], lambda rows: [reps[[0, 2][i]] for i in rows]).tolist()
+[-0.0, -2.0]
 """
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+import dataclasses
+import hashlib
+import json
+import logging
+import mmap
+import os
+import struct
+import tempfile
+import time
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from cbr.protocols import Representation, Strategy
+if TYPE_CHECKING:  # pragma: no cover
+    from cbr.protocols import Representation, Strategy
+
+log = logging.getLogger(__name__)
+
+INDEX_DIR = ".vcbr-index"
+TREE_KEY = "__tree__"
+LISTING_FORMAT = "visual-cbr/index"
+Fetch = Callable[[Sequence[int]], "list[Representation]"]
+
+
+# -- a pickle-free serialiser for prepared objects -------------------------------------------
+def dump_tree(obj: Any, types: Iterable[type] = ()) -> dict[str, np.ndarray]:
+    """Flatten ``obj`` into named numpy arrays plus a JSON description of its structure.
+
+    >>> arrays = dump_tree({"x": np.arange(3), "n": [1, 2.5, None], "s": np.uint64(7)})
+    >>> sorted(arrays)
+    ['__tree__', 'a0', 'a1']
+    >>> back = load_tree(arrays)
+    >>> back["x"].tolist(), back["n"], type(back["s"]).__name__
+    ([0, 1, 2], [1, 2.5, None], 'uint64')
+    """
+    allowed = set(types)
+    arrays: dict[str, np.ndarray] = {}
+
+    def put(a: np.ndarray) -> str:
+        key = f"a{len(arrays)}"
+        arrays[key] = a
+        return key
+
+    def walk(o: Any) -> Any:
+        if isinstance(o, np.ndarray):
+            if o.dtype == object:
+                raise TypeError("an object array cannot be saved without pickle")
+            return {"a": put(o)}
+        if isinstance(o, np.generic):
+            return {"s": put(np.asarray(o))}
+        if o is None or isinstance(o, (bool, int, str)) or (isinstance(o, float) and np.isfinite(o)):
+            return {"v": o}
+        if isinstance(o, float):  # inf, nan: not JSON
+            return {"s": put(np.asarray(o, dtype=np.float64)), "py": "float"}
+        if dataclasses.is_dataclass(o) and not isinstance(o, type):
+            if type(o) not in allowed:
+                raise TypeError(f"{type(o).__name__} is not among the strategy's prepared_types")
+            return {"c": type(o).__qualname__,
+                    "f": {f.name: walk(getattr(o, f.name)) for f in dataclasses.fields(o)}}
+        if isinstance(o, dict):
+            if not all(isinstance(k, str) for k in o):
+                raise TypeError("only dicts with string keys can be saved")
+            return {"d": {k: walk(v) for k, v in o.items()}}
+        if isinstance(o, (list, tuple)):
+            return {"l" if isinstance(o, list) else "t": [walk(v) for v in o]}
+        raise TypeError(f"a prepared {type(o).__name__} cannot be saved")
+
+    tree = walk(obj)
+    arrays[TREE_KEY] = np.frombuffer(json.dumps(tree).encode("utf-8"), dtype=np.uint8)
+    return arrays
+
+
+def load_tree(arrays: Mapping[str, np.ndarray], types: Iterable[type] = ()) -> Any:
+    """Inverse of ``dump_tree``; only the listed dataclass types are instantiated."""
+    by_name = {t.__qualname__: t for t in types}
+    tree = json.loads(bytes(np.asarray(arrays[TREE_KEY], dtype=np.uint8)).decode("utf-8"))
+
+    def build(node: Any) -> Any:
+        if not isinstance(node, dict):
+            raise ValueError("malformed tree")
+        if "a" in node:
+            return arrays[node["a"]]
+        if "s" in node:
+            value = np.asarray(arrays[node["s"]])[()]
+            return float(value) if node.get("py") == "float" else value
+        if "v" in node:
+            return node["v"]
+        if "c" in node:
+            cls = by_name.get(node["c"])
+            if cls is None:
+                raise ValueError(f"type {node['c']!r} is not among the strategy's prepared_types")
+            obj = object.__new__(cls)
+            for name, value in node["f"].items():
+                object.__setattr__(obj, name, build(value))
+            return obj
+        if "d" in node:
+            return {k: build(v) for k, v in node["d"].items()}
+        if "l" in node:
+            return [build(v) for v in node["l"]]
+        if "t" in node:
+            return tuple(build(v) for v in node["t"])
+        raise ValueError("malformed tree")
+
+    return build(tree)
+
+
+def prepared_key(strategy: "Strategy") -> str:
+    """Hash of the strategy's name, code version and every parameter (score parameters too:
+    some shape ``prepare``)."""
+    blob = json.dumps({"name": strategy.name, "version": getattr(strategy, "version", "1"),
+                       "params": strategy.get_params()}, sort_keys=True, default=str)
+    return hashlib.sha1(blob.encode()).hexdigest()[:16]
+
+
+def _save_arrays(strategy: "Strategy", prepared: Any) -> dict[str, np.ndarray]:
+    hook = getattr(strategy, "save_prepared", None)
+    if callable(hook):
+        return dict(hook(prepared))
+    return dump_tree(prepared, getattr(strategy, "prepared_types", ()))
+
+
+def _load_arrays(strategy: "Strategy", arrays: Mapping[str, np.ndarray]) -> Any:
+    hook = getattr(strategy, "load_prepared", None)
+    if callable(hook):
+        return hook(arrays)
+    return load_tree(arrays, getattr(strategy, "prepared_types", ()))
+
+
+# -- segments ---------------------------------------------------------------------------------
+@dataclass(eq=False)
+class Segment:
+    """``prepare`` over the cases whose content digests are ``digests``; ``alive`` marks the
+    rows that are still cases of the memory."""
+
+    digests: list[str]
+    prepared: Any
+    alive: np.ndarray
+    file: str | None = None
+
+    @property
+    def rows(self) -> int:
+        return len(self.digests)
+
+    @property
+    def n_alive(self) -> int:
+        return int(self.alive.sum())
 
 
 class StrategyIndex:
-    """Segments (start, end, prepared) covering cases 0..n of one strategy."""
+    """The segments covering a memory's cases for one strategy, optionally saved in ``folder``."""
 
-    def __init__(self, strategy: Strategy, grow_share: float = 0.1, grow_min: int = 32):
+    def __init__(self, strategy: "Strategy", folder: str | Path | None = None,
+                 grow_share: float = 0.1, grow_min: int = 32):
         self.strategy = strategy
+        self.folder = Path(folder) if folder is not None else None
         self.grow_share = grow_share
         self.grow_min = grow_min
-        self.segments: list[tuple[int, int, Any]] = []
+        self.segments: list[Segment] = []
+        self.key = prepared_key(strategy)
+        self.loaded_from_disk = False     # the segments came from the folder, not ``prepare``
+        self._tried_load = False
+        self._synced: list[str] | None = None
 
-    def update(self, reps: Sequence[Representation]) -> list[tuple[int, int, Any]]:
-        """Bring the segments up to ``len(reps)`` cases (the same cases, maybe more at the end)."""
-        n = len(reps)
-        if self.segments and self.segments[-1][1] == n:
+    # -- keeping up with the cases -----------------------------------------------------------
+    def _alive_digests(self) -> list[str]:
+        return [d for s in self.segments for d, a in zip(s.digests, s.alive) if a]
+
+    def _limit(self, rows: int) -> int:
+        return max(self.grow_min, int(rows * self.grow_share))
+
+    def update(self, digests: Sequence[str], fetch: Fetch) -> list[Segment]:
+        """Bring the segments to cover exactly the cases whose digests are ``digests``, in order;
+        ``fetch(positions)`` gives those cases' representations when something must be prepared.
+        """
+        digests = list(digests)
+        if self._synced == digests:
             return self.segments
-        if self.segments and self.strategy.decomposable:
-            base = self.segments[0][1]
-            if 0 <= n - base <= max(self.grow_min, int(base * self.grow_share)):
-                self.segments = [self.segments[0], (base, n, self.strategy.prepare(reps[base:n]))]
-                return self.segments
-        self.segments = [(0, n, self.strategy.prepare(reps))]
+        if not self.segments and not self._tried_load:
+            self._tried_load = True
+            self.load()
+        changed = self._align(digests, fetch)
+        self._synced = digests
+        if changed:
+            self.save()
         return self.segments
+
+    def _align(self, digests: list[str], fetch: Fetch) -> bool:
+        if self._alive_digests() == digests:
+            return False
+        n = len(digests)
+        # keep the alive rows that still come in order; every other row becomes a tombstone
+        dead: list[tuple[Segment, int]] = []
+        p = 0
+        for seg in self.segments:
+            for r in np.nonzero(seg.alive)[0]:
+                if p < n and digests[p] == seg.digests[r]:
+                    p += 1
+                else:
+                    dead.append((seg, int(r)))
+        kept = p
+        if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0:
+            return self._rebuild(digests, fetch)
+        base = self.segments[0]
+        base_dead = sum(1 for s, _ in dead if s is base)
+        if base.rows - base.n_alive + base_dead > self._limit(base.rows):
+            return self._rebuild(digests, fetch)        # too many tombstones: compact
+        for seg, r in dead:
+            seg.alive = seg.alive.copy()
+            seg.alive[r] = False
+        base_alive = base.n_alive
+        if kept < n:  # new cases: one tail segment over every case after the base
+            if n - base_alive > self._limit(base_alive):
+                return self._rebuild(digests, fetch)
+            tail = digests[base_alive:]
+            prepared = self.strategy.prepare(fetch(range(base_alive, n)))
+            self.segments = [base, Segment(tail, prepared, np.ones(len(tail), bool))]
+        else:
+            self.segments = [s for s in self.segments if s.n_alive or s is base]
+        return True
+
+    def _rebuild(self, digests: list[str], fetch: Fetch) -> bool:
+        self.segments = [Segment(list(digests), self.strategy.prepare(fetch(range(len(digests)))),
+                                 np.ones(len(digests), bool))] if digests else []
+        return True
 
     def invalidate(self) -> None:
         """Forget every segment (cases were removed or changed): the next use prepares anew."""
         self.segments = []
+        self._synced = None
+        self._tried_load = True
 
-    def prepared(self, reps: Sequence[Representation]) -> Any:
-        """The index over all cases as one object (segments merged)."""
-        segments = self.update(reps)
-        if len(segments) > 1:
-            self.segments = segments = [(0, len(reps), self.strategy.prepare(reps))]
-        return segments[0][2]
+    def prepared(self, digests: Sequence[str], fetch: Fetch) -> Any:
+        """The index over all cases as one object (segments merged, tombstones dropped)."""
+        segments = self.update(digests, fetch)
+        if len(segments) != 1 or segments[0].n_alive != segments[0].rows:
+            self._rebuild(list(digests), fetch)
+            self.save()
+        return self.segments[0].prepared if self.segments else self.strategy.prepare([])
 
-    def scores(self, rep: Representation, reps: Sequence[Representation]) -> np.ndarray:
+    def scores(self, rep: "Representation", digests: Sequence[str], fetch: Fetch) -> np.ndarray:
         """The strategy's score of ``rep`` against every case, in case order."""
-        parts = [np.asarray(self.strategy.similarity(rep, prep), dtype=np.float64)
-                 for start, end, prep in self.update(reps) if end > start]
+        parts = []
+        for seg in self.update(digests, fetch):
+            s = np.asarray(self.strategy.similarity(rep, seg.prepared), dtype=np.float64)
+            if s.shape != (seg.rows,):  # a damaged saved segment: prepare everything again
+                log.warning("%s: a saved index segment gives %s scores for %d cases; rebuilding",
+                            self.strategy.name, s.shape, seg.rows)
+                self.invalidate()
+                self._rebuild(list(digests), fetch)
+                self._synced = list(digests)
+                self.save()
+                return self.scores(rep, digests, fetch)
+            parts.append(s[seg.alive])
         return np.concatenate(parts) if parts else np.zeros(0)
+
+    # -- on disk -----------------------------------------------------------------------------
+    @property
+    def listing_path(self) -> Path | None:
+        if self.folder is None:
+            return None
+        return self.folder / f"{_safe(self.strategy.name)}-{self.key}.json"
+
+    def _segment_name(self, seg: Segment) -> str:
+        h = hashlib.sha1(self.key.encode())
+        for d in seg.digests:
+            h.update(d.encode())
+        return f"{_safe(self.strategy.name)}-{h.hexdigest()[:20]}.npz"
+
+    def save(self) -> None:
+        """Write new segments and the listing (atomically); failures only cost speed later."""
+        if self.folder is None:
+            return
+        try:
+            self.folder.mkdir(parents=True, exist_ok=True)
+            for seg in self.segments:
+                name = self._segment_name(seg)
+                if seg.file != name or not (self.folder / name).is_file():
+                    _atomic_npz(self.folder / name, _save_arrays(self.strategy, seg.prepared))
+                    seg.file = name
+            listing = {"format": LISTING_FORMAT, "version": 1, "strategy": self.strategy.name,
+                       "key": self.key, "created": time.time(),
+                       "segments": [{"file": s.file, "digests": s.digests,
+                                     "dead": np.nonzero(~s.alive)[0].tolist()} for s in self.segments]}
+            assert self.listing_path is not None
+            _atomic_write(self.listing_path, json.dumps(listing).encode("utf-8"))
+            self._collect_garbage()
+        except (OSError, TypeError, ValueError) as exc:
+            log.info("%s: the prepared index is not saved (%s)", self.strategy.name, exc)
+
+    def load(self) -> bool:
+        """Segments from the listing, if it and every file it names are readable and match."""
+        path = self.listing_path
+        if path is None or not path.is_file():
+            return False
+        try:
+            doc = json.loads(path.read_text(encoding="utf-8"))
+            if doc.get("format") != LISTING_FORMAT or doc.get("key") != self.key:
+                return False
+            segments = []
+            for entry in doc["segments"]:
+                digests = [str(d) for d in entry["digests"]]
+                seg = Segment(digests, None, np.ones(len(digests), bool), entry["file"])
+                if self._segment_name(seg) != entry["file"]:
+                    return False
+                seg.alive[np.asarray(entry["dead"], dtype=np.int64)] = False
+                seg.prepared = _load_arrays(self.strategy, map_npz(self.folder / entry["file"]))  # type: ignore[operator]
+                segments.append(seg)
+        except (OSError, KeyError, TypeError, ValueError, IndexError, EOFError, zipfile.BadZipFile,
+                struct.error) as exc:
+            log.warning("%s: the saved index in %s is not usable (%s); it is prepared again",
+                        self.strategy.name, self.folder, exc)
+            return False
+        self.segments = segments
+        self.loaded_from_disk = True
+        return True
+
+    def _collect_garbage(self, min_age: float = 60.0) -> None:
+        """Delete this strategy's segment files that no listing names (older than a minute, so a
+        file another process has just written for its listing survives)."""
+        assert self.folder is not None
+        prefix = f"{_safe(self.strategy.name)}-"
+        named: set[str] = set()
+        for listing in self.folder.glob(f"{prefix}*.json"):
+            try:
+                named.update(s["file"] for s in json.loads(listing.read_text())["segments"])
+            except (OSError, ValueError, KeyError, TypeError):
+                continue
+        now = time.time()
+        for f in self.folder.glob(f"{prefix}*.npz"):
+            if f.name not in named:
+                try:
+                    if now - f.stat().st_mtime > min_age:
+                        f.unlink()
+                except OSError:
+                    pass
+
+
+def map_npz(path: Path) -> dict[str, np.ndarray]:
+    """The arrays of an uncompressed .npz (what ``np.savez`` writes), memory-mapped instead of
+    read: opening a saved index of hundreds of MB costs milliseconds, and only the pages a
+    query touches are read. The mapping is private (copy-on-write): the arrays are writable and
+    the file never changes. Object arrays are refused; a compressed member is read normally.
+
+    >>> import tempfile; d = tempfile.mkdtemp()
+    >>> np.savez(f"{d}/x.npz", a=np.arange(4.0), b=np.eye(2, dtype=np.uint8))
+    >>> m = map_npz(Path(d) / "x.npz"); m["a"].tolist(), m["b"].tolist()
+    ([0.0, 1.0, 2.0, 3.0], [[1, 0], [0, 1]])
+    """
+    from numpy.lib import format as npformat
+
+    out: dict[str, np.ndarray] = {}
+    with open(path, "rb") as fh, zipfile.ZipFile(fh) as zf:
+        size = os.fstat(fh.fileno()).st_size
+        mm = mmap.mmap(fh.fileno(), 0, flags=mmap.MAP_PRIVATE,
+                       prot=mmap.PROT_READ | mmap.PROT_WRITE) if size else None
+        for info in zf.infolist():
+            name = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
+            if info.compress_type != zipfile.ZIP_STORED or mm is None:
+                with zf.open(info) as member:
+                    out[name] = npformat.read_array(member, allow_pickle=False)
+                continue
+            head = mm[info.header_offset:info.header_offset + 30]
+            if len(head) != 30 or head[:4] != b"PK\x03\x04":
+                raise ValueError(f"{path.name}: damaged zip member {info.filename}")
+            name_len, extra_len = struct.unpack("<HH", head[26:30])
+            fh.seek(info.header_offset + 30 + name_len + extra_len)
+            version = npformat.read_magic(fh)
+            reader = npformat.read_array_header_1_0 if version == (1, 0) else npformat.read_array_header_2_0
+            shape, fortran, dtype = reader(fh)
+            if dtype.hasobject:
+                raise ValueError(f"{path.name}: {name} is an object array")
+            count = int(np.prod(shape, dtype=np.int64))
+            offset = fh.tell()
+            if offset + count * dtype.itemsize > size:
+                raise ValueError(f"{path.name}: {name} is truncated")
+            arr = np.frombuffer(mm, dtype=dtype, count=count, offset=offset)
+            out[name] = arr.reshape(shape, order="F" if fortran else "C")
+    return out
+
+
+def _safe(name: str) -> str:
+    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _atomic_npz(path: Path, arrays: Mapping[str, np.ndarray]) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".npz.tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **arrays)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

@@ -448,6 +448,7 @@ class FractalStrategy(StrategyBase):
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
                                                "salience")
+    prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = field(default_factory=lambda: [300, 180])
     levels: int = 7

@@ -70,6 +70,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("matcher", "ratio", "ransac_threshold", "min_verify",
                                                "score")
+    prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
     score: str = "normalised"
 
     def __post_init__(self) -> None:

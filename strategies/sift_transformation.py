@@ -59,6 +59,7 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     name: ClassVar[str] = "sift-transformation"
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels")
+    prepared_types: ClassVar[tuple[type, ...]] = (TransformationIndex,)   # saved beside the cache
     blur_levels: int = 7
     w_loc: float = 1.0
     w_ang: float = 1.0

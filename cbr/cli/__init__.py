@@ -44,6 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("library")
     _demo_args(p)
     p.add_argument("-k", type=int, default=1, help="how many cases (default 1)")
+    p.add_argument("--strategy", help="rank by this configured strategy alone")
     _config_arg(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
@@ -57,7 +58,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory", help="action model CSV (header line, then x,y[,...] rows)")
     _config_arg(p)
 
-    p = sub.add_parser("encode", help="precompute every strategy's representations (the cache)")
+    p = sub.add_parser("remove", help="remove a case from a library (its retained files too)")
+    p.add_argument("library")
+    p.add_argument("id", help="case id")
+    _config_arg(p)
+
+    p = sub.add_parser("relabel", help="change a case's label or metadata")
+    p.add_argument("library")
+    p.add_argument("id", help="case id")
+    p.add_argument("--label", help="the new label")
+    p.add_argument("--metadata", help="JSON object merged into the case's metadata (null removes a key)")
+    _config_arg(p)
+
+    p = sub.add_parser("encode", help="precompute every strategy's representations and index "
+                       "(the cache and .vcbr-index/)")
     p.add_argument("library")
     _config_arg(p)
 
@@ -98,6 +112,27 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--markdown", action="store_true", help="print the targets table as Markdown")
     p.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
+    p.add_argument("--serve", action="store_true", help="instead: cold start and a load run against "
+                   "`vcbr serve` (docs/serve.md)")
+    p.add_argument("--library", help="--serve: the library (default cases/tabletop; copied, never changed)")
+    _config_arg(p)
+    p.add_argument("--clients", type=int, default=4, help="--serve: concurrent retrieving clients")
+    p.add_argument("--retrieves", type=int, default=50, help="--serve: retrievals per client")
+    p.add_argument("--writers", type=int, default=2, help="--serve: concurrent retaining clients")
+    p.add_argument("--retains", type=int, default=20, help="--serve: retains per writer")
+
+    p = sub.add_parser("serve", help="serve a library over HTTP: retrieve, retain, explain, a page")
+    p.add_argument("library")
+    _config_arg(p)
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--token", help="require 'Authorization: Bearer TOKEN' on every request "
+                   "(default: $VCBR_TOKEN; none: no token)")
+    p.add_argument("--max-upload-mb", type=float, default=32.0, help="largest request body (default 32)")
+    p.add_argument("--max-pixels", type=int, default=40_000_000, help="largest image (default 40 MP)")
+    p.add_argument("--keep", type=int, default=128, help="recent retrievals kept for reuse, revise and "
+                   "explain (default 128)")
+    p.add_argument("--access-log", action="store_true", help="log every request")
 
     p = sub.add_parser("explain", help="draw why a case was retrieved")
     p.add_argument("library")
@@ -136,14 +171,16 @@ def _target(args: argparse.Namespace) -> Demonstration:
 def cmd_retrieve(args: argparse.Namespace) -> int:
     target = _target(args)
     memory = _open(args)
-    memory.encode_all()
-    retrieval = memory.retrieve(target, k=args.k)
+    retrieval = memory.retrieve(target, k=args.k, strategy=args.strategy)
     for note in retrieval.diagnostics:
         print(f"note: {note}", file=sys.stderr)
     if args.json:
         print(json.dumps(retrieval.to_dict(), indent=2))
         return 0
-    names = list(memory.strategies)
+    if retrieval.abstained:
+        print(f"abstained: {retrieval.abstain_reason}")
+        print("nearest cases (not an answer):")
+    names = [args.strategy] if args.strategy else list(memory.strategies)
     print(f"{'rank':>4}  {'case':<24} {'label':<16} {'score':>8}  " +
           "  ".join(f"{n:>19}" for n in names))
     for c in retrieval.candidates:
@@ -168,7 +205,32 @@ def cmd_retain(args: argparse.Namespace) -> int:
 def cmd_encode(args: argparse.Namespace) -> int:
     memory = _open(args)
     memory.encode_all()
-    print(f"{memory.name}: {len(memory)} cases encoded for {', '.join(memory.strategies)}")
+    memory.prepare_all()
+    print(f"{memory.name}: {len(memory)} cases encoded and indexed for {', '.join(memory.strategies)}")
+    return 0
+
+
+def cmd_remove(args: argparse.Namespace) -> int:
+    memory = _open(args)
+    case = memory.remove(args.id)
+    print(f"removed {case.id} ({case.label}); the library now holds {len(memory)} cases")
+    return 0
+
+
+def cmd_relabel(args: argparse.Namespace) -> int:
+    metadata = None
+    if args.metadata is not None:
+        try:
+            metadata = json.loads(args.metadata)
+        except json.JSONDecodeError as exc:
+            raise InputError(f"--metadata is not JSON: {exc.msg}") from None
+        if not isinstance(metadata, dict):
+            raise InputError("--metadata must be a JSON object")
+    if args.label is None and metadata is None:
+        raise InputError("give --label and/or --metadata")
+    memory = _open(args)
+    case = memory.relabel(args.id, label=args.label, metadata=metadata)
+    print(f"relabelled {case.id}: label {case.label}")
     return 0
 
 
@@ -236,8 +298,44 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _serve_extra() -> bool:
+    from cbr.service import EXTRA_HINT, missing_extra
+
+    if missing_extra() is not None:
+        print(EXTRA_HINT, file=sys.stderr)
+        return False
+    return True
+
+
+def cmd_serve(args: argparse.Namespace) -> int:
+    import os
+
+    if not _serve_extra():
+        return 2
+    from cbr.service.server import serve
+    from cbr.service.state import Limits
+
+    if not 0 <= args.port <= 65535:
+        raise InputError(f"--port must be 0..65535, not {args.port}")
+    if args.max_upload_mb <= 0 or args.max_pixels <= 0 or args.keep < 1:
+        raise InputError("--max-upload-mb, --max-pixels and --keep must be positive")
+    token = args.token if args.token is not None else os.environ.get("VCBR_TOKEN")
+    limits = Limits(max_body=int(args.max_upload_mb * 1024 * 1024), max_pixels=args.max_pixels)
+    return serve(args.library, args.config, args.host, args.port, token or None, limits, args.keep,
+                 args.access_log)
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     from cbr.bench.speed import run_bench
+
+    if args.serve:
+        if not _serve_extra():
+            return 2
+        from cbr.service.bench import run_serve_bench
+
+        return run_serve_bench(library=args.library, config=args.config, clients=args.clients,
+                               retrieves=args.retrieves, writers=args.writers, retains=args.retains,
+                               markdown=args.markdown)
 
     return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check)
 
@@ -270,9 +368,10 @@ def cmd_meta(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "encode": cmd_encode,
+COMMANDS = {"retrieve": cmd_retrieve, "retain": cmd_retain, "remove": cmd_remove,
+            "relabel": cmd_relabel, "encode": cmd_encode,
             "info": cmd_info, "evaluate": cmd_evaluate, "generate": cmd_generate,
-            "bench": cmd_bench, "explain": cmd_explain, "meta": cmd_meta}
+            "bench": cmd_bench, "explain": cmd_explain, "meta": cmd_meta, "serve": cmd_serve}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -31,7 +31,8 @@ def explain(memory, target: Demonstration, retrieval, out: Path, case_id: str | 
     notes: list[str] = []
     for name, strategy in memory.strategies.items():
         t_rep = retrieval.target_representations.get(name) or memory.encode(target, name)
-        c_rep = memory.representations(name)[memory.index_of(case.id)]
+        memory.index_of(case.id)                                # a case of this memory
+        c_rep = memory.encode(case, name)                       # its representation alone
         notes += strategy.diagnose(t_rep)
         for fig in strategy.explain(t_rep, c_rep, target, case):
             cv2.imwrite(str(out / fig.name), fig.image)

@@ -1,0 +1,150 @@
+"""Abstention: a target too far from every case is answered "abstained", not with a label.
+
+For each voting strategy the target's best raw score over the candidates is compared with a
+*calibration* of that strategy on the library itself: every case's own nearest-other-case score
+(its best score against the rest of the library, itself left out). If the target's best score is
+below the k-th lowest of those n scores, the strategy finds it novel, with
+
+    k = max(1, floor(alpha / m * (n + 1)))
+
+(m voting strategies). The memory abstains when any voting strategy finds the target novel, or
+when a strategy's best score is under its ``min_similarity`` (a raw floor per strategy, off by
+default). ``alpha`` is a rate chosen beforehand, not a threshold fitted to data: if a target is
+exchangeable with the library's cases, P(one strategy finds it novel) <= k / (n + 1), so the
+false-abstention rate is at most max(alpha, m / (n + 1)) (the union bound over the strategies;
+a library of six cases cannot do better than 1 / 7 per strategy). docs/serve.md reports the rate
+measured on demonstrations the calibration never saw, and on blank, noise and unrelated images.
+
+The calibration costs one scoring per case and strategy once; it is saved beside the prepared
+index (``.vcbr-index/<strategy>-<key>.calibration.json``, keyed like the index and by content
+digest). A retained case gets its own entry with one more scoring; the other cases' entries are
+not raised by it (their nearest case may now be the new one), which can only make abstaining
+slightly rarer; a removed case's entry is dropped.
+
+>>> threshold(np.array([0.2, 0.5, 0.4, 0.9]), alpha=0.05, voters=1)
+(0.2, 1)
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+log = logging.getLogger(__name__)
+CALIBRATION_FORMAT = "visual-cbr/calibration"
+
+
+@dataclass(frozen=True)
+class AbstainSpec:
+    """The ``abstain:`` section of a config (docs/configuration.md)."""
+
+    alpha: float = 0.01
+    strategies: tuple[str, ...] = ()              # voting strategies; empty: every configured one
+    min_similarity: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass
+class Verdict:
+    """Whether to abstain, why, and per strategy how typical the target's best score is
+    (``novelty``: (1 + #calibration scores <= it) / (n + 1), small = novel)."""
+
+    abstained: bool
+    reason: str
+    novelty: dict[str, float]
+
+
+def threshold(calibration: np.ndarray, alpha: float, voters: int) -> tuple[float, int]:
+    """The k-th lowest calibration score and k (see the module docstring)."""
+    c = np.sort(np.asarray(calibration, dtype=np.float64))
+    k = max(1, int(math.floor(alpha / max(1, voters) * (len(c) + 1))))
+    k = min(k, len(c))
+    return float(c[k - 1]), k
+
+
+def judge(best: Mapping[str, float], calibration: Mapping[str, np.ndarray],
+          spec: AbstainSpec) -> Verdict:
+    """The verdict for a target whose best raw score per voting strategy is ``best``."""
+    reasons: list[str] = []
+    novelty: dict[str, float] = {}
+    voters = [n for n in best if n in calibration and len(calibration[n])]
+    for name in best:
+        s = best[name]
+        floor = spec.min_similarity.get(name)
+        if floor is not None and not s >= floor:
+            reasons.append(f"{name}: best score {s:.3g} is under min_similarity {floor:g}")
+    for name in voters:
+        cal, s = np.asarray(calibration[name], dtype=np.float64), float(best[name])
+        novelty[name] = float((1 + np.count_nonzero(cal <= s)) / (len(cal) + 1))
+        thr, k = threshold(cal, spec.alpha, len(voters))
+        if s < thr:
+            which = "the lowest" if k == 1 else f"the {_ordinal(k)} lowest"
+            reasons.append(f"{name}: best score {s:.3g} is below {thr:.3g}, {which} of the "
+                           f"{len(cal)} cases' own nearest-case scores")
+    if reasons:
+        return Verdict(True, "too far from every case: " + "; ".join(reasons), novelty)
+    return Verdict(False, "", novelty)
+
+
+def _ordinal(k: int) -> str:
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
+
+
+class Calibration:
+    """Per strategy, each case's nearest-other-case score, by content digest."""
+
+    def __init__(self, name: str, key: str, folder: Path | None):
+        self.name = name
+        self.key = key
+        safe = "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
+        self.path = folder / f"{safe}-{key}.calibration.json" if folder is not None else None
+        self.by_digest: dict[str, float] = {}
+        self._loaded = False
+
+    def _load(self) -> None:
+        self._loaded = True
+        if self.path is None or not self.path.is_file():
+            return
+        try:
+            doc = json.loads(self.path.read_text(encoding="utf-8"))
+            if doc.get("format") == CALIBRATION_FORMAT and doc.get("key") == self.key:
+                self.by_digest = {str(d): float(s) for d, s in doc["scores"].items()}
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+            log.warning("%s: the abstention calibration %s is not usable (%s)", self.name, self.path, exc)
+
+    def scores(self, digests: Sequence[str],
+               nearest: Callable[[int], float], progress: Callable[[int], None] | None = None) -> np.ndarray:
+        """Every case's calibration score; missing ones computed by ``nearest(position)`` (the
+        best score of that case against all the others) and saved."""
+        if not self._loaded:
+            self._load()
+        missing = [i for i, d in enumerate(digests) if d not in self.by_digest]
+        if progress is not None and missing:
+            progress(len(missing))
+        for i in missing:
+            self.by_digest[digests[i]] = float(nearest(i))
+        if missing:
+            self._save()
+        return np.array([self.by_digest[d] for d in digests], dtype=np.float64)
+
+    def _save(self) -> None:
+        if self.path is None:
+            return
+        import os
+        import tempfile
+
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                json.dump({"format": CALIBRATION_FORMAT, "key": self.key, "scores": self.by_digest}, fh)
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, self.path)
+        except OSError as exc:
+            log.info("%s: the abstention calibration is not saved (%s)", self.name, exc)

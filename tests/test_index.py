@@ -1,0 +1,212 @@
+"""Prepared indexes saved beside the cache: identical scores after a reload, tombstones for
+removed cases, damaged files rebuilt; case maintenance (remove, relabel) and other processes'
+writes picked up."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.stats import rankdata
+
+from cbr import CaseMemory, Config, Demonstration
+from cbr.case import Case, VCBRError
+from cbr.datasets.tabletop import generate_library
+from cbr.fusion import ranks
+from cbr.library import load_library
+from cbr.segments import INDEX_DIR, dump_tree, load_tree, map_npz
+from tests.conftest import TOY_CONFIG, scene
+
+REPO = Path(__file__).resolve().parent.parent
+SMALL = Config.from_dict({"strategies": {"fractal": {"levels": 3, "min_block": 20},
+                                         "sift-matching": {}, "sift-transformation": {"blur_levels": 2}}})
+TOY = Config.from_dict(TOY_CONFIG)
+
+
+@pytest.fixture(scope="module")
+def libs(tmp_path_factory):
+    """A rendered library whose representations are cached (copied for each test), and other
+    demonstrations to use as targets and new cases."""
+    root = tmp_path_factory.mktemp("index")
+    template = generate_library(root / "template", participants=1, orientations=1,
+                                skills=["box-closing", "pouring"], show_progress=False)
+    CaseMemory.open(template, config=SMALL, show_progress=False).encode_all()
+    extra = generate_library(root / "extra", seed=3, participants=1, orientations=1,
+                             skills=["box-closing", "pouring"], show_progress=False)
+    return root, extra
+
+
+def _fresh_lib(root: Path, name: str) -> Path:
+    """A copy of the template library: cases and cached representations, no saved index."""
+    shutil.copytree(root / "template", root / name)
+    assert not (root / name / INDEX_DIR).exists()
+    return root / name
+
+
+def _target(extra: Path, skill: str = "pouring") -> Demonstration:
+    return Demonstration.from_paths(extra / f"{skill}/p1/a-1-initial.jpg", extra / f"{skill}/p1/a-1-final.jpg")
+
+
+@dataclass
+class Leaf:
+    a: np.ndarray
+    n: int
+
+
+@dataclass
+class Other:
+    a: np.ndarray
+
+
+def test_tree_round_trip_and_refusals(tmp_path):
+    obj = {"levels": [Leaf(np.arange(5, dtype=np.int32), 3), Leaf(np.zeros((2, 2)), 0)],
+           "shift": np.uint64(2 ** 63 + 5), "w": None, "t": (1.5, float("inf"))}
+    arrays = dump_tree(obj, (Leaf,))
+    np.savez(tmp_path / "x.npz", **arrays)
+    back = load_tree(map_npz(tmp_path / "x.npz"), (Leaf,))
+    assert isinstance(back["levels"][0], Leaf) and back["levels"][0].n == 3
+    assert back["levels"][0].a.dtype == np.int32 and back["levels"][0].a.tolist() == [0, 1, 2, 3, 4]
+    assert back["shift"] == np.uint64(2 ** 63 + 5) and isinstance(back["shift"], np.uint64)
+    assert back["t"] == (1.5, float("inf")) and back["w"] is None
+    back["levels"][0].a[0] = 9                      # private mapping: writable, file unchanged
+    assert map_npz(tmp_path / "x.npz")[next(iter(arrays))][0] == 0
+    with pytest.raises(TypeError, match="prepared_types"):
+        dump_tree([Other(np.zeros(1))], (Leaf,))
+    with pytest.raises(TypeError, match="object array"):
+        dump_tree({"x": np.array([object()])})
+    with pytest.raises(ValueError, match="prepared_types"):
+        load_tree(arrays, ())                        # a type the strategy did not list
+
+
+def test_ranks_match_scipy():
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        x = rng.integers(0, 4, int(rng.integers(1, 20))).astype(float)
+        assert np.array_equal(ranks(x), rankdata(-x, method="average"))
+
+
+def test_saved_index_gives_identical_scores_without_loading_representations(libs):
+    root, extra = libs
+    lib = _fresh_lib(root, "saved")
+    target = _target(extra)
+    first = CaseMemory.open(lib, config=SMALL)
+    want = first.scores(target)
+    files = sorted(p.name for p in (lib / INDEX_DIR).iterdir())
+    assert len([f for f in files if f.endswith(".npz")]) == 3 and len([f for f in files if f.endswith(".json")]) == 3
+    warm = CaseMemory.open(lib, config=SMALL)
+    got = warm.scores(target)
+    for name in SMALL.strategies:
+        assert warm._indexes[name].loaded_from_disk
+        np.testing.assert_array_equal(got[name], want[name])
+        assert all(r is None for r in warm._reprs[name])     # no case representation was read
+    # another parameter set gets its own index; the first one stays
+    other = Config.from_dict({"strategies": {"sift-matching": {"ratio": 0.7}}})
+    CaseMemory.open(lib, config=other).scores(target)
+    assert len(list((lib / INDEX_DIR).glob("sift-matching-*.json"))) == 2
+
+
+def test_retain_and_remove_update_the_index_and_scores_stay_exact(libs):
+    root, extra = libs
+    lib = _fresh_lib(root, "maintain")
+    target = _target(extra)
+    memory = CaseMemory.open(lib, config=SMALL)
+    memory.scores(target)
+    base = memory._indexes["fractal"].segments[0]
+    new = load_library(extra)[1][:2]
+    for case in new:
+        memory.retain(Case(case.initial, case.final, id=f"new/{case.id}", label=case.label))
+    assert (lib / "retained" / "new%2Fbox-closing%2Fp1%2Fa-1" / "initial.jpg").is_file()
+    memory.scores(target)                             # the two new cases: a tail segment
+    removed = memory.remove("new/box-closing/p1/a-1")
+    assert removed.label == "box-closing" and len(memory) == 7
+    assert not (lib / "retained" / "new%2Fbox-closing%2Fp1%2Fa-1").exists()
+    memory.remove(memory.cases[1].id)                 # a case of the first segment: a tombstone
+    got = memory.scores(target)
+    segs = memory._indexes["fractal"].segments
+    assert segs[0] is base and [(s.rows, s.n_alive) for s in segs] == [(6, 5), (2, 1)]
+    fresh = CaseMemory.from_cases(memory.cases, config=SMALL).scores(target)
+    for name in got:
+        np.testing.assert_allclose(got[name], fresh[name], rtol=1e-12)
+    # reopened: the tombstones were saved with the listing
+    again = CaseMemory.open(lib, config=SMALL)
+    assert [c.id for c in again.cases] == [c.id for c in memory.cases]
+    reloaded = again.scores(target)
+    assert again._indexes["fractal"].loaded_from_disk
+    for name in got:
+        np.testing.assert_allclose(reloaded[name], fresh[name], rtol=1e-12)
+    with pytest.raises(VCBRError, match="no case with id"):
+        memory.remove("nope")
+
+
+def test_damaged_index_files_are_rebuilt(libs):
+    root, extra = libs
+    lib = _fresh_lib(root, "damaged")
+    target = _target(extra)
+    want = CaseMemory.open(lib, config=SMALL).scores(target)
+    for f in (lib / INDEX_DIR).glob("fractal-*.npz"):
+        f.write_bytes(f.read_bytes()[:1000])           # truncated
+    for f in (lib / INDEX_DIR).glob("sift-matching-*.json"):
+        f.write_text("{not json")
+    for f in (lib / INDEX_DIR).glob("sift-transformation-*.json"):
+        doc = json.loads(f.read_text())
+        doc["segments"][0]["digests"] = doc["segments"][0]["digests"][:-1]   # of other cases
+        f.write_text(json.dumps(doc))
+    memory = CaseMemory.open(lib, config=SMALL)
+    got = memory.scores(target)
+    for name in want:
+        np.testing.assert_array_equal(got[name], want[name])
+    assert not any(memory._indexes[n].loaded_from_disk for n in ("fractal", "sift-matching"))
+    np.testing.assert_array_equal(CaseMemory.open(lib, config=SMALL).scores(target)["fractal"], want["fractal"])
+
+
+def test_relabel_and_other_processes_writes_are_picked_up(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    other = CaseMemory.open(toy_library, config=TOY)
+    target = Demonstration(scene(77, 140), scene(78, 60, shift=20))
+    assert memory.retrieve(target).best.case.label == "dark"
+    changed = other.relabel("dark/000", label="darker", metadata={"note": "checked", "skill": None})
+    assert changed.label == "darker" and changed.metadata == {"note": "checked"}
+    other.retain(Case(scene(5, 250), scene(6, 10), id="odd/1", label="odd"))
+    other.remove("bright/002")
+    assert memory.stale() and memory.refresh() and not memory.stale()
+    assert [c.id for c in memory.cases] == [c.id for c in other.cases] and len(memory) == 6
+    assert memory.case("dark/000").label == "darker"
+    best = memory.retrieve(Demonstration(scene(8, 250), scene(9, 10))).best
+    assert best.case.id == "odd/1"
+    with pytest.raises(VCBRError, match="reserved"):
+        memory.relabel("dark/000", metadata={"label": "x"})
+    with pytest.raises(VCBRError, match="non-empty"):
+        memory.relabel("dark/000", label=" ")
+    entry = next(e for e in __import__("yaml").safe_load((toy_library / "cases.yaml").read_text())["cases"]
+                 if e["id"] == "dark/000")
+    assert entry["label"] == "darker" and entry["note"] == "checked" and "skill" not in entry
+
+
+def _cli(*args) -> subprocess.CompletedProcess:
+    from tests.conftest import PLUGIN_DIR
+
+    env = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "cbr.cli", *map(str, args)], capture_output=True,
+                          text=True, cwd=REPO, env=env)
+
+
+def test_cli_remove_and_relabel(toy_library, tmp_path):
+    cfg = tmp_path / "toy.json"
+    cfg.write_text(json.dumps(TOY_CONFIG))    # JSON is YAML
+    out = _cli("relabel", toy_library, "dark/001", "--label", "dim", "--metadata", '{"checked": true}',
+               "--config", cfg)
+    assert out.returncode == 0, out.stderr
+    out = _cli("remove", toy_library, "bright/000", "--config", cfg)
+    assert out.returncode == 0 and "5 cases" in out.stdout, out.stderr
+    _, cases = load_library(toy_library)
+    assert [c.id for c in cases if c.label == "dim"] == ["dark/001"] and len(cases) == 5
+    for args in (("remove", toy_library, "bright/000"), ("relabel", toy_library, "dark/001"),
+                 ("relabel", toy_library, "dark/001", "--metadata", "[1]")):
+        bad = _cli(*args, "--config", cfg)
+        assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
