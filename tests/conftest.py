@@ -87,3 +87,11 @@ def write_library(root: Path, n_per_label: int = 3, name: str = "toy") -> Path:
 @pytest.fixture
 def toy_library(tmp_path: Path) -> Path:
     return write_library(tmp_path / "lib")
+
+
+@pytest.fixture(scope="session")
+def serve_template(tmp_path_factory):
+    """A small rendered library to serve (tests/serving.py), made once per session."""
+    from tests.serving import Template
+
+    return Template(tmp_path_factory.mktemp("serve"))

@@ -1,0 +1,106 @@
+"""The cases: list, read (with their images), retain, relabel, remove."""
+
+from __future__ import annotations
+
+import mimetypes
+from typing import Literal
+
+from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
+from fastapi.responses import FileResponse
+
+from cbr.case import Case
+from cbr.errors import InputError
+from cbr.service.errors import ServiceError
+from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
+from cbr.service.routers.common import case_out, json_field, read_upload, service, target_from
+
+router = APIRouter(tags=["cases"])
+
+
+@router.get("/cases", response_model=CaseListOut, summary="The cases, in library order")
+def list_cases(request: Request, offset: int = Query(0, ge=0), limit: int = Query(100, ge=1, le=1000),
+               label: str | None = Query(None, description="Only cases with this label")) -> CaseListOut:
+    with service(request).reading() as memory:
+        cases = [c for c in memory.cases if label is None or c.label == label]
+        return CaseListOut(total=len(cases), offset=offset, limit=limit,
+                           cases=[case_out(c) for c in cases[offset:offset + limit]])
+
+
+@router.post("/cases", response_model=CaseOut, status_code=201, summary="Retain a labelled demonstration")
+def add_case(request: Request, response: Response,
+                   initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
+                   final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
+                   label: str = Form(..., min_length=1),
+                   id: str | None = Form(None, description="Case id (default: retained/<n>)"),
+                   group: str | None = Form(None, description="Who demonstrated"),
+                   metadata: str | None = Form(None, description="A JSON object of free metadata")) -> CaseOut:
+    state = service(request)
+    target = target_from(read_upload(initial, "initial", state),
+                         read_upload(final, "final", state), state)
+    meta = json_field(metadata, "metadata") or {}
+    if not isinstance(meta, dict):
+        raise ServiceError(422, "field 'metadata': must be a JSON object")
+    if not label.strip():
+        raise ServiceError(422, "field 'label': must not be blank")
+    stored = _retain(state, target, label, id or None, group or None, meta)
+    response.headers["Location"] = case_out(stored).url
+    return case_out(stored)
+
+
+def _retain(state, target, label, case_id, group, meta) -> Case:
+    from cbr.retained import RESERVED_KEYS
+
+    bad = [k for k in meta if k in RESERVED_KEYS or str(k).startswith("_")]
+    if bad:
+        raise ServiceError(422, f"field 'metadata': key {bad[0]!r} is reserved")
+    with state.writing() as memory:
+        for attempt in range(20):
+            cid = case_id or _next_id(memory, attempt)
+            case = Case(target.initial, target.final, id=cid, label=label, group=group, metadata=meta)
+            try:
+                return memory.retain(case)
+            except InputError as exc:
+                if case_id is not None or "is a duplicate" not in str(exc):
+                    raise
+                memory.refresh()          # another process took that id: the next one
+        raise ServiceError(409, "could not find a free case id; give one")
+
+
+def _next_id(memory, attempt: int) -> str:
+    n = len(memory) + 1 + attempt
+    while f"retained/{n:05d}" in memory._index:
+        n += 1
+    return f"retained/{n:05d}"
+
+
+@router.get("/cases/{case_id:path}/images/{which}", summary="A case's image",
+            response_class=FileResponse, responses={200: {"content": {"image/*": {}}}})
+def case_image(request: Request, case_id: str, which: Literal["initial", "final"]) -> FileResponse:
+    with service(request).reading() as memory:
+        case = memory.case(case_id)
+        src = case.initial if which == "initial" else case.final
+    if src.path is None or not src.path.is_file():
+        raise ServiceError(404, f"case {case_id}: the {which} image is not a file")
+    kind = mimetypes.guess_type(src.path.name)[0] or "application/octet-stream"
+    return FileResponse(src.path, media_type=kind)
+
+
+@router.get("/cases/{case_id:path}", response_model=CaseOut, summary="One case")
+def get_case(request: Request, case_id: str) -> CaseOut:
+    with service(request).reading() as memory:
+        return case_out(memory.case(case_id))
+
+
+@router.patch("/cases/{case_id:path}", response_model=CaseOut, summary="Change a case's label or metadata")
+def patch_case(request: Request, case_id: str, patch: CasePatch) -> CaseOut:
+    if patch.label is None and patch.metadata is None:
+        raise ServiceError(422, "field 'label': give a label and/or metadata")
+    with service(request).writing() as memory:
+        return case_out(memory.relabel(case_id, label=patch.label, metadata=patch.metadata))
+
+
+@router.delete("/cases/{case_id:path}", response_model=DeletedOut, summary="Remove a case")
+def delete_case(request: Request, case_id: str) -> DeletedOut:
+    with service(request).writing() as memory:
+        removed = memory.remove(case_id)
+        return DeletedOut(removed=case_out(removed), cases=len(memory))

@@ -1,0 +1,69 @@
+"""GET /health and GET /info."""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+
+from fastapi import APIRouter, Request
+
+from cbr import __version__
+from cbr.segments import INDEX_DIR
+from cbr.service.models import (AbstainInfo, CacheInfo, ConfigInfo, HealthOut, IndexInfo, InfoOut,
+                                LimitsInfo, StrategyInfo)
+from cbr.service.routers.common import service
+
+router = APIRouter(tags=["info"])
+
+
+@router.get("/health", response_model=HealthOut, summary="Alive, and how many cases")
+def health(request: Request) -> HealthOut:
+    with service(request).reading() as memory:
+        return HealthOut(cases=len(memory))
+
+
+@router.get("/info", response_model=InfoOut, summary="The library, its strategies, config and cache")
+def info(request: Request) -> InfoOut:
+    state = service(request)
+    with state.reading() as memory:
+        strategies = []
+        for name, strategy in memory.strategies.items():
+            index = memory._indexes[name]
+            strategies.append(StrategyInfo(
+                name=name, version=str(getattr(strategy, "version", "1")),
+                params=_plain(strategy.get_params()),
+                index=IndexInfo(segments=len(index.segments), rows=sum(s.rows for s in index.segments),
+                                alive=sum(s.n_alive for s in index.segments),
+                                loaded_from_disk=index.loaded_from_disk)))
+        cfg = memory.config
+        abstain = None if cfg.abstain is None else AbstainInfo(
+            alpha=cfg.abstain.alpha, strategies=list(cfg.abstain.strategies or memory.strategies),
+            min_similarity=dict(cfg.abstain.min_similarity))
+        folder = memory.root / INDEX_DIR if memory.root is not None else None
+        files = [f for f in folder.iterdir() if f.is_file()] if folder is not None and folder.is_dir() else []
+        limits = state.limits
+        return InfoOut(
+            library=memory.name, path=str(memory.root) if memory.root else None, version=__version__,
+            cases=len(memory), labels=dict(sorted(Counter(c.label for c in memory.cases).items())),
+            strategies=strategies,
+            config=ConfigInfo(source=cfg.source, combine=cfg.combine.method,
+                              selector=cfg.selector.get("kind") if cfg.selector else None,
+                              reuse=cfg.reuse.get("method") if cfg.reuse else None, abstain=abstain),
+            cache=CacheInfo(path=None if memory.store.path == ":memory:" else memory.store.path,
+                            representations=memory.store.count(),
+                            index_dir=str(folder) if folder is not None else None,
+                            index_files=len(files), index_bytes=sum(f.stat().st_size for f in files)),
+            limits=LimitsInfo(max_body_bytes=limits.max_body, max_pixels=limits.max_pixels,
+                              max_k=limits.max_k, max_batch=limits.max_batch),
+            auth=state.token is not None, uptime_s=time.time() - state.started,
+            refreshes=state.refreshes)
+
+
+def _plain(value):
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if isinstance(value, (str, int, float, bool)) or value is None:
+        return value
+    return str(value)

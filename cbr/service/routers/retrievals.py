@@ -1,0 +1,171 @@
+"""Retrievals: retrieve one or several targets, then reuse, revise or explain a retrieval."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from fastapi import APIRouter, File, Form, Request, UploadFile
+from fastapi.responses import FileResponse
+
+from cbr.service.errors import ServiceError
+from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
+                                ReuseIn, ReuseOut, ReviseIn, ReviseOut)
+from cbr.service.routers.common import case_out, case_url, read_upload, service, target_from
+from cbr.service.state import Kept, ServiceState
+
+router = APIRouter(tags=["retrievals"])
+
+K_HELP = "How many cases (1..max_k)"
+STRATEGY_HELP = "Rank by this configured strategy alone"
+
+
+def _check_k(state: ServiceState, k: int) -> None:
+    if not 1 <= k <= state.limits.max_k:
+        raise ServiceError(422, f"field 'k': must be between 1 and {state.limits.max_k}, not {k}")
+
+
+def _retrieval_out(rid: str, kept: Kept) -> RetrievalOut:
+    r = kept.retrieval
+    cands = []
+    for c in r.candidates:
+        url = case_url(c.case.id)
+        cands.append(CandidateOut(rank=c.rank, id=c.case.id, label=c.case.label, score=c.score,
+                                  scores=c.scores, url=url,
+                                  images=ImagesOut(initial=f"{url}/images/initial", final=f"{url}/images/final")))
+    return RetrievalOut(retrieval_id=rid, label=r.label, abstained=r.abstained,
+                        abstain_reason=r.abstain_reason, novelty=r.novelty, k=kept.k,
+                        strategy=kept.strategy, candidates=cands, strategy_best=r.strategy_best,
+                        weights=r.weights, signals=r.signals, diagnostics=r.diagnostics)
+
+
+def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strategy: str | None,
+              names: tuple[str, str] = ("initial", "final")) -> RetrievalOut:
+    target = target_from(initial, final, state, names)
+    with state.reading() as memory:
+        if strategy is not None and strategy not in memory.strategies:
+            raise ServiceError(422, f"field 'strategy': {strategy!r} is not configured; configured: "
+                                    f"{', '.join(memory.strategies)}")
+        retrieval = memory.retrieve(target, k=k, strategy=strategy)
+    kept = Kept(target, retrieval, k, strategy)
+    return _retrieval_out(state.keep_retrieval(kept), kept)
+
+
+@router.post("/retrieve", response_model=RetrievalOut, summary="The k cases most similar to a demonstration")
+def retrieve(request: Request,
+             initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
+             final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
+             k: int = Form(3, description=K_HELP),
+             strategy: str | None = Form(None, description=STRATEGY_HELP)) -> RetrievalOut:
+    state = service(request)
+    _check_k(state, k)
+    return _retrieve(state, read_upload(initial, "initial", state), read_upload(final, "final", state),
+                     k, strategy or None)
+
+
+@router.post("/retrieve/batch", response_model=BatchOut,
+             summary="Several targets: repeat the fields initial and final, paired in order")
+def retrieve_batch(request: Request,
+                   initial: list[UploadFile] = File(..., description="Initial-state images, one per target"),
+                   final: list[UploadFile] = File(..., description="Final-state images, in the same order"),
+                   k: int = Form(3, description=K_HELP),
+                   strategy: str | None = Form(None, description=STRATEGY_HELP)) -> BatchOut:
+    state = service(request)
+    _check_k(state, k)
+    if len(initial) != len(final):
+        raise ServiceError(422, f"field 'final': {len(final)} final images for {len(initial)} initial ones")
+    if len(initial) > state.limits.max_batch:
+        raise ServiceError(413, f"field 'initial': {len(initial)} targets; at most {state.limits.max_batch} a batch")
+    out = []
+    for i, (a, b) in enumerate(zip(initial, final)):
+        out.append(_retrieve(state, read_upload(a, f"initial[{i}]", state),
+                             read_upload(b, f"final[{i}]", state), k, strategy or None,
+                             (f"initial[{i}]", f"final[{i}]")))
+    return BatchOut(results=out)
+
+
+def _kept(state: ServiceState, rid: str) -> Kept:
+    kept = state.kept(rid)
+    if kept is None:
+        raise ServiceError(404, f"no retrieval with id {rid!r} (unknown, or forgotten: the service keeps "
+                                f"the last {state.keep})")
+    return kept
+
+
+@router.get("/retrievals/{retrieval_id}", response_model=RetrievalOut, summary="A kept retrieval")
+def get_retrieval(request: Request, retrieval_id: str) -> RetrievalOut:
+    return _retrieval_out(retrieval_id, _kept(service(request), retrieval_id))
+
+
+@router.post("/reuse", response_model=ReuseOut, summary="A retrieved case's action model in the target's frame")
+def reuse(request: Request, body: ReuseIn) -> ReuseOut:
+    state = service(request)
+    kept = _kept(state, body.retrieval_id)
+    if body.rank > len(kept.retrieval.candidates):
+        raise ServiceError(422, f"field 'rank': the retrieval has {len(kept.retrieval.candidates)} candidates")
+    with state.reading() as memory:
+        plan = memory.reuse(kept.retrieval, kept.target, rank=body.rank)
+    return ReuseOut(retrieval_id=body.retrieval_id, rank=body.rank,
+                    case_id=kept.retrieval.candidates[body.rank - 1].case.id,
+                    trajectory=plan.trajectory.tolist(), transform=plan.transform.tolist(),
+                    inliers=int(plan.inliers), estimated=bool(plan.estimated), reason=plan.reason)
+
+
+@router.post("/revise", response_model=ReviseOut, summary="Say whether a retrieval was right; retain the target")
+def revise(request: Request, body: ReviseIn) -> ReviseOut:
+    state = service(request)
+    kept = _kept(state, body.retrieval_id)
+    if body.label is None and body.correct is None:
+        raise ServiceError(422, "field 'label': give the true label or correct")
+    if body.label is not None and not body.label.strip():
+        raise ServiceError(422, "field 'label': must not be blank")
+    if body.retain_as is not None and not body.retain_as.strip():
+        raise ServiceError(422, "field 'retain_as': must not be blank")
+    with state.writing() as memory:
+        correct = memory.revise(kept.target, kept.retrieval, label=body.label, correct=body.correct,
+                                retain_as=body.retain_as)
+        retained = case_out(memory.case(body.retain_as)) if body.retain_as is not None else None
+        records = len(memory.feedback())
+    return ReviseOut(retrieval_id=body.retrieval_id, correct=correct, feedback_records=records,
+                     retained=retained)
+
+
+@router.get("/retrievals/{retrieval_id}/explain", response_model=ExplainOut,
+            summary="Why the best case was retrieved: each strategy's figures and a page")
+def explain(request: Request, retrieval_id: str) -> ExplainOut:
+    from cbr.visualisation.explain import explain as draw
+
+    state = service(request)
+    kept = _kept(state, retrieval_id)
+    if not kept.retrieval.candidates:
+        raise ServiceError(404, "the retrieval has no candidate to explain")
+    case = kept.retrieval.best.case
+    out = state.explain_dir / retrieval_id
+    with state.explain_lock(retrieval_id):
+        manifest = out / "figures.json"
+        if not manifest.is_file():
+            with state.reading() as memory:
+                if case.id not in memory._index:
+                    raise ServiceError(404, f"case {case.id} was removed since the retrieval")
+                drawn = draw(memory, kept.target, kept.retrieval, out)
+            manifest.write_text(json.dumps([{"name": f.name, "caption": f.caption, "counts": f.counts}
+                                            for f in drawn]))
+        figures = json.loads(manifest.read_text())
+    base = f"/retrievals/{retrieval_id}/explain/files"
+    return ExplainOut(retrieval_id=retrieval_id, case_id=case.id, page=f"{base}/index.html",
+                      figures=[FigureOut(name=f["name"], caption=f["caption"], url=f"{base}/{f['name']}",
+                                         counts={k: int(v) for k, v in f["counts"].items()})
+                               for f in figures])
+
+
+@router.get("/retrievals/{retrieval_id}/explain/files/{name}", response_class=FileResponse,
+            summary="A file of an explanation (a PNG figure or index.html)")
+def explain_file(request: Request, retrieval_id: str, name: str) -> FileResponse:
+    state = service(request)
+    _kept(state, retrieval_id)
+    folder = state.explain_dir / retrieval_id
+    if "/" in name or name.startswith(".") or not (folder / name).is_file() or name == "figures.json":
+        raise ServiceError(404, f"no file {name!r} in the explanation (GET /retrievals/{retrieval_id}/explain first)")
+    kind = "text/html" if name.endswith(".html") else "image/png" if name.endswith(".png") else None
+    return FileResponse(Path(folder) / name, media_type=kind)
+

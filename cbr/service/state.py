@@ -1,0 +1,158 @@
+"""What a running service holds: one warm memory, its locks, the recent retrievals.
+
+Reads (retrieve, list, explain) hold a shared lock and run concurrently; writes (retain, remove,
+relabel, revise) hold the exclusive lock, one at a time, and go through the library's
+inter-process lock (cbr/retained.py) like ``vcbr retain``. Before every request the manifest is
+checked (one ``stat``): when another process changed it, the memory re-reads it under the
+exclusive lock. After every write and refresh the indexes and the abstention calibration are
+brought up to date before any read runs, so reads never change the memory.
+"""
+
+from __future__ import annotations
+
+import secrets
+import shutil
+import tempfile
+import threading
+import time
+from collections import OrderedDict
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator
+
+from cbr.case import Demonstration
+from cbr.memory import CaseMemory, Retrieval
+
+
+class RWLock:
+    """Many readers or one writer; a waiting writer keeps new readers out (no starvation)."""
+
+    def __init__(self) -> None:
+        self._cond = threading.Condition(threading.Lock())
+        self._readers = 0
+        self._writer = False
+        self._waiting = 0
+
+    @contextmanager
+    def read(self) -> Iterator[None]:
+        with self._cond:
+            while self._writer or self._waiting:
+                self._cond.wait()
+            self._readers += 1
+        try:
+            yield
+        finally:
+            with self._cond:
+                self._readers -= 1
+                if not self._readers:
+                    self._cond.notify_all()
+
+    @contextmanager
+    def write(self) -> Iterator[None]:
+        with self._cond:
+            self._waiting += 1
+            while self._writer or self._readers:
+                self._cond.wait()
+            self._waiting -= 1
+            self._writer = True
+        try:
+            yield
+        finally:
+            with self._cond:
+                self._writer = False
+                self._cond.notify_all()
+
+
+@dataclass
+class Limits:
+    """What one request may send (docs/serve.md)."""
+
+    max_body: int = 32 * 1024 * 1024        # bytes per request
+    max_pixels: int = 40_000_000            # per image
+    max_k: int = 1000
+    max_batch: int = 32
+
+
+@dataclass
+class Kept:
+    """A retrieval kept for reuse, revise and explain."""
+
+    target: Demonstration
+    retrieval: Retrieval
+    k: int
+    strategy: str | None
+    created: float = field(default_factory=time.time)
+
+
+class ServiceState:
+    def __init__(self, memory: CaseMemory, limits: Limits | None = None, token: str | None = None,
+                 keep: int = 128, explain_dir: Path | None = None):
+        self.memory = memory
+        self.limits = limits or Limits()
+        self.token = token or None
+        self.lock = RWLock()
+        self.keep = keep
+        self._kept: OrderedDict[str, Kept] = OrderedDict()
+        self._kept_lock = threading.Lock()
+        self._own_explain_dir = explain_dir is None
+        self.explain_dir = Path(explain_dir or tempfile.mkdtemp(prefix="vcbr-explain-"))
+        self._explain_locks: dict[str, threading.Lock] = {}
+        self.started = time.time()
+        self.refreshes = 0
+
+    # -- the memory --------------------------------------------------------------------------
+    def warm(self) -> None:
+        """Selector, reuse step, every index and the calibration ready (exclusive)."""
+        with self.lock.write():
+            self._ready()
+
+    def _ready(self) -> None:
+        self.memory.refresh()
+        _ = self.memory.selector, self.memory.reuser
+        self.memory.prepare_all()
+
+    @contextmanager
+    def reading(self) -> Iterator[CaseMemory]:
+        if self.memory.stale():
+            with self.lock.write():
+                if self.memory.stale():
+                    self._ready()
+                    self.refreshes += 1
+        with self.lock.read():
+            yield self.memory
+
+    @contextmanager
+    def writing(self) -> Iterator[CaseMemory]:
+        with self.lock.write():
+            self.memory.refresh()
+            try:
+                yield self.memory
+            finally:
+                self._ready()
+
+    # -- retrievals --------------------------------------------------------------------------
+    def keep_retrieval(self, kept: Kept) -> str:
+        rid = secrets.token_hex(8)
+        with self._kept_lock:
+            self._kept[rid] = kept
+            while len(self._kept) > self.keep:
+                old, _ = self._kept.popitem(last=False)
+                self._explain_locks.pop(old, None)
+                shutil.rmtree(self.explain_dir / old, ignore_errors=True)
+        return rid
+
+    def kept(self, rid: str) -> Kept | None:
+        with self._kept_lock:
+            found = self._kept.get(rid)
+            if found is not None:
+                self._kept.move_to_end(rid)
+            return found
+
+    def explain_lock(self, rid: str) -> threading.Lock:
+        with self._kept_lock:
+            return self._explain_locks.setdefault(rid, threading.Lock())
+
+    def close(self) -> None:
+        if self._own_explain_dir:
+            shutil.rmtree(self.explain_dir, ignore_errors=True)
