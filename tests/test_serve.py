@@ -377,3 +377,25 @@ def test_config_abstain_section_is_validated(tmp_path):
     path = tmp_path / "c.yaml"
     path.write_text(yaml.safe_dump({"strategies": {"sift-matching": {}}, "abstain": {"alpha": 0.2}}))
     assert Config.load(path).abstain.alpha == 0.2
+
+
+def test_load_run_loses_nothing_and_every_answer_is_well_formed(serve_template):
+    from cbr.service.bench import run_load
+
+    lib = serve_template.copy()
+    demos = [serve_template.target(s, k) for s in ("pouring", "box-closing") for k in ("a", "b", "novel")]
+    cases = [(si, sf, "pouring" if "pouring" in str(si) else "box-closing") for si, sf in demos]
+    with Server(lib, "--config", str(serve_template.config)) as server:
+        result = run_load(server.url, demos, cases, clients=4, retrieves=50, writers=2, retains=20)
+        assert result.errors == []
+        assert len(result.latencies["retrieve"]) == 200 and len(result.latencies["retain"]) == 40
+        want = {f"load/{w}/{i}" for w in range(2) for i in range(20)}
+        assert set(result.retained) == want
+        with Client(server.url) as client:
+            listed = {c["id"] for c in client.all_cases()}
+            assert want <= listed and len(listed) == 46 == client.health()["cases"]
+            info = client.info()["strategies"][0]["index"]
+            assert info["alive"] == 46                           # the index covers every case
+    on_disk = load_library(lib)[1]
+    assert {c.id for c in on_disk} == listed
+    assert {c.id: c.label for c in on_disk}["load/0/0"] == cases[0][2]
