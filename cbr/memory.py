@@ -407,7 +407,9 @@ class CaseMemory:
         if case.id in self._index:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written
-        reps = {name: s.encode(case) for name, s in self.strategies.items()}
+        # through the cache: a target retrieved before (the usual revise-then-retain) is not
+        # encoded again
+        reps = {name: self.cached_encode(s, [case])[0] for name, s in self.strategies.items()}
         if self.writer is not None:
             stored, on_disk = self.writer.retain(case)
             # the library as written: what other writers changed since we read it, and ours

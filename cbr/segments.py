@@ -2,11 +2,13 @@
 
 A segment is the strategy's ``prepare`` over a run of cases, identified by the cases' content
 digests, with an alive mask: a removed case is a tombstone (its row's scores are dropped), so a
-removal costs nothing, and a retain prepares only the new cases in a small tail segment. Scores
-are the segments' alive scores concatenated, which is exact when the strategy is
+removal costs nothing, and a retain prepares only the new cases, as a segment of their own.
+Scores are the segments' alive scores concatenated, which is exact when the strategy is
 ``decomposable`` (a case's score depends on that case alone); one that is not is always prepared
-whole. When the tail outgrows a tenth of the first segment, or tombstones reach a tenth of it,
-everything is prepared anew as one segment.
+whole. The newest two segments are merged while the older is no larger than the newer (a
+binary counter: at most 1 + log2(n) segments, and the first, big one is prepared again only
+when the cases after it are as many, i.e. after the library doubled); a segment whose
+tombstones pass a tenth of its rows (and ``grow_min``) is prepared again over its alive rows.
 
 With a folder (``.vcbr-index/`` beside the representation cache), every segment is saved as
 ``<strategy>-<key>.npz`` (numpy arrays only, read with ``allow_pickle=False``) where the key
@@ -243,23 +245,35 @@ class StrategyIndex:
         kept = p
         if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0:
             return self._rebuild(digests, fetch)
-        base = self.segments[0]
-        base_dead = sum(1 for s, _ in dead if s is base)
-        if base.rows - base.n_alive + base_dead > self._limit(base.rows):
-            return self._rebuild(digests, fetch)        # too many tombstones: compact
         for seg, r in dead:
             seg.alive = seg.alive.copy()
             seg.alive[r] = False
-        base_alive = base.n_alive
-        if kept < n:  # new cases: one tail segment over every case after the base
-            if n - base_alive > self._limit(base_alive):
-                return self._rebuild(digests, fetch)
-            tail = digests[base_alive:]
-            prepared = self.strategy.prepare(fetch(range(base_alive, n)))
-            self.segments = [base, Segment(tail, prepared, np.ones(len(tail), bool))]
-        else:
-            self.segments = [s for s in self.segments if s.n_alive or s is base]
+        segments: list[Segment] = []
+        pos = 0
+        for seg in self.segments:
+            alive = seg.n_alive
+            if alive == 0:
+                continue
+            if seg.rows - alive > self._limit(seg.rows):   # too many tombstones: that segment anew
+                seg = self._prepare(digests, fetch, pos, pos + alive)
+            segments.append(seg)
+            pos += alive
+        # new cases: a segment of their own, merged with the newest ones while the older is no
+        # larger than what it is merged with (a binary counter: at most 1 + log2(n) segments,
+        # each case prepared O(log n) times); the merge is prepared once, and the first segment
+        # only when what follows it outgrows it
+        if kept < n:
+            j, total = len(segments), n - kept
+            while j > 0 and segments[j - 1].n_alive <= total:
+                j -= 1
+                total += segments[j].n_alive
+            segments[j:] = [self._prepare(digests, fetch, n - total, n)]
+        self.segments = segments
         return True
+
+    def _prepare(self, digests: list[str], fetch: Fetch, start: int, end: int) -> Segment:
+        return Segment(list(digests[start:end]), self.strategy.prepare(fetch(range(start, end))),
+                       np.ones(end - start, bool))
 
     def _rebuild(self, digests: list[str], fetch: Fetch) -> bool:
         self.segments = [Segment(list(digests), self.strategy.prepare(fetch(range(len(digests)))),

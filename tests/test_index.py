@@ -210,3 +210,32 @@ def test_cli_remove_and_relabel(toy_library, tmp_path):
                  ("relabel", toy_library, "dark/001", "--metadata", "[1]")):
         bad = _cli(*args, "--config", cfg)
         assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+
+
+def test_retains_one_at_a_time_keep_few_segments_and_the_first_until_the_library_doubles(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    target = Demonstration(scene(77, 140), scene(78, 60, shift=20))
+    memory.scores(target)
+    index = memory._indexes["test-histogram"]
+    base = index.segments[0]
+    prepared_rows = []
+    original = index.strategy.prepare
+    index.strategy.prepare = lambda reps: prepared_rows.append(len(reps)) or original(reps)  # type: ignore[method-assign]
+    for i in range(5):
+        memory.retain(Case(scene(200 + i, 90), scene(300 + i, 200), id=f"more/{i}", label="more"))
+        got = memory.scores(target)["test-histogram"]
+        fresh = CaseMemory.from_cases(memory.cases, config=TOY).scores(target)["test-histogram"]
+        np.testing.assert_allclose(got, fresh, rtol=1e-12)
+        assert index.segments[0] is base                       # 6 cases: never prepared again
+        assert len(index.segments) <= 1 + int(np.log2(len(memory))) + 1
+    # sizes after 5 single retains: a binary counter, 4 + 1, each merge prepared once
+    assert [s.rows for s in index.segments] == [6, 4, 1]
+    assert prepared_rows == [1, 2, 1, 4, 1]
+    for i in range(5, 7):
+        memory.retain(Case(scene(200 + i, 90), scene(300 + i, 200), id=f"more/{i}", label="more"))
+        memory.scores(target)
+    assert [s.rows for s in index.segments] == [6, 4, 2, 1]
+    memory.retain(Case(scene(210, 90), scene(310, 200), id="more/8", label="more"))
+    got = memory.scores(target)["test-histogram"]
+    assert [s.rows for s in index.segments] == [14] and prepared_rows[-1] == 14   # they outgrew it
+    np.testing.assert_allclose(got, CaseMemory.from_cases(memory.cases, config=TOY).scores(target)["test-histogram"])

@@ -114,7 +114,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
     p.add_argument("--serve", action="store_true", help="instead: cold start and a load run against "
                    "`vcbr serve` (docs/serve.md)")
-    p.add_argument("--library", help="--serve: the library (default cases/tabletop; copied, never changed)")
+    p.add_argument("--abstain", action="store_true", help="instead: how often the memory abstains on "
+                   "held-out demonstrations and on unrelated images (docs/serve.md)")
+    p.add_argument("--library", help="--serve, --abstain: the library (default cases/tabletop; --serve "
+                   "copies it, never changes it)")
     _config_arg(p)
     p.add_argument("--clients", type=int, default=4, help="--serve: concurrent retrieving clients")
     p.add_argument("--retrieves", type=int, default=50, help="--serve: retrievals per client")
@@ -328,6 +331,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from cbr.bench.speed import run_bench
 
+    if args.abstain:
+        from cbr.bench.abstain import run_abstain_report
+
+        return run_abstain_report(args.library or "cases/tabletop", args.config, markdown=args.markdown)
     if args.serve:
         if not _serve_extra():
             return 2

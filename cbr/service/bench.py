@@ -28,6 +28,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
+import httpx
+
 from cbr.service.client import Client, ServiceError
 
 RETRIEVAL_KEYS = {"retrieval_id", "label", "abstained", "abstain_reason", "candidates", "novelty"}
@@ -95,8 +97,8 @@ def run_load(url: str, targets: Sequence[tuple[Any, Any]], cases: Sequence[tuple
                 t = time.perf_counter()
                 try:
                     doc = client.retrieve(si, sf, k=k)
-                except (ServiceError, OSError) as exc:
-                    fail(f"retrieve: {exc}")
+                except (ServiceError, OSError, httpx.HTTPError) as exc:
+                    fail(f"retrieve: {type(exc).__name__}: {exc}")
                     continue
                 record("retrieve", time.perf_counter() - t)
                 problem = _check_retrieval(doc, k)
@@ -112,8 +114,8 @@ def run_load(url: str, targets: Sequence[tuple[Any, Any]], cases: Sequence[tuple
                 t = time.perf_counter()
                 try:
                     doc = client.add_case(si, sf, label=label, id=cid)
-                except (ServiceError, OSError) as exc:
-                    fail(f"retain {cid}: {exc}")
+                except (ServiceError, OSError, httpx.HTTPError) as exc:
+                    fail(f"retain {cid}: {type(exc).__name__}: {exc}")
                     continue
                 record("retain", time.perf_counter() - t)
                 if doc.get("id") != cid or doc.get("label") != label:
@@ -179,8 +181,6 @@ def default_library() -> Path:
 def run_serve_bench(library: str | Path | None = None, config: str | Path | None = None,
                     clients: int = 4, retrieves: int = 50, writers: int = 2, retains: int = 20,
                     markdown: bool = False, repeat_cold: int = 3) -> int:
-    import httpx
-
     from cbr.datasets.tabletop import generate_library
     from cbr.library import load_library
     from cbr.segments import INDEX_DIR
