@@ -411,10 +411,12 @@ class CaseMemory:
         # encoded again
         reps = {name: self.cached_encode(s, [case])[0] for name, s in self.strategies.items()}
         if self.writer is not None:
-            stored, on_disk = self.writer.retain(case)
+            with self.writer.lock:          # reentrant: the manifest as written, before anyone else
+                stored, on_disk = self.writer.retain(case)
+                sig = _signature(self.root / MANIFEST)  # type: ignore[operator]
             # the library as written: what other writers changed since we read it, and ours
             self._reconcile(list(on_disk) + [stored])
-            self._manifest_sig = None       # re-read on the next refresh (cheap, and exact)
+            self._manifest_sig = sig
             i = self._index[stored.id]
         else:
             stored = case
@@ -430,9 +432,11 @@ class CaseMemory:
         (cbr/segments.py). Returns the removed case."""
         case = self.case(case_id)
         if self.writer is not None:
-            removed, on_disk = self.writer.remove(case_id)
+            with self.writer.lock:
+                removed, on_disk = self.writer.remove(case_id)
+                sig = _signature(self.root / MANIFEST)  # type: ignore[operator]
             self._reconcile(on_disk)
-            self._manifest_sig = None
+            self._manifest_sig = sig
             return removed
         self._reconcile([c for c in self.cases if c.id != case_id])
         return case
@@ -446,9 +450,11 @@ class CaseMemory:
         if label is None and metadata is None:
             raise InputError("relabel needs a label or metadata")
         if self.writer is not None:
-            changed, on_disk = self.writer.relabel(case_id, label, metadata)
+            with self.writer.lock:
+                changed, on_disk = self.writer.relabel(case_id, label, metadata)
+                sig = _signature(self.root / MANIFEST)  # type: ignore[operator]
             self._reconcile(on_disk)
-            self._manifest_sig = None
+            self._manifest_sig = sig
             return self.case(changed.id)
         from cbr.retained import relabelled
 
