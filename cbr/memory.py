@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import logging
 import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -356,7 +357,7 @@ class CaseMemory:
         if not self.cases:
             raise InputError(f"the case memory {self.name} is empty: retain a case first")
         names = [strategy] if strategy is not None else list(self.strategies)
-        reps = {n: self.encode(target, n) for n in names}
+        reps = self._encode_target(target, names)
         raw = {n: self.similarity(n, reps[n]) for n in names}
         idx = np.arange(len(self.cases)) if candidates is None else \
             np.array([self.index_of(c) for c in candidates], dtype=np.int64)
@@ -383,6 +384,17 @@ class CaseMemory:
             retrieval.abstained, retrieval.abstain_reason = verdict.abstained, verdict.reason
             retrieval.novelty = verdict.novelty
         return retrieval
+
+    def _encode_target(self, target: Demonstration, names: Sequence[str]) -> dict[str, Representation]:
+        """The target's representation for each strategy; the encodings run side by side (numpy
+        and OpenCV release the GIL: a cold command-line retrieval waits for the slowest one, not
+        for their sum)."""
+        if len(names) < 2 or (os.cpu_count() or 1) < 2:
+            return {n: self.encode(target, n) for n in names}
+        target.load()
+        with ThreadPoolExecutor(max_workers=min(len(names), os.cpu_count() or 1)) as pool:
+            futures = {n: pool.submit(self.encode, target, n) for n in names}
+            return {n: futures[n].result() for n in names}
 
     def weights_for(self, target: Demonstration, scores: dict[str, np.ndarray],
                     candidates: np.ndarray) -> tuple[dict[str, float] | None, dict[str, float]]:

@@ -399,3 +399,27 @@ def test_load_run_loses_nothing_and_every_answer_is_well_formed(serve_template):
     on_disk = load_library(lib)[1]
     assert {c.id for c in on_disk} == listed
     assert {c.id: c.label for c in on_disk}["load/0/0"] == cases[0][2]
+
+
+def test_api_and_cli_abstain_on_a_blank_target_and_answer_a_real_one(serve_template, tmp_path):
+    from cbr import CaseMemory, Demonstration
+
+    lib = serve_template.copy()
+    memory = CaseMemory.open(lib, config=serve_template.config, show_progress=False)
+    r = memory.retrieve(Demonstration(blank(), blank()), k=2)
+    assert r.abstained and r.label is None and "sift-matching: best score 0" in r.abstain_reason
+    assert r.to_dict()["abstained"] is True and r.to_dict()["label"] is None
+    real = memory.retrieve(Demonstration.from_paths(*serve_template.target("pouring", "b")))
+    assert not real.abstained and real.label == "pouring" and real.abstain_reason == ""
+    for name, img in (("si.png", blank()), ("sf.png", blank())):
+        cv2.imwrite(str(tmp_path / name), img)
+    args = ("retrieve", str(lib), "--initial", str(tmp_path / "si.png"), "--final", str(tmp_path / "sf.png"),
+            "--config", str(serve_template.config), "-k", "2")
+    table = _cli(*args)
+    assert table.returncode == 0 and table.stdout.splitlines()[0].startswith("abstained: too far from every case")
+    doc = json.loads(_cli(*args, "--json").stdout)
+    assert doc["abstained"] is True and doc["label"] is None and len(doc["candidates"]) == 2
+    si, sf = serve_template.target("pouring", "b")
+    ok = json.loads(_cli("retrieve", str(lib), "--initial", str(si), "--final", str(sf), "--config",
+                         str(serve_template.config), "--json").stdout)
+    assert ok["abstained"] is False and ok["label"] == "pouring"
