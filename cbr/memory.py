@@ -419,9 +419,10 @@ class CaseMemory:
         if case.id in self._index:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written
-        # through the cache: a target retrieved before (the usual revise-then-retain) is not
-        # encoded again
-        reps = {name: self.cached_encode(s, [case])[0] for name, s in self.strategies.items()}
+        # a target retrieved before (the usual revise-then-retain) is not encoded again
+        key = (TARGET_KEY, case.digest())
+        reps = {name: self.store.get_many(s, [key]).get(key) or s.encode(case)
+                for name, s in self.strategies.items()}
         if self.writer is not None:
             with self.writer.lock:          # reentrant: the manifest as written, before anyone else
                 stored, on_disk = self.writer.retain(case)
