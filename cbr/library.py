@@ -174,11 +174,16 @@ def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[st
 
 def case_entry(case: Case, root: Path) -> dict[str, Any]:
     """The manifest entry of a case whose files lie inside ``root``."""
+    real_root = _realpath(str(root))
+
     def rel(src: ImageSource, key: str) -> str:
         if src.path is None:
             raise InputError(f"case {case.id}: field '{key}': an in-memory image must be written "
                             "to the library before the manifest can be saved")
-        return Path(os.path.relpath(src.path.resolve(), root.resolve())).as_posix()
+        path = str(src.path)
+        if not (os.path.isabs(path) and path.startswith(real_root + os.sep)):
+            path = os.path.realpath(path)   # a path load_library made is resolved already
+        return Path(os.path.relpath(path, real_root)).as_posix()
 
     entry: dict[str, Any] = {"id": case.id, "label": case.label,
                              "initial": rel(case.initial, "initial"),
@@ -198,6 +203,15 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
         entry["parameters"] = dict(case.parameters)
     entry.update({k: v for k, v in case.metadata.items() if not k.startswith("_")})
     return entry
+
+
+def _realpath(path: str, _cache: dict[str, str] = {}) -> str:  # noqa: B006 - a deliberate cache
+    """``os.path.realpath`` of a library folder, remembered (a manifest write relativises every
+    case's two paths against it)."""
+    key = os.path.abspath(path)           # a relative root means what the cwd says now
+    if key not in _cache or not os.path.isdir(_cache[key]):
+        _cache[key] = os.path.realpath(key)
+    return _cache[key]
 
 
 def write_manifest(root: Path, name: str, entries: list[dict[str, Any]]) -> None:

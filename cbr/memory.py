@@ -319,6 +319,17 @@ class CaseMemory:
             bar.close()
         return out[np.isfinite(out)]
 
+    def prepare_case(self, demonstration: Demonstration) -> None:
+        """Do ahead what retaining ``demonstration`` will need, without changing the cases: its
+        representations (cached as a target's) and, with abstention on, its calibration score
+        (its best score against the cases now). A server does this under its shared lock, so
+        the exclusive part of a retain stays short."""
+        reps = self._encode_target(demonstration, list(self.strategies))
+        if self.config.abstain is not None and self.cases:
+            digest = demonstration.digest()
+            for name, rep in reps.items():
+                self._calibration[name].put(digest, float(np.max(self.similarity(name, rep))))
+
     def encode(self, demonstration: Demonstration, name: str) -> Representation:
         """One demonstration's representation, cached by image content."""
         if isinstance(demonstration, Case) and demonstration.id in self._index \
@@ -420,7 +431,8 @@ class CaseMemory:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written
         # a target retrieved before (the usual revise-then-retain) is not encoded again
-        key = (TARGET_KEY, case.digest())
+        before = case.digest()
+        key = (TARGET_KEY, before)
         reps = {name: self.store.get_many(s, [key]).get(key) or s.encode(case)
                 for name, s in self.strategies.items()}
         if self.writer is not None:
@@ -437,6 +449,7 @@ class CaseMemory:
         for name, rep in reps.items():
             self._reprs[name][i] = rep
             self.store.put_many(self.strategies[name], [(stored.id, stored.digest(), rep)])
+            self._calibration[name].alias(before, stored.digest())   # a score prepare_case made
         return stored
 
     def remove(self, case_id: str) -> Case:

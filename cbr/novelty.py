@@ -106,6 +106,24 @@ class Calibration:
         self.path = folder / f"{safe}-{key}.calibration.json" if folder is not None else None
         self.by_digest: dict[str, float] = {}
         self._loaded = False
+        self._dirty = False
+
+    def put(self, digest: str, score: float) -> None:
+        """A case's score computed ahead (before it joins the memory); saved with the next."""
+        if not self._loaded:
+            self._load()
+        if digest not in self.by_digest:
+            self.by_digest[digest] = float(score)
+            self._dirty = True
+
+    def alias(self, digest: str, other: str) -> None:
+        """The case whose content digest was ``digest`` is now stored as ``other`` (its image
+        files, written, hash otherwise than its arrays did)."""
+        if not self._loaded:
+            self._load()
+        if digest in self.by_digest and other not in self.by_digest:
+            self.by_digest[other] = self.by_digest[digest]
+            self._dirty = True
 
     def _load(self) -> None:
         self._loaded = True
@@ -129,7 +147,8 @@ class Calibration:
             progress(len(missing))
         for i in missing:
             self.by_digest[digests[i]] = float(nearest(i))
-        if missing:
+        if missing or self._dirty:
+            self._dirty = False
             self._save()
         return np.array([self.by_digest[d] for d in digests], dtype=np.float64)
 

@@ -239,3 +239,23 @@ def test_retains_one_at_a_time_keep_few_segments_and_the_first_until_the_library
     got = memory.scores(target)["test-histogram"]
     assert [s.rows for s in index.segments] == [14] and prepared_rows[-1] == 14   # they outgrew it
     np.testing.assert_allclose(got, CaseMemory.from_cases(memory.cases, config=TOY).scores(target)["test-histogram"])
+
+
+def test_prepare_case_does_the_retains_encoding_and_calibration_ahead(toy_library):
+    config = Config.from_dict({**TOY_CONFIG, "abstain": {"alpha": 0.2}})
+    memory = CaseMemory.open(toy_library, config=config)
+    memory.prepare_all()
+    new = Case(scene(5, 250), scene(6, 10), id="odd/1", label="odd")
+    memory.prepare_case(new)
+    expected = float(np.max(memory.similarity("test-histogram", memory.encode(new, "test-histogram"))))
+    strategy = memory.strategies["test-histogram"]
+    calls = {"encode": 0, "similarity": 0}
+    enc, sim = strategy.encode, strategy.similarity
+    strategy.encode = lambda d: calls.__setitem__("encode", calls["encode"] + 1) or enc(d)  # type: ignore[method-assign]
+    strategy.similarity = lambda r, p: calls.__setitem__("similarity", calls["similarity"] + 1) or sim(r, p)  # type: ignore[method-assign]
+    memory.retain(new)
+    calibration = memory.calibration("test-histogram")
+    assert calls == {"encode": 0, "similarity": 0}        # nothing left to do after the write
+    assert len(calibration) == 7 and expected in calibration.tolist()
+    saved = json.loads(next((toy_library / INDEX_DIR).glob("*.calibration.json")).read_text())
+    assert saved["scores"][memory.case("odd/1").digest()] == expected   # under the stored files' digest

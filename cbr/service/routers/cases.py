@@ -54,8 +54,7 @@ def _retain(state, target, label, case_id, group, meta) -> Case:
     if bad:
         raise ServiceError(422, f"field 'metadata': key {bad[0]!r} is reserved")
     with state.reading() as memory:     # encoded while other reads go on, not under the write lock
-        for strategy in memory.strategies.values():
-            memory.cached_encode(strategy, [target])
+        memory.prepare_case(target)
     with state.writing() as memory:
         for attempt in range(20):
             cid = case_id or _next_id(memory, attempt)

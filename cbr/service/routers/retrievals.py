@@ -121,6 +121,9 @@ def revise(request: Request, body: ReviseIn) -> ReviseOut:
         raise ServiceError(422, "field 'label': must not be blank")
     if body.retain_as is not None and not body.retain_as.strip():
         raise ServiceError(422, "field 'retain_as': must not be blank")
+    if body.retain_as is not None:
+        with state.reading() as memory:
+            memory.prepare_case(kept.target)
     with state.writing() as memory:
         correct = memory.revise(kept.target, kept.retrieval, label=body.label, correct=body.correct,
                                 retain_as=body.retain_as)
