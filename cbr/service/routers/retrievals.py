@@ -47,6 +47,7 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
             raise ServiceError(422, f"field 'strategy': {strategy!r} is not configured; configured: "
                                     f"{', '.join(memory.strategies)}")
         retrieval = memory.retrieve(target, k=k, strategy=strategy)
+    retrieval.target_representations = {}   # ~1 MB each; the store has them if explain needs them
     kept = Kept(target, retrieval, k, strategy)
     return _retrieval_out(state.keep_retrieval(kept), kept)
 
