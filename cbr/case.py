@@ -31,8 +31,8 @@ import numpy as np  # noqa: E402
 
 from cbr.errors import InputError, VCBRError
 
-__all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "read_image", "to_grey",
-           "to_working_size"]
+__all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "decode_image", "read_image",
+           "to_grey", "to_working_size"]
 
 
 class ImageSource:
@@ -126,13 +126,20 @@ def _read_bytes(path: Path) -> bytes:
 
 def read_image(path: Path) -> np.ndarray:
     """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot."""
-    data = _read_bytes(path)
+    return decode_image(_read_bytes(path), str(path))
+
+
+def decode_image(data: bytes, what: str = "image") -> np.ndarray:
+    """Decode encoded image bytes (PNG, JPEG, ... as read from a file or an upload) to a uint8
+    BGR or grey array, refusing more than ``MAX_IMAGE_PIXELS`` before decoding; a clear error
+    if they do not decode."""
+    data = bytes(data)
     size = image_size(data)
     if size is None:
-        raise InputError(f"cannot decode image: {path} (not a PNG, JPEG, BMP, WebP, TIFF, PNM, PFM, "
+        raise InputError(f"cannot decode image: {what} (not a PNG, JPEG, BMP, WebP, TIFF, PNM, PFM, "
                          "Sun raster or GIF file whose header states its size)")
     if size[0] * size[1] > MAX_IMAGE_PIXELS:
-        raise InputError(f"image {path} is {size[0]} x {size[1]} px, more than the limit of "
+        raise InputError(f"image {what} is {size[0]} x {size[1]} px, more than the limit of "
                          f"{MAX_IMAGE_PIXELS} pixels (VCBR_MAX_IMAGE_PIXELS)")
     try:
         with _quiet_stderr():   # libpng and libjpeg print their own complaints on fd 2
@@ -140,7 +147,7 @@ def read_image(path: Path) -> np.ndarray:
     except cv2.error:
         img = None
     if img is None or img.ndim not in (2, 3) or img.size == 0:
-        raise InputError(f"cannot decode image: {path}")
+        raise InputError(f"cannot decode image: {what}")
     if img.dtype != np.uint8:
         img = cv2.convertScaleAbs(img, alpha=255.0 / max(1, int(img.max())))
     return _check_array(img)

@@ -53,6 +53,15 @@ def read_trajectory(path: Path) -> np.ndarray:
     try:
         if path.stat().st_size > MAX_TRAJECTORY_BYTES:
             raise InputError(f"trajectory {path} is larger than {MAX_TRAJECTORY_BYTES} bytes")
+        try:  # the plain case parsed directly (np.loadtxt costs ~1 ms a file: a library's open)
+            rows = [[float(v) for v in line.split(",")]
+                    for line in path.read_text(encoding="utf-8").splitlines()[1:] if line.strip()]
+            if rows and len({len(r) for r in rows}) == 1 and len(rows[0]) >= 2:
+                arr = np.array(rows, dtype=np.float64)
+                if np.isfinite(arr).all():
+                    return arr
+        except (ValueError, UnicodeDecodeError):
+            pass
         with warnings.catch_warnings():   # "input contained no data": said below, once
             warnings.simplefilter("ignore")
             arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, encoding="utf-8")
@@ -105,7 +114,9 @@ def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None
     np.savetxt(path, traj, delimiter=",", header=",".join(cols), comments="", fmt="%.4f")
 
 
-def _inside(root: Path, rel: Any, where: str) -> Path:
+def _inside(root: Path, rel: Any, where: str, real: dict[str, str] | None = None) -> Path:
+    """``root / rel`` with every symlink resolved, refused if it leaves ``root``. ``real``
+    caches resolved folders across the calls of one load (most cases share folders)."""
     if not isinstance(rel, str) or not rel:
         raise InputError(f"{where}: must be a relative path string")
     if os.path.isabs(rel):
@@ -217,6 +228,7 @@ def parse_cases(root: Path, entries: list[Any], check_images: bool = True) -> li
     """Cases from manifest entries; every problem raises ``InputError`` naming case and field."""
     cases: list[Case] = []
     seen: set[str] = set()
+    real: dict[str, str] = {}
     for i, entry in enumerate(entries):
         case = case_from_entry(root, entry, i, check_images)
         if case.id in seen:
@@ -237,13 +249,27 @@ def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[st
     return str(doc.get("name") or root.name), parse_cases(root, doc["cases"], check_images)
 
 
+def _realpath(path: str, _cache: dict[str, str] = {}) -> str:  # noqa: B006 - a deliberate cache
+    """``os.path.realpath`` of a library folder, remembered (a manifest write relativises every
+    case's two paths against it)."""
+    key = os.path.abspath(path)           # a relative root means what the cwd says now
+    if key not in _cache or not os.path.isdir(_cache[key]):
+        _cache[key] = os.path.realpath(key)
+    return _cache[key]
+
+
 def case_entry(case: Case, root: Path) -> dict[str, Any]:
     """The manifest entry of a case whose files lie inside ``root``."""
+    real_root = _realpath(str(root))
+
     def rel(src: ImageSource, key: str) -> str:
         if src.path is None:
             raise InputError(f"case {case.id}: field '{key}': an in-memory image must be written "
                             "to the library before the manifest can be saved")
-        return Path(os.path.relpath(src.path.resolve(), root.resolve())).as_posix()
+        path = str(src.path)
+        if not (os.path.isabs(path) and path.startswith(real_root + os.sep)):
+            path = os.path.realpath(path)   # a path load_library made is resolved already
+        return Path(os.path.relpath(path, real_root)).as_posix()
 
     entry: dict[str, Any] = {"id": case.id, "label": case.label,
                              "initial": rel(case.initial, "initial"),

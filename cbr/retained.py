@@ -35,7 +35,7 @@ from filelock import FileLock, Timeout
 
 from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
-from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, read_manifest,
+from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, plain, read_manifest,
                          write_manifest, write_trajectory)
 
 LOCK_NAME = ".vcbr.lock"
@@ -140,19 +140,34 @@ class LibraryWriter:
         return stored
 
     def remove(self, case_id: str) -> dict[str, Any]:
-        """Take a case out of the manifest; returns its entry. Its files stay where they are."""
+        """Take a case out of the manifest, then delete its folder under ``retained/`` unless
+        another case uses its files (files elsewhere, the cases it was made with, stay); returns
+        its entry. A crash between the two steps leaves orphan files, never a case without its
+        images."""
         with self.transaction() as manifest:
             entry = manifest.find(case_id)
             manifest.entries = [e for e in manifest.entries if e is not entry]
+            rest = [self.root / str(e.get(k)) for e in manifest.entries for k in ("initial", "final")]
+        folder = self.root / RETAINED / escape_id(case_id)
+        if folder.is_dir() and not folder.is_symlink() and not any(_inside(p, folder) for p in rest):
+            shutil.rmtree(folder, ignore_errors=True)
         return entry
 
-    def relabel(self, case_id: str, label: str) -> dict[str, Any]:
-        """Give a case a new label; returns its entry as written."""
-        if not isinstance(label, str) or not label:
+    def relabel(self, case_id: str, label: str | None = None,
+                metadata: dict | None = None) -> dict[str, Any]:
+        """Give a case a new label and/or merge ``metadata`` into its own (a key set to None is
+        removed); returns its entry as written."""
+        if label is not None and (not isinstance(label, str) or not label.strip()):
             raise InputError(f"case {case_id}: a label must be a non-empty string")
         with self.transaction() as manifest:
             entry = manifest.find(case_id)
-            entry["label"] = label
+            if label is not None:
+                entry["label"] = label
+            for key, value in _checked_metadata(case_id, metadata).items():
+                if value is None:
+                    entry.pop(key, None)
+                else:
+                    entry[key] = value
         return entry
 
     def _stored(self, case: Case, folder: Path) -> Case:
@@ -184,3 +199,40 @@ class LibraryWriter:
                 raise StoreError(f"case {case.id}: cannot write {dest}")
         if case.trajectory is not None:
             write_trajectory(folder / "trajectory.csv", case.trajectory)
+
+
+def _inside(path: Path | None, folder: Path) -> bool:
+    return path is not None and path.resolve().is_relative_to(folder.resolve())
+
+
+#: manifest fields a metadata key may not name (they have their own meaning)
+RESERVED_KEYS = frozenset({"id", "label", "initial", "final", "trajectory", "group", "objects",
+                           "object_features", "parameters"})
+
+
+def _checked_metadata(case_id: str, metadata: dict | None) -> dict:
+    if metadata is None:
+        return {}
+    if not isinstance(metadata, dict) or not all(isinstance(k, str) for k in metadata):
+        raise InputError(f"case {case_id}: metadata must be a mapping with string keys")
+    for key in metadata:
+        if key in RESERVED_KEYS or key.startswith("_"):
+            raise InputError(f"case {case_id}: metadata key {key!r} is reserved")
+    return {k: None if v is None else plain(v, f"case {case_id}: metadata {k!r}")
+            for k, v in metadata.items()}
+
+
+def relabelled(case: Case, label: str | None = None, metadata: dict | None = None) -> Case:
+    """A copy of ``case`` with a new label and/or metadata merged in (None removes a key)."""
+    if label is not None and (not isinstance(label, str) or not label.strip()):
+        raise InputError(f"case {case.id}: field 'label' must be a non-empty string")
+    meta = dict(case.metadata)
+    for key, value in _checked_metadata(case.id, metadata).items():
+        if value is None:
+            meta.pop(key, None)
+        else:
+            meta[key] = value
+    return Case(case.initial, case.final, objects=list(case.objects),
+                object_features=dict(case.object_features), parameters=dict(case.parameters),
+                trajectory=case.trajectory, id=case.id, label=label or case.label,
+                group=case.group, metadata=meta)

@@ -22,6 +22,7 @@ import io
 import logging
 import os
 import sqlite3
+import threading
 import time
 import urllib.parse
 import zipfile
@@ -113,6 +114,7 @@ class Store:
     def __init__(self, path: str | Path | None = None, read_only: bool = False):
         self.path = str(path) if path is not None else ":memory:"
         self.read_only = read_only and self.path != ":memory:"
+        self.lock = threading.RLock()  # a server's threads share the one connection, in turn
         self._overlay: dict[tuple[str, str, str, str], Representation] = {}
         self._warned = False
         self.db: sqlite3.Connection | None = self._connect()
@@ -223,6 +225,15 @@ class Store:
     # -- representations --------------------------------------------------------------------
     def get_many(self, encoder: Encoder,
                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
+        with self.lock:
+            return self._get_many(encoder, keys)
+
+    def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
+        with self.lock:
+            self._put_many(encoder, items)
+
+    def _get_many(self, encoder: Encoder,
+                  keys: Iterable[tuple[str, str]]) -> dict[tuple[str, str], Representation]:
         """Cached representations for (case_id, content_hash) keys; missing keys are absent, and
         so is an entry that does not decode or has another layout than the encoder declares."""
         wanted = set(keys)
@@ -253,7 +264,7 @@ class Store:
                 out[(cid, content)] = rep
         return out
 
-    def put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
+    def _put_many(self, encoder: Encoder, items: Iterable[tuple[str, str, Representation]]) -> None:
         ph = params_hash(encoder)
         items = list(items)
         if self.read_only or self.db is None:
@@ -279,7 +290,8 @@ class Store:
             return db.execute("SELECT COUNT(*) FROM representations WHERE strategy = ?",
                               (strategy,)).fetchone()[0]
 
-        return self._guard(read, 0, writes=False)
+        with self.lock:
+            return self._guard(read, 0, writes=False)
 
     # -- maintenance (vcbr cache verify | clear) ----------------------------------------------
     def verify(self) -> list[str]:

@@ -449,6 +449,7 @@ class FractalStrategy(StrategyBase):
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
                                                "salience")
+    prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
     levels: int = ranged(7, 1, 12)

@@ -60,6 +60,7 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     name: ClassVar[str] = "sift-transformation"
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels")
+    prepared_types: ClassVar[tuple[type, ...]] = (TransformationIndex,)   # saved beside the cache
     blur_levels: int = ranged(7, 1, 10)
     w_loc: float = ranged(1.0, 0.0, 1000.0)
     w_ang: float = ranged(1.0, 0.0, 1000.0)

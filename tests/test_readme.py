@@ -46,5 +46,5 @@ def test_the_readme_examples_run_as_written(tmp_path):
         assert run.returncode == 0, run.stderr[-2000:]
         assert run.stdout.split()[0] in {"box-closing", "pouring", "block-stacking", "block-sorting"}
     assert (tmp_path / "out.json").is_file() and (tmp_path / "why" / "index.html").is_file()
-    assert "new/box-1" in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()
+    assert "new/box-1" not in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()   # retained, relabelled, removed
     assert not (REPO / "new-demos").exists()
