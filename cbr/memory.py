@@ -388,6 +388,7 @@ class CaseMemory:
                 raise InputError("candidates holds a case id twice")
         if strategy is not None:
             self._strategy(strategy)
+        self.refresh()
         if not self.cases:
             raise InputError(f"the case memory {self.name} is empty: retain a case first")
         names = [strategy] if strategy is not None else list(self.strategies)

@@ -193,7 +193,6 @@ class Segment:
         return int(self.alive.sum())
 
 
-log = logging.getLogger(__name__)
 
 
 class StrategyIndex:

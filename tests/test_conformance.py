@@ -82,9 +82,11 @@ def test_scores_are_finite_one_per_case_and_a_case_is_closest_to_itself(name, de
 def test_incremental_index_equals_a_full_one(name, demos):
     s = _strategy(name)
     reps = [s.encode(d) for d in demos]
-    index = StrategyIndex(s, grow_min=len(reps))
-    index.update(reps[:-3])
-    grown = index.scores(reps[0], reps)
+    digests = [d.digest() for d in demos]
+    fetch = lambda positions: [reps[i] for i in positions]  # noqa: E731
+    index = StrategyIndex(s)
+    index.update(digests[:-1], fetch)          # one case retained after the index was built
+    grown = index.scores(reps[0], digests, fetch)
     full = np.asarray(s.similarity(reps[0], s.prepare(reps)), dtype=np.float64)
     np.testing.assert_allclose(grown, full, rtol=1e-9, atol=1e-12)
     assert len(index.segments) == (2 if s.decomposable else 1)

@@ -1,5 +1,5 @@
 """The objects CaseMemory orchestrates, each on its own: the feedback log, the folder names of
-retained cases, the library writer, and a strategy's index segments."""
+retained cases and the library writer (a strategy's index segments: tests/test_index.py)."""
 
 from __future__ import annotations
 
@@ -15,9 +15,7 @@ from cbr.case import Case
 from cbr.errors import InputError
 from cbr.feedback import FeedbackLog
 from cbr.library import load_library, write_manifest
-from cbr.protocols import StrategyBase
 from cbr.retained import LibraryWriter, escape_id
-from cbr.segments import StrategyIndex
 from tests.conftest import scene
 
 
@@ -61,40 +59,3 @@ def test_library_writer_refuses_a_duplicate_on_disk_and_leaves_no_orphan(tmp_pat
     other.retain(Case(scene(3, 80), scene(4, 160), id="a/2", label="up"))
     assert [c.id for c in load_library(tmp_path)[1]] == ["a/1", "a/2"]
     assert sorted(p.name for p in (tmp_path / "retained").iterdir()) == ["a%2F1", "a%2F2"]
-
-
-class _Count(StrategyBase):
-    name, version = "count", "1"
-
-    def __init__(self, decomposable: bool = True):
-        self.decomposable = decomposable
-        self.prepared: list[int] = []
-
-    def prepare(self, reps):
-        self.prepared.append(len(reps))
-        return [float(r["v"][0]) for r in reps]
-
-    def similarity(self, rep, prepared):
-        return -np.abs(np.array(prepared) - rep["v"][0])
-
-
-def test_index_grows_by_segments_then_merges_and_can_be_invalidated():
-    reps = [{"v": np.array([float(i)])} for i in range(200)]
-    s = _Count()
-    index = StrategyIndex(s, grow_share=0.1, grow_min=4)
-    index.scores(reps[0], reps[:100])
-    index.scores(reps[0], reps[:110])                     # 10 more: a second segment of 10
-    assert s.prepared == [100, 10] and [seg[:2] for seg in index.segments] == [(0, 100), (100, 110)]
-    index.scores(reps[0], reps[:130])                     # 30 beyond the first: prepared whole
-    assert s.prepared[-1] == 130 and len(index.segments) == 1
-    np.testing.assert_array_equal(index.scores(reps[5], reps[:130]), -np.abs(np.arange(130) - 5.0))
-    index.invalidate()
-    index.scores(reps[0], reps[:50])                      # fewer cases (a removal): whole again
-    assert s.prepared[-1] == 50
-    whole = _Count(decomposable=False)
-    StrategyIndex(whole).scores(reps[0], reps[:10])
-    StrategyIndex(whole).update(reps[:10])
-    idx = StrategyIndex(whole)
-    idx.update(reps[:10])
-    idx.update(reps[:11])
-    assert whole.prepared[-1] == 11 and len(idx.segments) == 1

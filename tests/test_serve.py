@@ -79,7 +79,7 @@ def test_retrieve_reuse_revise_explain(served):
         ex = client.explain(r["retrieval_id"])
         assert ex["case_id"] == r["candidates"][0]["id"]
         names = {f["name"] for f in ex["figures"]}
-        assert {"sift-matching-initial.png", "sift-matching-final.png", "scores.png"} <= names
+        assert {"sift-matching-initial.png", "sift-matching-final.png", "contributions.png"} <= names
         png = client.download(next(f["url"] for f in ex["figures"] if f["name"] == "sift-matching-initial.png"))
         assert cv2.imdecode(np.frombuffer(png, np.uint8), cv2.IMREAD_COLOR).shape[1] == 600
         assert ex["case_id"] in client.download(ex["page"]).decode()

@@ -59,7 +59,9 @@ def test_a_damaged_cache_is_set_aside_with_one_warning_and_rebuilt(toy_library, 
     assert len(warnings) == 1 and "set aside" in warnings[0].getMessage()
     aside = list(toy_library.glob(STORE_NAME + ".damaged-*"))
     assert len(aside) >= 1 and not aside[0].name.endswith(("-wal", "-shm"))
-    assert memory.store.count("test-histogram") == 7          # rebuilt: 6 cases + the target
+    # rebuilt and written again (the cases' representations are encoded again when an index
+    # needs them: a saved index in .vcbr-index answers without them)
+    assert memory.store.count("test-histogram") >= 1
     assert Store(cache).verify() == []
     assert (toy_library / "feedback.jsonl").read_bytes() == feedback
 
