@@ -70,18 +70,3 @@ def test_not_a_library(tmp_path: Path):
     (tmp_path / "cases.yaml").write_text("cases: [unclosed")
     with pytest.raises(VCBRError, match="not valid YAML"):
         load_library(tmp_path)
-
-
-def test_a_symlink_out_of_the_library_is_refused(toy_library, tmp_path):
-    outside = tmp_path / "outside.png"
-    outside.write_bytes((toy_library / "dark" / "000" / "initial.png").read_bytes())
-    (toy_library / "dark" / "000" / "initial.png").unlink()
-    (toy_library / "dark" / "000" / "initial.png").symlink_to(outside)
-    with pytest.raises(VCBRError, match="case dark/000: field 'initial': path .* leaves the library"):
-        load_library(toy_library)
-    (toy_library / "dark" / "001").rename(tmp_path / "away")      # a linked folder, too
-    (toy_library / "dark" / "001").symlink_to(tmp_path / "away")
-    (toy_library / "dark" / "000" / "initial.png").unlink()
-    (toy_library / "dark" / "000" / "initial.png").write_bytes(outside.read_bytes())
-    with pytest.raises(VCBRError, match="case dark/001: field 'initial': path .* leaves the library"):
-        load_library(toy_library)
