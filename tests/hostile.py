@@ -100,9 +100,12 @@ def api(fn: Callable[[], Any]) -> Result:
 
 
 def _precious(lib: Path) -> dict[str, str]:
-    """What a refusal must not change: every file of the library but the disposable cache."""
+    """What a refusal must not change: every file of the library but the disposable cache and
+    the saved indexes (.vcbr-index/, rebuilt from the cases whenever missing or stale)."""
     out = {}
     for path in sorted(lib.rglob("*")):
+        if path.relative_to(lib).parts[0] == ".vcbr-index":
+            continue
         if path.is_file() and not path.name.startswith((".vcbr-cache.sqlite", ".vcbr.lock")):
             out[str(path.relative_to(lib))] = hashlib.sha1(path.read_bytes()).hexdigest()
     return out

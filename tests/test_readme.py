@@ -31,7 +31,9 @@ def test_the_readme_examples_run_as_written(tmp_path):
                     ignore=shutil.ignore_patterns("feedback.jsonl", ".vcbr.lock"))
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin",
            "VCBR_BENCH_DIR": str(tmp_path / "bench")}
-    sh = blocks("sh")[1:]          # after the quick start: the generate line, the command line
+    # after the quick start: the generate line and the command line (not the service's block:
+    # `vcbr serve` runs until stopped; tests/test_serve.py runs it)
+    sh = [b for b in blocks("sh")[1:] if "vcbr serve" not in b]
     assert len(sh) == 2
     for block in sh:
         out = subprocess.run(["bash", "-e", "-c", block], cwd=tmp_path, env=env,
@@ -44,7 +46,8 @@ def test_the_readme_examples_run_as_written(tmp_path):
         run = subprocess.run([sys.executable, "-c", python], cwd=tmp_path, env=env,
                              capture_output=True, text=True, timeout=1200)
         assert run.returncode == 0, run.stderr[-2000:]
-        assert run.stdout.split()[0] in {"box-closing", "pouring", "block-stacking", "block-sorting"}
+        assert run.stdout.split()[0] in {"box-closing", "pouring", "block-stacking", "block-sorting",
+                                         "None"}               # None: the memory abstained
     assert (tmp_path / "out.json").is_file() and (tmp_path / "why" / "index.html").is_file()
     assert "new/box-1" not in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()   # retained, relabelled, removed
     assert not (REPO / "new-demos").exists()
