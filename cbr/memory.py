@@ -134,9 +134,9 @@ class CaseMemory:
         writable by this process."""
         root = Path(library_dir)
         config = _config(config)
-        # images are decoded when first encoded, not here: a library whose representations and
-        # index are saved opens without decoding any (``vcbr encode`` decodes every one)
-        name, cases = load_library(root, check_images=False)
+        # every image is checked at open (its header and a decode), so a damaged one is one clear
+        # error at once, not a failure at the first encode
+        name, cases = load_library(root)
         if read_only is None:
             read_only = not os.access(root, os.W_OK)
         return cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
