@@ -432,8 +432,8 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
     bad = [s for s in skills if s not in SKILLS]
     if bad:
         raise InputError(f"unknown skill {bad[0]!r}; valid: {', '.join(SKILLS)}")
-    if not 1 <= participants <= 99 or not 1 <= orientations <= len(ORIENTATIONS):
-        raise InputError(f"participants must be 1..99 and orientations 1..{len(ORIENTATIONS)}")
+    if not 1 <= participants <= 999 or not 1 <= orientations <= len(ORIENTATIONS):
+        raise InputError(f"participants must be 1..999 and orientations 1..{len(ORIENTATIONS)}")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise InputError(f"seed must be an integer >= 0, not {seed!r}")
     if not 0.0 <= clutter <= 1.0:
