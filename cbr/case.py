@@ -56,6 +56,12 @@ class ImageSource:
             raise InputError(f"an image must be a path or a numpy array, not {type(image).__name__}")
         self._digest: str | None = None
 
+    def release(self) -> None:
+        """Forget the decoded pixels of an image read from a file (it is decoded again when
+        next used), so that encoding a large library does not keep every image in memory."""
+        if self.path is not None:
+            self._array = None
+
     @property
     def image(self) -> np.ndarray:
         if self._array is None:

@@ -78,15 +78,20 @@ def loads_representation(blob: bytes) -> Representation:
             if len(infos) > MAX_FIELDS or sum(i.file_size for i in infos) > MAX_REPRESENTATION_BYTES:
                 raise StoreError("corrupt cached representation: it declares too much data")
             for info in infos:
-                with zf.open(info) as fh:
+                with zf.open(info) as fh:   # the header is parsed once, the data read into place
                     version = np.lib.format.read_magic(fh)
                     shape, fortran, dtype = (np.lib.format.read_array_header_1_0(fh) if version == (1, 0)
                                              else np.lib.format.read_array_header_2_0(fh))
-                    if dtype.hasobject or int(np.prod(shape, dtype=np.float64)) * dtype.itemsize > info.file_size:
+                    count = int(np.prod(shape, dtype=np.float64))
+                    if dtype.hasobject or count * dtype.itemsize > info.file_size:
                         raise StoreError(f"corrupt cached representation: field {info.filename!r} "
                                          "declares more data than it holds")
-                with zf.open(info) as fh:
-                    arr = np.lib.format.read_array(fh, allow_pickle=False)
+                    data = bytearray(count * dtype.itemsize)
+                    if fh.readinto(data) != len(data):
+                        raise StoreError(f"corrupt cached representation: field {info.filename!r} "
+                                         "is cut short")
+                arr = np.frombuffer(data, dtype=dtype, count=count).reshape(
+                    shape, order="F" if fortran else "C")
                 if arr.dtype.kind in "fc" and not np.isfinite(arr).all():
                     raise StoreError(f"corrupt cached representation: field {info.filename!r} holds NaN or Inf")
                 name = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
@@ -282,6 +287,18 @@ class Store:
         if not self._guard(write, False, writes=True):
             for cid, content, rep in items:
                 self._overlay[(cid, encoder.name, ph, content)] = rep
+
+    def present(self, encoder: Encoder) -> set[tuple[str, str]]:
+        """The (case_id, content_hash) keys stored for the encoder's parameters, read without
+        their blobs (a cheap check of what is missing before encoding a large library)."""
+        name, ph = encoder.name, params_hash(encoder)
+
+        def read(db: sqlite3.Connection) -> set[tuple[str, str]]:
+            return set(db.execute("SELECT case_id, content_hash FROM representations "
+                                  "WHERE strategy = ? AND params_hash = ?", (name, ph)))
+
+        with self.lock:
+            return self._guard(read, set(), writes=False)
 
     def count(self, strategy: str | None = None) -> int:
         def read(db: sqlite3.Connection) -> int:

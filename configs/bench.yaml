@@ -4,7 +4,8 @@
 encode:
   strategy: fractal     # encode one demonstration with this strategy's defaults ...
   max_ratio: 3.0        # ... in at most this many times OpenCV SIFT detectAndCompute on both images
-query_ms:               # one target against --cases encoded cases, median over targets
-  fractal: 50
-  sift-matching: 2000
-  sift-transformation: 1000
+query_ms:               # one target against --cases encoded cases (up to 10,000), median over targets
+  fractal: 100
+  sift-matching: 100
+  sift-transformation: 100
+rss_mb: 2048            # peak resident memory of the process holding every index of --cases cases

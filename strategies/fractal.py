@@ -258,8 +258,15 @@ def feature_subsets(spec: str | Sequence[str]) -> list[tuple[str, ...]]:
 
 
 def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
-                  shift_step: float, position_step: float) -> np.ndarray:
-    """Hashed features (uint64 viewed as int64) of an (N, 6 + C) code array, N * len(subsets)."""
+                  shift_step: float, position_step: float, sample: float = 1.0) -> np.ndarray:
+    """Hashed features (uint64 viewed as int64) of an (N, 6 + C) code array, N * len(subsets).
+
+    ``sample`` < 1 keeps that share of the features that name a position (S or D): the same
+    share of the hash space for every demonstration (consistent sampling), so two demonstrations
+    keep or drop a feature they share together and the ratio model's sums are estimated, not
+    biased; features without a position (transform, colour shift, translation) are few, common
+    and always kept.
+    """
     if len(codes) == 0:
         return np.empty(0, dtype=np.int64)
     cell = b * position_step
@@ -277,6 +284,9 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
         for name in combo:
             for v in values[name]:
                 h = _mix(h, v)
+        if sample < 1.0 and {"S", "D"} & set(combo):
+            with np.errstate(over="ignore"):
+                h = h[(h * _GOLDEN) >> np.uint64(11) < np.uint64(int(sample * (1 << 53)))]
         out.append(h)
     return np.concatenate(out).view(np.int64)
 
@@ -366,42 +376,73 @@ class FractalIndex:
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
-                dense_fraction: float, salience: str = "count") -> FractalIndex:
+                dense_fraction: float, salience: str = "count",
+                part_size: int = 1 << 22) -> FractalIndex:
     """``salience``: ``count`` (f = number of features, the paper) or ``idf`` (each feature weighted
     by ln((1 + N) / (1 + df)) + 1, df = cases that have it: features every case shares, such as
-    static background, weigh least)."""
+    static background, weigh least).
+
+    The postings are sorted in parts of about ``part_size`` (by the top bits of the hash), so the
+    sort's scratch memory is that of one part, not of the whole level; case numbers are kept in
+    the narrowest integer type that holds them.
+    """
     n = len(hashes)
-    lengths = np.array([len(h) for h in hashes], dtype=np.int64)
+    lengths = np.fromiter((len(h) for h in hashes), np.int64, n)
     allh = np.concatenate(hashes) if n else np.empty(0, np.int64)
-    allc = np.concatenate(counts).astype(np.int64) if n else np.empty(0, np.int64)
-    owner = np.repeat(np.arange(n), lengths)
-    # one sort groups the postings by feature: vocabulary, ids and document frequencies follow
-    order = np.argsort(allh)
-    sorted_h = allh[order]
-    first = np.ones(len(sorted_h), bool)
-    first[1:] = sorted_h[1:] != sorted_h[:-1]
-    vocab = sorted_h[first]
-    ids_sorted = np.cumsum(first) - 1                     # vocabulary id of each sorted posting
-    bounds = np.append(np.nonzero(first)[0], len(sorted_h))
-    df = np.diff(bounds)
-    frequent = df >= max(2, math.ceil(dense_fraction * n))
+    allc = np.concatenate(counts).astype(np.int32) if n else np.empty(0, np.int32)
+    case_type = np.uint16 if n <= 1 << 16 else np.int32
+    owner = np.repeat(np.arange(n, dtype=case_type), lengths)
+    threshold = max(2, math.ceil(dense_fraction * n))
+    bits = min(16, max(0, int(math.ceil(math.log2(max(1, len(allh)) / part_size)))))
+    part = (allh.view(np.uint64) >> np.uint64(64 - bits)).astype(np.uint16) if bits else \
+        np.zeros(len(allh), np.uint16)
+    members = np.argsort(part, kind="stable") if bits else np.arange(len(allh))
+    edges = np.searchsorted(part[members], np.arange((1 << bits) + 1)) if bits else [0, len(allh)]
+    del part
+    vocab, dfs, rare_cases, rare_counts, rare_len, blocks, sizes = [], [], [], [], [], [], np.zeros(n)
+    for p in range(len(edges) - 1):
+        take = members[edges[p]:edges[p + 1]]
+        order = take[np.argsort(allh[take])]     # one part's postings, grouped by feature
+        h, o, c = allh[order], owner[order], allc[order]
+        del order, take
+        first = np.ones(len(h), bool)
+        first[1:] = h[1:] != h[:-1]
+        ids = np.cumsum(first, dtype=np.int64) - 1              # feature of each posting, in part
+        df = np.diff(np.append(np.flatnonzero(first), len(h)))
+        frequent = df >= threshold
+        dense_rows = np.cumsum(frequent) - 1
+        block = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
+        sel = frequent[ids]
+        block[dense_rows[ids[sel]], o[sel]] = np.minimum(c[sel], 65535)
+        blocks.append(block)
+        rare_cases.append(o[~sel])
+        rare_counts.append(np.minimum(c[~sel], 65535).astype(np.uint16))
+        rare_len.append(np.where(frequent, 0, df))
+        if salience == "idf":
+            sizes += np.bincount(o, weights=c * (np.log((1.0 + n) / (1.0 + df)) + 1.0)[ids],
+                                 minlength=n)
+        vocab.append(h[first])
+        dfs.append(df)
+    del allh, members
+    vocab = np.concatenate(vocab) if vocab else np.empty(0, np.int64)
+    df = np.concatenate(dfs) if dfs else np.empty(0, np.int64)
+    frequent = df >= threshold
     dense_row = np.full(len(vocab), -1, dtype=np.int32)
-    dense_row[frequent] = np.arange(int(frequent.sum()))
-    dense = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
-    sel = frequent[ids_sorted]
-    posted_owner, posted_count = owner[order], allc[order]
-    dense[dense_row[ids_sorted[sel]], posted_owner[sel]] = np.minimum(posted_count[sel], 65535)
-    rare = ~sel
-    starts = np.searchsorted(ids_sorted[rare], np.arange(len(vocab) + 1)).astype(np.int32)
-    rare_cases = posted_owner[rare].astype(np.int32)
-    rare_counts = np.minimum(posted_count[rare], 65535).astype(np.uint16)
+    dense_row[frequent] = np.arange(int(frequent.sum()), dtype=np.int32)
+    dense = np.concatenate(blocks) if blocks else np.zeros((0, n), np.uint16)
+    del blocks
+    starts = np.zeros(len(vocab) + 1, dtype=np.int64)
+    np.cumsum(np.concatenate(rare_len) if rare_len else [], out=starts[1:])
+    starts = starts.astype(np.int32 if starts[-1] < 2 ** 31 else np.int64)
+    rare_c = np.concatenate(rare_cases) if rare_cases else np.empty(0, case_type)
+    rare_k = np.concatenate(rare_counts) if rare_counts else np.empty(0, np.uint16)
+    table = HashTable.build(vocab)
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
-        sizes = np.bincount(posted_owner, weights=posted_count * weights[ids_sorted], minlength=n)
-        return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, rare_cases,
-                            rare_counts, sizes, weights, float(np.log(1.0 + n) + 1.0))
+        return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, sizes, weights,
+                            float(np.log(1.0 + n) + 1.0))
     sizes = np.array([c.sum() for c in counts], dtype=np.float64)
-    return FractalIndex(HashTable.build(vocab), dense_row, dense, starts, rare_cases, rare_counts, sizes)
+    return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, sizes)
 
 
 def intersections(index: FractalIndex, hashes: np.ndarray,
@@ -471,6 +512,7 @@ class FractalStrategy(StrategyBase):
     tie_weight: float = ranged(0.5, 0.0, 100.0)
     dense_fraction: float = ranged(0.1, 0.0, 1.0)
     salience: str = choice("count", ("count", "idf"))
+    sample: float = ranged(1.0, 0.001, 1.0)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
 
@@ -544,11 +586,12 @@ class FractalStrategy(StrategyBase):
         for level, bsize in enumerate(self.sizes()):
             stride = (self.stride or max(1, bsize // 2)) if self.search == "dense" else 0
             codes = search_level(a, b, bsize, transforms, stride, gain, self.tie_weight)
-            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step)]
+            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step,
+                                   self.sample)]
             if self.mutual:
                 back = search_level(b, a, bsize, transforms, stride, gain, self.tie_weight)
                 feats.append(code_features(back, bsize, self._subsets, self.shift_step,
-                                           self.position_step))
+                                           self.position_step, self.sample))
             hashes, counts = np.unique(np.concatenate(feats), return_counts=True)
             rep[f"L{level}/codes"] = codes
             rep[f"L{level}/hash"] = hashes
@@ -560,18 +603,21 @@ class FractalStrategy(StrategyBase):
 
     # -- similarity -------------------------------------------------------------------------
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
-        """One index per level; levels are built on two threads (numpy's sorts release the GIL)."""
-        from concurrent.futures import ThreadPoolExecutor
-
-        def level(lv: int) -> FractalIndex:
-            return build_index([r[f"L{lv}/hash"] for r in case_reprs],
-                               [r[f"L{lv}/count"] for r in case_reprs], self.dense_fraction,
-                               self.salience)
-
-        order = sorted(range(len(self.sizes())), reverse=True)  # the finest, largest level first
-        with ThreadPoolExecutor(max_workers=2) as pool:
-            built = dict(zip(order, pool.map(level, order)))
-        return [built[lv] for lv in range(len(self.sizes()))]
+        """One index per level. The cases are read once (so ``case_reprs`` may load them
+        lazily) and the levels built one after the other, each level's features dropped once
+        its index is built, so only one level's postings are sorted at a time."""
+        levels = len(self.sizes())
+        hashes: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        counts: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        for r in case_reprs:
+            for lv in range(levels):
+                hashes[lv].append(r[f"L{lv}/hash"])
+                counts[lv].append(r[f"L{lv}/count"])
+        out = []
+        for lv in range(levels):
+            out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience))
+            hashes[lv] = counts[lv] = []
+        return out
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
         """Tversky ratio-model similarity per level: (levels, n_cases)."""

@@ -4,12 +4,24 @@ The score of a case is |(U_i & C_i) | (U_f & C_f)|: the target's initial-state f
 in the case's initial image plus its final-state features matched in the case's final image,
 under the matcher mode of strategies/sift.py. ``score: normalised`` divides that count by
 sqrt(|U| |C|) (U, C all features of target and case), since a raw count favours busy images.
+
+Exact scoring compares the target's descriptors with every case's: linear in the library. With
+``shortlist: S`` and a library of more than ``max(S, ann_min_cases)`` cases, ``prepare`` also
+builds an approximate nearest-neighbour index of each state's descriptors (faiss IVF-PQ, the
+``[scale]`` extra); a query's descriptors each vote for the cases owning their ``ann_neighbours``
+approximate neighbours, the S cases with most votes are scored exactly as above, and every other
+case scores 0 (below any shortlisted case with a match). docs/scaling.md measures the agreement
+with exact search.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar, Sequence
+from typing import Any, ClassVar, Iterable, Sequence
+
+import logging
+import math
+import os
 
 import numpy as np
 
@@ -21,6 +33,7 @@ from strategies.sift import (MODES, SiftFeatures, extract, make_sift, match_pair
                              match_segments, verify)
 
 STATES = ("initial", "final")
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -32,6 +45,92 @@ class SiftIndex:
     starts: np.ndarray        # segment start of each non-empty case
     owners: np.ndarray        # case index of each segment
     counts: np.ndarray        # features per case (all cases)
+    ann: np.ndarray | None = None   # serialised faiss index of ``descriptors`` (uint8), or None
+
+    def searcher(self):
+        """The deserialised faiss index (made once per loaded index)."""
+        found = self.__dict__.get("_searcher")
+        if found is None:
+            import faiss
+
+            found = faiss.deserialize_index(np.ascontiguousarray(self.ann))
+            self.__dict__["_searcher"] = found
+        return found
+
+    def gather(self, cases: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Descriptors, points, segment starts and case of each segment of ``cases`` (sorted
+        case indices): the exact matcher's input restricted to them (only their rows are read,
+        so a memory-mapped index touches no other page)."""
+        segment_of = np.full(len(self.counts), -1, np.int64)
+        segment_of[self.owners] = np.arange(len(self.owners))
+        seg = segment_of[cases]
+        seg = seg[seg >= 0]
+        lo, lengths = self.starts[seg], self.counts[self.owners[seg]]
+        local = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+        rows = np.repeat(lo - local, lengths) + np.arange(int(lengths.sum()))
+        return self.descriptors[rows], self.points[rows], local, self.owners[seg]
+
+
+class DescriptorFile:
+    """Descriptors streamed to an unnamed temporary file, then memory-mapped read-only: the
+    index's exact rows cost disk, not resident memory, and a query reads the pages of its
+    shortlisted cases only. Every ``sample_every``-th row is also kept in memory for training."""
+
+    def __init__(self, sample_every: int = 16) -> None:
+        import tempfile
+
+        self.file = tempfile.TemporaryFile(prefix="vcbr-sift-")
+        self.rows, self.every, self.sample = 0, sample_every, []
+
+    def append(self, d: np.ndarray) -> None:
+        first = (-self.rows) % self.every
+        self.sample.append(d[first::self.every])
+        self.file.write(np.ascontiguousarray(d, np.uint8).tobytes())
+        self.rows += len(d)
+
+    def chunks(self, rows: int = 1 << 18):
+        """The descriptors in order, read (not mapped) ``rows`` at a time."""
+        for lo in range(0, self.rows, rows):
+            m = min(rows, self.rows - lo)
+            data = os.pread(self.file.fileno(), m * 128, lo * 128)
+            yield np.frombuffer(data, np.uint8).reshape(m, 128)
+
+    def mapped(self) -> np.ndarray:
+        self.file.flush()
+        if self.rows == 0:
+            return np.zeros((0, 128), np.uint8)
+        return np.memmap(self.file, dtype=np.uint8, mode="r", shape=(self.rows, 128))
+
+
+def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: int,
+              code_bytes: int) -> np.ndarray:
+    """A faiss IVF-PQ index of ``n`` descriptors given in ``chunks``, serialised to uint8.
+
+    ``lists`` inverted lists (0: about 2 sqrt(n), at most 1024, at most n / 64), trained on up
+    to 32 evenly spaced points of ``sample`` a list; a product quantiser of ``code_bytes`` bytes
+    a vector. The training seed is fixed, so the same descriptors give the same index.
+    """
+    import faiss
+
+    if lists == 0:
+        lists = min(1024, int(2 ** round(math.log2(max(1.0, 2 * math.sqrt(n))))))
+    lists = max(1, min(lists, n // 64 or 1))
+    index = faiss.IndexIVFPQ(faiss.IndexFlatL2(128), 128, lists, code_bytes, 8)
+    index.cp.seed = index.pq.cp.seed = 2015
+    index.cp.niter = index.pq.cp.niter = 10
+    step = max(1, len(sample) // (32 * lists + 256 * 40))
+    index.train(np.ascontiguousarray(sample[::step], dtype=np.float32))
+    for chunk in chunks:
+        index.add(np.ascontiguousarray(chunk, dtype=np.float32))
+    return faiss.serialize_index(index)
+
+
+def have_faiss() -> bool:
+    try:
+        import faiss  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 @dataclass
@@ -71,12 +170,29 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     name: ClassVar[str] = "sift-matching"
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("matcher", "ratio", "ransac_threshold", "min_verify",
-                                               "score")
+                                               "score", "shortlist", "ann_min_cases", "ann_neighbours",
+                                               "ann_lists", "ann_probe", "ann_code_bytes")
     prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
     score: str = choice("normalised", ("count", "normalised"))
+    shortlist: int = ranged(200, 0, 100000)
+    ann_min_cases: int = ranged(2000, 0, 10**9)
+    ann_neighbours: int = ranged(8, 1, 256)
+    ann_lists: int = ranged(0, 0, 1 << 20)
+    ann_probe: int = ranged(4, 1, 1 << 20)
+    ann_code_bytes: int = choice(16, (8, 16, 32, 64))
 
     def __post_init__(self) -> None:
         check_params(self)
+
+    def uses_ann(self, n_cases: int) -> bool:
+        """Whether ``prepare`` over ``n_cases`` builds the shortlist index (faiss installed)."""
+        if self.shortlist == 0 or n_cases <= max(self.shortlist, self.ann_min_cases):
+            return False
+        if not have_faiss():
+            log.warning("sift-matching: %d cases, but faiss is not installed (pip install "
+                        "'visual-cbr[scale]'): every case is compared exactly", n_cases)
+            return False
+        return True
 
     def layout(self) -> Layout:
         return {f"{state}/{part}": spec for state in STATES for part, spec in
@@ -95,43 +211,86 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
         return SiftFeatures(rep[f"{state}/points"], rep[f"{state}/descriptors"])
 
     def prepare(self, case_reprs: Sequence[Representation]) -> dict[str, SiftIndex]:
-        index = {}
+        """Per state, every case's descriptors concatenated; with the shortlist in use, also the
+        approximate index, and the descriptors on disk (``DescriptorFile``). Each case is read
+        once per state, so ``case_reprs`` may load them lazily."""
+        use_ann, index = self.uses_ann(len(case_reprs)), {}
         for state in STATES:
-            descs = [r[f"{state}/descriptors"] for r in case_reprs]
-            pts = [r[f"{state}/points"] for r in case_reprs]
-            counts = np.array([len(d) for d in descs], dtype=np.int64)
+            sink: Any = DescriptorFile() if use_ann else []
+            pts, counts = [], np.zeros(len(case_reprs), dtype=np.int64)
+            for i, r in enumerate(case_reprs):
+                d = r[f"{state}/descriptors"]
+                counts[i] = len(d)
+                sink.append(d)
+                pts.append(r[f"{state}/points"])
             owners = np.nonzero(counts)[0]
             starts = np.concatenate([[0], np.cumsum(counts[owners])[:-1]]).astype(np.int64)
+            ann = None
+            if use_ann and sink.rows >= 1024:    # fewer descriptors: the exact scan is cheap
+                train = (np.concatenate(sink.sample) if sink.rows >= 16 * 10240
+                         else np.concatenate(list(sink.chunks())))
+                ann = build_ann(train, sink.chunks(), sink.rows, self.ann_lists, self.ann_code_bytes)
+            descriptors = sink.mapped() if use_ann else (
+                np.concatenate(sink) if sink else np.zeros((0, 128), np.uint8))
             index[state] = SiftIndex(
-                np.concatenate(descs) if descs else np.zeros((0, 128), np.uint8),
-                np.concatenate(pts) if pts else np.zeros((0, 2), np.float32),
-                starts if len(owners) else np.zeros(0, np.int64), owners, counts)
+                descriptors, np.concatenate(pts) if pts else np.zeros((0, 2), np.float32),
+                starts if len(owners) else np.zeros(0, np.int64), owners, counts, ann)
         return index
+
+    def shortlisted(self, target: Representation, index: dict[str, SiftIndex]) -> np.ndarray | None:
+        """Sorted indices of the cases to score exactly, or None for all of them: the
+        ``shortlist`` cases whose descriptors are most often among the approximate
+        ``ann_neighbours`` nearest of the target's descriptors (each target descriptor votes
+        once per case), both states together."""
+        if any(index[s].ann is None for s in STATES):
+            return None
+        n_cases = len(index[STATES[0]].counts)
+        votes = np.zeros(n_cases)
+        for state in STATES:
+            idx, q = index[state], self.state_features(target, state).descriptors
+            if not len(q) or not len(idx.owners):
+                continue
+            searcher = idx.searcher()
+            searcher.nprobe = self.ann_probe
+            _, nearest = searcher.search(np.ascontiguousarray(q, dtype=np.float32),
+                                               self.ann_neighbours)
+            found = nearest >= 0
+            seg = np.searchsorted(idx.starts, nearest[found], side="right") - 1
+            pairs = np.unique(np.nonzero(found)[0] * n_cases + idx.owners[seg])
+            votes += np.bincount(pairs % n_cases, minlength=n_cases)
+        k = min(self.shortlist, n_cases)
+        top = np.argpartition(-votes, k - 1)[:k]
+        return np.sort(top[votes[top] > 0])
 
     def match_counts(self, target: Representation, index: dict[str, SiftIndex],
                      mode: str | None = None) -> dict[str, np.ndarray]:
         """Matched-feature count of every case, per state, under ``mode`` (default: matcher)."""
         mode = mode or self.matcher
+        chosen = self.shortlisted(target, index)
         out = {}
         for state in STATES:
             idx = index[state]
             n_cases = len(idx.counts)
             counts = np.zeros(n_cases)
             q = self.state_features(target, state)
-            if len(q) and len(idx.owners):
-                m = match_segments(q.descriptors, idx.descriptors, idx.starts, self.ratio)
+            if chosen is None:
+                descriptors, points, starts, owners = idx.descriptors, idx.points, idx.starts, idx.owners
+            else:
+                descriptors, points, starts, owners = idx.gather(chosen)
+            if len(q) and len(owners):
+                m = match_segments(q.descriptors, descriptors, starts, self.ratio)
                 keep = np.ones(len(m.query), bool) if mode == "paper" else m.ratio_ok
                 qi, bj, seg = m.query[keep], m.base[keep], m.segment[keep]
                 if mode == "verified":
                     inlier = np.zeros(len(qi), bool)
                     order = np.argsort(seg, kind="stable")
-                    bounds = np.searchsorted(seg[order], np.arange(len(idx.owners) + 1))
+                    bounds = np.searchsorted(seg[order], np.arange(len(owners) + 1))
                     for s in np.nonzero(np.diff(bounds) >= max(2, self.min_verify))[0]:
                         sel = order[bounds[s]:bounds[s + 1]]
-                        inlier[sel] = verify(q.points[qi[sel]], idx.points[bj[sel]],
+                        inlier[sel] = verify(q.points[qi[sel]], points[bj[sel]],
                                              self.ransac_threshold, self.min_verify)
                     seg = seg[inlier]
-                counts = np.bincount(idx.owners[seg], minlength=n_cases).astype(np.float64)
+                counts = np.bincount(owners[seg], minlength=n_cases).astype(np.float64)
             out[state] = counts
         return out
 

@@ -101,9 +101,13 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
         return rep
 
     def prepare(self, case_reprs: Sequence[Representation]) -> list[TransformationIndex]:
+        per_level: list[list[np.ndarray]] = [[] for _ in range(self.blur_levels)]
+        for r in case_reprs:          # one pass: ``case_reprs`` may load the cases lazily
+            for level in range(self.blur_levels):
+                per_level[level].append(r[f"L{level}/t"])
         out = []
         for level in range(self.blur_levels):
-            ts = [r[f"L{level}/t"] for r in case_reprs]
+            ts = per_level[level]
             counts = np.array([len(t) for t in ts], dtype=np.int64)
             owners = np.nonzero(counts)[0]
             starts = np.concatenate([[0], np.cumsum(counts[owners])[:-1]]).astype(np.int64)

@@ -3,6 +3,7 @@ was met, and ``check`` fails on a miss."""
 
 from __future__ import annotations
 
+import json
 import re
 
 from cbr.bench.speed import run_bench
@@ -11,10 +12,18 @@ from cbr.config import read_yaml, shipped
 
 def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("VCBR_BENCH_DIR", str(tmp_path))
-    assert run_bench(n_cases=20, repeat=2) == 0
+    out_json = tmp_path / "figures.json"
+    assert run_bench(n_cases=20, repeat=2, json_path=str(out_json)) == 0
     out = capsys.readouterr().out
-    verdicts = re.findall(r"target <= [0-9.]+ (?:x|ms): (met|MISSED)", out)
-    assert len(verdicts) == 4                 # the encode ratio and one query target per strategy
+    verdicts = re.findall(r"target <= [0-9.]+ (?:x|ms|MB): (met|MISSED)", out)
+    assert len(verdicts) == 5           # the encode ratio, one query target per strategy, memory
+    figures = json.loads(out_json.read_text())
+    assert figures["cases"] == 20 and figures["rss_mb"] > 50
+    assert set(figures["strategies"]) == set(figures["encode_ms"]) == {
+        "fractal", "sift-matching", "sift-transformation"}
+    for s in figures["strategies"].values():
+        assert 0 < s["query_ms_p50"] <= s["query_ms_p95"]
+        assert s["index_build_s"] >= 0 and s["index_mb"] > 0
     for name in ("fractal", "sift-matching", "sift-transformation"):
         assert re.search(rf"{name}: one target against 20 cases +[0-9.]+ ms", out)
     impossible = read_yaml(shipped("bench.yaml"), "bench")

@@ -5,14 +5,15 @@ its target from configs/bench.yaml and whether it was met.
    OpenCV SIFT ``detectAndCompute`` on the same two images at that strategy's working size;
    runs alternate so both see the same machine load, and the ratio of medians is reported.
 2. Comparing one target with N encoded cases (default 1,000) per strategy of the default
-   config: a synthetic library of N distinct demonstrations is rendered once into
-   ~/.cache/visual-cbr (or $VCBR_BENCH_DIR), encoded through the normal cache, and each
-   strategy's ``similarity`` is timed over several targets (median). Index build (``prepare``)
-   time and index memory are printed too.
+   config, and the peak memory of the process holding every index: cbr/bench/growth.py (a
+   synthetic library of N distinct demonstrations rendered once into ~/.cache/visual-cbr or
+   $VCBR_BENCH_DIR, encoded through the normal cache, indexes prepared from representations
+   read lazily). ``--json FILE`` writes those figures.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import statistics
@@ -27,11 +28,10 @@ import numpy as np
 
 from cbr.case import to_grey, to_working_size
 from cbr.config import Config, read_yaml, shipped
+from cbr.bench.growth import encode_missing_in_child, measure
 from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
 from cbr.library import load_library
-from cbr.memory import CaseMemory
 from cbr.registry import make_strategy
-from cbr.store import STORE_NAME, Store
 
 
 @dataclass
@@ -59,22 +59,6 @@ def bench_library(n_cases: int) -> Path:
     return lib
 
 
-def _nbytes(obj: Any, seen: set | None = None) -> int:
-    seen = seen if seen is not None else set()
-    if id(obj) in seen:
-        return 0
-    seen.add(id(obj))
-    if isinstance(obj, np.ndarray):
-        return obj.nbytes
-    if isinstance(obj, dict):
-        return sum(_nbytes(v, seen) for v in obj.values())
-    if isinstance(obj, (list, tuple)):
-        return sum(_nbytes(v, seen) for v in obj)
-    if hasattr(obj, "__dict__"):
-        return sum(_nbytes(v, seen) for v in vars(obj).values())
-    return 0
-
-
 def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
     _, cases = load_library(lib)
     case = cases[0]
@@ -98,44 +82,32 @@ def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
             "size": size}
 
 
-def comparison_times(n_cases: int, repeat: int, lib: Path) -> dict[str, dict[str, float]]:
-    _, cases = load_library(lib)
-    memory = CaseMemory(cases[:n_cases], Config.default(), Store(lib / STORE_NAME), lib, "bench")
-    memory.encode_all()
-    out = {}
-    rng = np.random.default_rng(0)
-    targets = rng.choice(len(memory), size=min(len(memory), max(3, repeat)), replace=False)
-    for name, strategy in memory.strategies.items():
-        reps = memory.representations(name)
-        t = time.perf_counter()
-        prepared = strategy.prepare(reps)
-        build = time.perf_counter() - t
-        strategy.similarity(reps[int(targets[0])], prepared)  # warm up
-        times = []
-        for i in targets:
-            t = time.perf_counter()
-            strategy.similarity(reps[int(i)], prepared)
-            times.append(time.perf_counter() - t)
-        out[name] = {"ms": 1000 * statistics.median(times), "prepare_s": build,
-                     "index_mb": _nbytes(prepared) / 1e6}
-    return out
-
-
 def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
-              check: bool = False, targets: dict[str, Any] | None = None) -> int:
+              check: bool = False, targets: dict[str, Any] | None = None,
+              json_path: str | None = None) -> int:
     """Print the figures and their targets (default: configs/bench.yaml); with ``check``, 1 when
-    a target is missed."""
+    a target is missed; with ``json_path``, also write cbr/bench/growth.py's figures there."""
     targets = targets or read_yaml(shipped("bench.yaml"), "bench targets")
     lib = bench_library(n_cases)
     runs = max(3, repeat * 2)
+    if not encode_missing_in_child(n_cases):
+        print("bench: encoding the library failed", file=sys.stderr)
+        return 1
     enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
     checks = [Check(f"encode {targets['encode']['strategy']} / SIFT detectAndCompute (S_i + S_f)",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
-    times = comparison_times(n_cases, repeat, lib)
+    growth = measure(n_cases, targets=max(20, 4 * repeat))
+    times = {name: {"ms": s["query_ms_p50"], "prepare_s": s["index_build_s"],
+                    "index_mb": s["index_mb"] + s["disk_mb"]}
+             for name, s in growth["strategies"].items()}
     for name, t in times.items():
         if name in targets["query_ms"]:
             checks.append(Check(f"{name}: one target against {n_cases} cases", t["ms"],
                                 float(targets["query_ms"][name]), "ms"))
+    checks.append(Check(f"peak resident memory with every index of {n_cases} cases",
+                        growth["rss_mb"], float(targets["rss_mb"]), "MB"))
+    if json_path:
+        Path(json_path).write_text(json.dumps(growth, indent=2) + "\n")
     w, h = enc["size"]
     item, indent = ("- ", "- ") if markdown else ("", "  ")   # Markdown: a list, then the table
     print(f"{item}encode one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating "

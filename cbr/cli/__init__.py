@@ -130,6 +130,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--markdown", action="store_true", help="print the targets table as Markdown")
     p.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
+    p.add_argument("--json", dest="bench_json", metavar="FILE", help="also write the per-strategy "
+                   "figures (query p50/p95, index build, index size, encode time, peak memory) "
+                   "as JSON (docs/performance.md)")
     p.add_argument("--serve", action="store_true", help="instead: cold start and a load run against "
                    "`vcbr serve` (docs/serve.md)")
     p.add_argument("--abstain", action="store_true", help="instead: how often the memory abstains on "
@@ -409,9 +412,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
                                retrieves=args.retrieves, writers=args.writers, retains=args.retains,
                                markdown=args.markdown)
 
-    if not 10 <= args.cases <= 100_000 or not 1 <= args.repeat <= 100:
-        raise InputError("bench: --cases must be 10..100000 and --repeat 1..100")
-    return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check)
+    if not 10 <= args.cases <= 35_000 or not 1 <= args.repeat <= 100:
+        raise InputError("bench: --cases must be 10..35000 and --repeat 1..100")
+    return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check,
+                     json_path=args.bench_json)
 
 
 def cmd_explain(args: argparse.Namespace) -> int:
