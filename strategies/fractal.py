@@ -220,6 +220,7 @@ def register_translation(a: np.ndarray, b: np.ndarray, mode: str = "shake",
 
 
 _PRIME = np.uint64(0x100000001B3)
+_SAMPLE_MIX = np.uint64(0xBF58476D1CE4E5B9)   # splitmix64's multiplier
 _OFFSET = np.uint64(0xCBF29CE484222325)
 
 
@@ -285,8 +286,11 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
             for v in values[name]:
                 h = _mix(h, v)
         if sample < 1.0 and {"S", "D"} & set(combo):
+            # decided by bits of the hash that the index's hash table does not use for its slots
+            # (those are the top bits of h * _GOLDEN): kept features must not crowd its slots
             with np.errstate(over="ignore"):
-                h = h[(h * _GOLDEN) >> np.uint64(11) < np.uint64(int(sample * (1 << 53)))]
+                mixed = (h ^ (h >> np.uint64(31))) * _SAMPLE_MIX
+                h = h[(mixed >> np.uint64(11)) < np.uint64(int(sample * (1 << 53)))]
         out.append(h)
     return np.concatenate(out).view(np.int64)
 

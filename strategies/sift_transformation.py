@@ -45,12 +45,44 @@ def transformations(src: np.ndarray, dst: np.ndarray, width: float, height: floa
     return out
 
 
+HIST_BINS = (4, 3, 8, 3)   # start x, start y, angle, length: the shortlist's coarse histogram
+
+
+def histograms(t: np.ndarray, owner: np.ndarray, n_cases: int) -> np.ndarray:
+    """Per case, the unit-length histogram (n_cases, 288) of its transformations <x, y, theta,
+    l> over a coarse grid: 4 x 3 start cells, 8 directions, 3 lengths (up to a third of the
+    diagonal, then beyond)."""
+    bx, by, ba, bl = HIST_BINS
+    ix = np.clip((t[:, 0] * bx).astype(np.int64), 0, bx - 1)
+    iy = np.clip((t[:, 1] * by).astype(np.int64), 0, by - 1)
+    ia = np.clip(((t[:, 2] + math.pi) / (2 * math.pi) * ba).astype(np.int64), 0, ba - 1)
+    il = np.clip((t[:, 3] * 3 * bl).astype(np.int64), 0, bl - 1)
+    size = bx * by * ba * bl
+    flat = owner.astype(np.int64) * size + ((ix * by + iy) * ba + ia) * bl + il
+    h = np.bincount(flat, minlength=n_cases * size).astype(np.float32).reshape(n_cases, size)
+    norm = np.linalg.norm(h, axis=1, keepdims=True)
+    return np.divide(h, norm, out=h, where=norm > 0)
+
+
 @dataclass
 class TransformationIndex:
     transforms: np.ndarray   # (M, 4) all non-empty cases' transformations of one level
     starts: np.ndarray       # segment start per non-empty case
     owners: np.ndarray       # case index per segment
     n_cases: int
+    hist: np.ndarray | None = None   # (n_cases, 288) histograms when the shortlist is in use
+
+    def restricted(self, cases: np.ndarray) -> "TransformationIndex":
+        """The index of ``cases`` (sorted case indices) only, case numbers kept."""
+        segment_of = np.full(self.n_cases, -1, np.int64)
+        segment_of[self.owners] = np.arange(len(self.owners))
+        seg = segment_of[cases]
+        seg = seg[seg >= 0]
+        ends = np.append(self.starts[1:], len(self.transforms))
+        lo, lengths = self.starts[seg], (ends - self.starts)[seg]
+        local = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+        rows = np.repeat(lo - local, lengths) + np.arange(int(lengths.sum()))
+        return TransformationIndex(self.transforms[rows], local, self.owners[seg], self.n_cases)
 
 
 @dataclass
@@ -59,16 +91,22 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
 
     name: ClassVar[str] = "sift-transformation"
     version: ClassVar[str] = "1"
-    score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels")
+    score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels",
+                                               "shortlist", "shortlist_min_cases")
     prepared_types: ClassVar[tuple[type, ...]] = (TransformationIndex,)   # saved beside the cache
     blur_levels: int = ranged(7, 1, 10)
     w_loc: float = ranged(1.0, 0.0, 1000.0)
     w_ang: float = ranged(1.0, 0.0, 1000.0)
     w_len: float = ranged(1.0, 0.0, 1000.0)
     combine_levels: str = choice("min", ("min", "sum"))
+    shortlist: int = ranged(500, 0, 100000)
+    shortlist_min_cases: int = ranged(2000, 0, 10**9)
 
     def __post_init__(self) -> None:
         check_params(self)
+
+    def uses_shortlist(self, n_cases: int) -> bool:
+        return self.shortlist > 0 and n_cases > max(self.shortlist, self.shortlist_min_cases)
 
     @property
     def max_diff(self) -> float:
@@ -112,9 +150,25 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
             owners = np.nonzero(counts)[0]
             starts = np.concatenate([[0], np.cumsum(counts[owners])[:-1]]).astype(np.int64)
             allt = np.concatenate(ts) if ts else np.zeros((0, 4), np.float32)
+            hist = (histograms(allt, np.repeat(np.arange(len(ts)), counts), len(ts))
+                    if self.uses_shortlist(len(ts)) else None)
             out.append(TransformationIndex(allt, starts if len(owners) else starts[:0], owners,
-                                           len(case_reprs)))
+                                           len(case_reprs), hist))
         return out
+
+    def shortlisted(self, target: Representation, index: list[TransformationIndex]) -> np.ndarray | None:
+        """Sorted indices of the ``shortlist`` cases whose transformation histograms are most
+        like the target's (cosine, summed over levels), or None (no shortlist: every case)."""
+        if not index or index[0].hist is None:
+            return None
+        n_cases = index[0].n_cases
+        proxy = np.zeros(n_cases, np.float32)
+        for level, idx in enumerate(index):
+            tu = target[f"L{level}/t"]
+            if len(tu) and idx.hist is not None:
+                proxy += idx.hist @ histograms(tu, np.zeros(len(tu), np.int64), 1)[0]
+        k = min(self.shortlist, n_cases)
+        return np.sort(np.argpartition(-proxy, k - 1)[:k])
 
     def level_distances(self, target: Representation,
                         index: list[TransformationIndex]) -> np.ndarray:
@@ -159,6 +213,14 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
 
     def similarity(self, target_repr: Representation,
                    prepared: list[TransformationIndex]) -> np.ndarray:
+        """1 / (1 + distance / n) per case; with the shortlist in use, cases off the shortlist
+        score 0 (below every shortlisted case)."""
+        chosen = self.shortlisted(target_repr, prepared)
+        if chosen is not None:
+            full = self.similarity(target_repr, [idx.restricted(chosen) for idx in prepared])
+            out = np.zeros(len(full))
+            out[chosen] = full[chosen]
+            return out
         per_level = self.level_distances(target_repr, prepared)
         n_cases = per_level.shape[1]
         valid = ~np.isnan(per_level[:, 0]) if n_cases else np.zeros(self.blur_levels, bool)
