@@ -26,8 +26,10 @@ from __future__ import annotations
 
 import itertools
 import math
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, ClassVar, Sequence
+from typing import Any, ClassVar, Iterator, Sequence
 
 import cv2
 import numpy as np
@@ -110,6 +112,37 @@ def _dense_blocks(img: np.ndarray, b: int, stride: int) -> tuple[np.ndarray, np.
     return blocks, np.stack([xs.ravel() * stride, ys.ravel() * stride], axis=1)
 
 
+_blas = threading.Lock()
+_blas_users = 0
+_blas_limiter: Any = None
+_blas_controller: Any = None      # found once per process (a scan of the loaded libraries)
+
+
+@contextmanager
+def one_blas_thread() -> Iterator[None]:
+    """BLAS on one thread while any search runs: OpenBLAS rounds a float32 product
+    differently with another thread count, so without this the codes (errors, and a near tie
+    between blocks) would depend on the machine's cores and on OMP/OPENBLAS_NUM_THREADS, and a
+    worker process or cluster node would not encode byte for byte what one process does."""
+    global _blas_users, _blas_limiter, _blas_controller
+    with _blas:
+        if _blas_controller is None:
+            from threadpoolctl import ThreadpoolController
+
+            _blas_controller = ThreadpoolController()
+        if _blas_users == 0:
+            _blas_limiter = _blas_controller.limit(limits=1, user_api="blas")
+        _blas_users += 1
+    try:
+        yield
+    finally:
+        with _blas:
+            _blas_users -= 1
+            if _blas_users == 0:
+                _blas_limiter.restore_original_limits()
+                _blas_limiter = None
+
+
 def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[int],
                  dense_stride: int = 0, shift_gain: float = 1.0,
                  tie_weight: float = 0.5) -> np.ndarray:
@@ -151,7 +184,8 @@ def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[
     d_tail = np.concatenate([const[:, None], -2 * lam * dp, -2 * q * d_mean], axis=1)
     d_aug = np.concatenate([np.concatenate([-2 * dihedral(d_c, INVERSE[k]).reshape(m, -1), d_tail], axis=1)
                             for k in transforms])
-    cost = s_aug @ d_aug.T                                                # (N, K*M)
+    with one_blas_thread():                    # the same bits on any machine (see there)
+        cost = s_aug @ d_aug.T                                            # (N, K*M)
     best = cost.argmin(axis=1)
     rows = np.arange(n)
     kk, j = np.divmod(best, m)
