@@ -283,6 +283,21 @@ class Store:
             for cid, content, rep in items:
                 self._overlay[(cid, encoder.name, ph, content)] = rep
 
+    def stored_keys(self, encoder: Encoder) -> set[tuple[str, str]]:
+        """The (case_id, content_hash) keys held for an encoder under its current parameters,
+        without reading the blobs (a damaged one is still found when read, and recomputed):
+        what a resumed ``vcbr encode`` skips."""
+        name, ph = encoder.name, params_hash(encoder)
+
+        def read(db: sqlite3.Connection) -> set[tuple[str, str]]:
+            return set(db.execute("SELECT case_id, content_hash FROM representations "
+                                  "WHERE strategy = ? AND params_hash = ?", (name, ph)))
+
+        with self.lock:
+            found = self._guard(read, set(), writes=False)
+            found |= {(cid, content) for cid, n, p, content in self._overlay if (n, p) == (name, ph)}
+            return found
+
     def count(self, strategy: str | None = None) -> int:
         def read(db: sqlite3.Connection) -> int:
             if strategy is None:
