@@ -73,9 +73,20 @@ def build_parser() -> argparse.ArgumentParser:
     _config_arg(p)
 
     p = sub.add_parser("encode", help="precompute every strategy's representations and index "
-                       "(the cache and .vcbr-index/)")
+                       "(the cache and .vcbr-index/), on more cores or a Dask cluster if asked; "
+                       "resumable: only what is missing is encoded")
     p.add_argument("library")
     _config_arg(p)
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, metavar="N", help="encode on N local worker "
+                       "processes; this process stores (default: encode in this process)")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="encode on the workers of the Dask "
+                       "scheduler at ADDRESS, e.g. tcp://host:8786 (the cluster extra; "
+                       "docs/scaling.md)")
+    p.add_argument("--limit", type=int, metavar="K", help="stop after encoding K demonstrations "
+                   "(a rerun goes on from there)")
+    p.add_argument("--connect-timeout", type=float, default=30.0, metavar="S",
+                   help="--scheduler: seconds to reach it and see a worker (default 30)")
 
     p = sub.add_parser("info", help="describe a library and its cache")
     p.add_argument("library")
@@ -224,8 +235,18 @@ def cmd_retain(args: argparse.Namespace) -> int:
 
 
 def cmd_encode(args: argparse.Namespace) -> int:
+    from cbr.encoding import check_options, check_scheduler, encode_missing
+
+    check_options(args.workers, args.scheduler, args.limit, args.connect_timeout)  # before any work
+    if args.scheduler is not None:
+        check_scheduler(args.scheduler, args.connect_timeout)
     memory = _open(args)
-    memory.encode_all()
+    report = encode_missing(memory, workers=args.workers, scheduler=args.scheduler,
+                            limit=args.limit, connect_timeout=args.connect_timeout)
+    print(report.summary())
+    if report.missing:
+        return 0
+    memory.encode_all()     # from the store now (an entry that does not decode is encoded again)
     memory.prepare_all()
     print(f"{memory.name}: {len(memory)} cases encoded and indexed for {', '.join(memory.strategies)}")
     if memory.read_only:
