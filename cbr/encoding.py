@@ -12,11 +12,11 @@ ever pickled.
 A worker builds each strategy once per process through the registry (and refuses to go on if
 its parameter hash differs from the writer's: another version of visual-cbr or of a plugin),
 decodes the bytes with ``decode_image``, the function an image file goes through in one
-process, calls ``Strategy.encode`` and returns each representation as the store's own ``.npz``
-bytes. So what it computes is byte for byte what one process computes.
-
-One writer, this process, checks each representation (it decodes without pickle and has the
-layout its strategy declares) and stores them in batches as they arrive (``FLUSH_ITEMS``
+process, calls ``Strategy.encode`` and returns the representations' arrays. One writer, this
+process, checks each against the layout its strategy declares and stores it with
+``Store.put_many``, as one process does: so what is stored is byte for byte what one process
+stores. (Arrays, not the store's ``.npz`` bytes, come back: decoding an archive to check it
+cost the writer more than serialising it.) They are stored in batches as they arrive (``FLUSH_ITEMS``
 results or ``FLUSH_SECONDS``, one SQLite transaction each). A run killed half-way keeps every
 batch stored; a rerun encodes only what is missing, and a rerun with nothing missing starts no
 worker and says so. ``limit`` stops after that many demonstrations (a time-boxed job).
@@ -52,7 +52,6 @@ from cbr.case import Case, Demonstration, ImageSource, decode_image
 from cbr.errors import ConfigError, InputError, StoreError, VCBRError
 from cbr.protocols import Representation, Strategy, check_layout
 from cbr.registry import make_strategy, params_hash
-from cbr.store import dumps_representation, loads_representation
 
 if TYPE_CHECKING:
     from cbr.memory import CaseMemory
@@ -116,11 +115,11 @@ def _source(image: bytes | np.ndarray, what: str) -> ImageSource:
     return ImageSource(decode_image(image, what) if isinstance(image, bytes) else image)
 
 
-def encode_job(job: Job) -> tuple[str, str, dict[str, bytes]]:
-    """Run on a worker: (case id, content hash, {strategy: representation as .npz bytes})."""
+def encode_job(job: Job) -> tuple[str, str, dict[str, Representation]]:
+    """Run on a worker: (case id, content hash, {strategy: representation})."""
     demo = Demonstration(_source(job.initial, f"case {job.case_id}: S_i"),
                          _source(job.final, f"case {job.case_id}: S_f"), **job.problem)
-    out: dict[str, bytes] = {}
+    out: dict[str, Representation] = {}
     for spec in job.specs:
         strategy = _strategy(spec)
         try:
@@ -129,7 +128,7 @@ def encode_job(job: Job) -> tuple[str, str, dict[str, bytes]]:
             if str(exc).startswith(f"case {job.case_id}:"):
                 raise
             raise InputError(f"case {job.case_id}: {exc}") from None
-        out[spec.name] = dumps_representation(rep)
+        out[spec.name] = rep
     return job.case_id, job.digest, out
 
 
@@ -409,13 +408,9 @@ def _write(memory: "CaseMemory", work: Sequence[tuple[int, tuple[str, ...]]], ba
         pending.clear()
         last = time.monotonic()
 
-    def take(result: tuple[str, str, dict[str, bytes]]) -> None:
-        case_id, digest, blobs = result
-        for name, blob in blobs.items():
-            try:
-                rep = loads_representation(blob)
-            except StoreError as exc:
-                raise StoreError(f"case {case_id}: a worker's {name} representation: {exc}") from None
+    def take(result: tuple[str, str, dict[str, Representation]]) -> None:
+        case_id, digest, reps = result
+        for name, rep in reps.items():
             problem = check_layout(rep, layouts[name])
             if problem:
                 raise StoreError(f"case {case_id}: a worker's {name} representation does not have "

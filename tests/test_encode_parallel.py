@@ -158,7 +158,7 @@ def test_a_worker_needs_only_the_job_not_the_library_files(rendered, reference, 
     from cbr import CaseMemory
     from cbr.encoding import StrategySpec, encode_job, make_job
     from cbr.registry import params_hash
-    from cbr.store import dumps_representation, loads_representation
+    from cbr.store import dumps_representation
 
     lib = fresh_copy(rendered, tmp_path / "lib")
     memory = CaseMemory.open(lib, show_progress=False)
@@ -173,9 +173,9 @@ def test_a_worker_needs_only_the_job_not_the_library_files(rendered, reference, 
     for job, case in zip(jobs, cases):
         case_id, digest, out = encode_job(job)
         assert (case_id, digest) == (case.id, case.digest())
-        for name, blob in out.items():
+        for name, rep in out.items():
             key = (case.id, name, params_hash(memory.strategies[name]), case.digest())
-            assert dumps_representation(loads_representation(blob)) == reference[1][key]
+            assert dumps_representation(rep) == reference[1][key]
     other = replace(jobs[0], specs=(StrategySpec(specs[0].name, specs[0].params, "0" * 16),))
     with pytest.raises(ConfigError, match="install the same visual-cbr"):   # another version's
         encode_job(other)
