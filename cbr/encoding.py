@@ -78,6 +78,7 @@ class StrategySpec:
     name: str
     params: dict[str, Any]
     params_hash: str
+    writer_version: str = ""         # visual-cbr's version in the writer, for the error
 
 
 @dataclass
@@ -101,12 +102,16 @@ def _strategy(spec: StrategySpec) -> Strategy:
     if strategy is None:
         from cbr import __version__
 
-        strategy = make_strategy(spec.name, spec.params)
+        try:
+            strategy = make_strategy(spec.name, spec.params)
+        except ConfigError as exc:
+            raise ConfigError(f"on a worker (visual-cbr {__version__}): {exc}") from None
         got = params_hash(strategy)
         if got != spec.params_hash:
             raise ConfigError(f"strategy {spec.name}: a worker builds it with parameter hash {got}, "
                               f"the writer with {spec.params_hash}: install the same visual-cbr "
-                              f"(the worker has {__version__}) and plugins on every worker")
+                              f"(the writer has {spec.writer_version or '?'}, the worker {__version__}) "
+                              "and plugins on every worker")
         _BUILT[key] = strategy
     return strategy
 
@@ -225,7 +230,7 @@ class _Backend:
 
     def cancel(self, running: set[Any]) -> None: ...
 
-    def close(self) -> None: ...
+    def close(self, abort: bool = False) -> None: ...
 
 
 class _Processes(_Backend):
@@ -249,7 +254,12 @@ class _Processes(_Backend):
         for f in running:
             f.cancel()
 
-    def close(self) -> None:
+    def close(self, abort: bool = False) -> None:
+        """Wait for the workers; after an error or an interrupt, stop them at once (they
+        write nothing, so the work they were doing is all that is lost)."""
+        if abort:
+            for process in list(getattr(self.pool, "_processes", {}).values()):
+                process.terminate()
         self.pool.shutdown(wait=True, cancel_futures=True)
 
 
@@ -315,7 +325,7 @@ class _Dask(_Backend):
         if running:
             self.client.cancel(list(running))
 
-    def close(self) -> None:
+    def close(self, abort: bool = False) -> None:
         self.client.close()
 
 
@@ -371,8 +381,10 @@ def encode_missing(memory: "CaseMemory", workers: int | None = None, scheduler: 
         where = backend.where
         try:
             _write(memory, work, backend, encoded, show)
-        finally:
-            backend.close()
+        except BaseException:
+            backend.close(abort=True)
+            raise
+        backend.close()
     return EncodeReport(todo.cases, names, todo.cached, encoded, len(work),
                         len(todo.work) - len(work), time.perf_counter() - start, where)
 
@@ -392,8 +404,10 @@ def _write(memory: "CaseMemory", work: Sequence[tuple[int, tuple[str, ...]]], ba
            encoded: dict[str, int], show: bool) -> None:
     """Send the jobs (at most ``backend.window`` at a time), check and store what comes back."""
     strategies = memory.strategies
-    specs = {n: StrategySpec(n, dict(memory.config.strategies[n]), params_hash(strategies[n]))
-             for n in encoded}
+    from cbr import __version__
+
+    specs = {n: StrategySpec(n, dict(memory.config.strategies[n]), params_hash(strategies[n]),
+                             __version__) for n in encoded}
     layouts = {n: strategies[n].layout() for n in encoded}
     jobs = (make_job(memory.cases[i], [specs[n] for n in missing]) for i, missing in work)
     pending: dict[str, list[tuple[str, str, Representation]]] = {}

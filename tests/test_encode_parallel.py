@@ -251,3 +251,21 @@ def test_a_dask_local_cluster_stores_byte_for_byte_what_one_process_stores(rende
         assert blobs(lib) == reference[1]
         again = vcbr("encode", lib, "--scheduler", cluster.scheduler_address)
         assert again.returncode == 0 and again.stdout.startswith("nothing to encode")
+
+
+def test_a_scheduler_without_workers_is_one_line_in_time(rendered, tmp_path):
+    import logging
+
+    from distributed import LocalCluster
+
+    lib = fresh_copy(rendered, tmp_path / "lib")
+    with LocalCluster(processes=True, n_workers=0, dashboard_address=None,
+                      silence_logs=logging.ERROR) as cluster:
+        start = time.monotonic()
+        out = vcbr("encode", lib, "--scheduler", cluster.scheduler_address, "--connect-timeout", "2",
+                   timeout=120)
+    assert out.returncode == 2, out.stderr[-2000:]
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no worker joined within 2 s" in lines[0], out.stderr
+    assert time.monotonic() - start < 60
+    assert not blobs(lib)
