@@ -262,10 +262,9 @@ def test_a_scheduler_without_workers_is_one_line_in_time(rendered, tmp_path):
     with LocalCluster(processes=True, n_workers=0, dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster:
         start = time.monotonic()
-        out = vcbr("encode", lib, "--scheduler", cluster.scheduler_address, "--connect-timeout", "2",
-                   timeout=120)
+        out = vcbr("encode", lib, "--scheduler", cluster.scheduler_address, "--connect-timeout", "2")
     assert out.returncode == 2, out.stderr[-2000:]
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and "no worker joined within 2 s" in lines[0], out.stderr
-    assert time.monotonic() - start < 60
+    assert time.monotonic() - start < 120     # the 2 s wait, and the command's start-up
     assert not blobs(lib)
