@@ -78,20 +78,15 @@ def loads_representation(blob: bytes) -> Representation:
             if len(infos) > MAX_FIELDS or sum(i.file_size for i in infos) > MAX_REPRESENTATION_BYTES:
                 raise StoreError("corrupt cached representation: it declares too much data")
             for info in infos:
-                with zf.open(info) as fh:   # the header is parsed once, the data read into place
+                with zf.open(info) as fh:
                     version = np.lib.format.read_magic(fh)
                     shape, fortran, dtype = (np.lib.format.read_array_header_1_0(fh) if version == (1, 0)
                                              else np.lib.format.read_array_header_2_0(fh))
-                    count = int(np.prod(shape, dtype=np.float64))
-                    if dtype.hasobject or count * dtype.itemsize > info.file_size:
+                    if dtype.hasobject or int(np.prod(shape, dtype=np.float64)) * dtype.itemsize > info.file_size:
                         raise StoreError(f"corrupt cached representation: field {info.filename!r} "
                                          "declares more data than it holds")
-                    data = bytearray(count * dtype.itemsize)
-                    if fh.readinto(data) != len(data):
-                        raise StoreError(f"corrupt cached representation: field {info.filename!r} "
-                                         "is cut short")
-                arr = np.frombuffer(data, dtype=dtype, count=count).reshape(
-                    shape, order="F" if fortran else "C")
+                with zf.open(info) as fh:
+                    arr = np.lib.format.read_array(fh, allow_pickle=False)
                 if arr.dtype.kind in "fc" and not np.isfinite(arr).all():
                     raise StoreError(f"corrupt cached representation: field {info.filename!r} holds NaN or Inf")
                 name = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
@@ -288,9 +283,10 @@ class Store:
             for cid, content, rep in items:
                 self._overlay[(cid, encoder.name, ph, content)] = rep
 
-    def present(self, encoder: Encoder) -> set[tuple[str, str]]:
-        """The (case_id, content_hash) keys stored for the encoder's parameters, read without
-        their blobs (a cheap check of what is missing before encoding a large library)."""
+    def stored_keys(self, encoder: Encoder) -> set[tuple[str, str]]:
+        """The (case_id, content_hash) keys held for an encoder under its current parameters,
+        without reading the blobs (a damaged one is still found when read, and recomputed):
+        what a resumed ``vcbr encode`` skips."""
         name, ph = encoder.name, params_hash(encoder)
 
         def read(db: sqlite3.Connection) -> set[tuple[str, str]]:
@@ -298,7 +294,9 @@ class Store:
                                   "WHERE strategy = ? AND params_hash = ?", (name, ph)))
 
         with self.lock:
-            return self._guard(read, set(), writes=False)
+            found = self._guard(read, set(), writes=False)
+            found |= {(cid, content) for cid, n, p, content in self._overlay if (n, p) == (name, ph)}
+            return found
 
     def count(self, strategy: str | None = None) -> int:
         def read(db: sqlite3.Connection) -> int:

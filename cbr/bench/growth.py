@@ -103,7 +103,7 @@ def encode_missing(n_cases: int, config: Config | None = None) -> dict[str, int]
     memory = CaseMemory(cases, config or Config.default(), Store(lib / STORE_NAME), lib, "bench")
     done = {}
     for name, strategy in memory.strategies.items():
-        have = memory.store.present(strategy)
+        have = memory.store.stored_keys(strategy)
         todo = [c for c in cases if (c.id, c.digest()) not in have]
         print(f"{name}: {len(cases) - len(todo)} of {len(cases)} cached, {len(todo)} to encode",
               file=sys.stderr)
