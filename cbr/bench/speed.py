@@ -49,13 +49,20 @@ class Check:
 
 
 def bench_library(n_cases: int) -> Path:
-    """A rendered library of at least ``n_cases`` distinct demonstrations (cached on disk)."""
+    """A rendered library of at least ``n_cases`` distinct demonstrations, cached on disk: the
+    smallest one already there that is large enough (so 1,000, 3,000 and 10,000 cases can be
+    the first cases of one library, encoded once), else a new one."""
     base = Path(os.environ.get("VCBR_BENCH_DIR", Path.home() / ".cache" / "visual-cbr"))
-    participants = max(1, math.ceil(n_cases / (len(SKILLS) * len(KINDS) * len(ORIENTATIONS))))
+    per = len(SKILLS) * len(KINDS) * len(ORIENTATIONS)
+    found = sorted((int(p.name[6:-1]), p) for p in base.glob("bench-*p")
+                   if p.name[6:-1].isdigit() and (p / "cases.yaml").exists())
+    for participants, lib in found:
+        if participants * per >= n_cases:
+            return lib
+    participants = max(1, math.ceil(n_cases / per))
     lib = base / f"bench-{participants}p"
-    if not (lib / "cases.yaml").exists():
-        print(f"rendering a {participants}-participant library into {lib} (once)", file=sys.stderr)
-        generate_library(lib, seed=99, participants=participants)
+    print(f"rendering a {participants}-participant library into {lib} (once)", file=sys.stderr)
+    generate_library(lib, seed=99, participants=participants)
     return lib
 
 
