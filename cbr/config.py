@@ -22,6 +22,7 @@ import yaml
 
 from cbr.errors import ConfigError
 from cbr.novelty import AbstainSpec
+from cbr.pipeline import Pipeline
 from cbr.protocols import Reuser, Strategy
 from cbr.registry import SELECTORS, STRATEGIES, available, make_reuser, make_strategy, plugin
 
@@ -90,6 +91,7 @@ class Config:
     reuse: dict[str, Any] = field(default_factory=dict)
     source: str | None = None      # the file it was read from; relative paths start there
     abstain: AbstainSpec | None = None   # when to answer "abstained" (cbr/novelty.py); None: never
+    pipeline: Pipeline | None = None     # staged retrieval (cbr/pipeline.py); None: one stage
 
     @classmethod
     def default(cls) -> "Config":
@@ -110,7 +112,7 @@ class Config:
         where = source or "config"
         if not isinstance(doc, dict):
             raise ConfigError(f"{where}: a config must be a mapping")
-        _check_keys(where, doc, {"strategies", "combine", "selector", "reuse", "abstain"})
+        _check_keys(where, doc, {"strategies", "combine", "selector", "reuse", "abstain", "pipeline"})
         strategies = doc.get("strategies")
         if not isinstance(strategies, dict) or not strategies:
             raise ConfigError(f"{where}: 'strategies' must map at least one strategy name to its "
@@ -125,6 +127,13 @@ class Config:
             except ConfigError as exc:
                 raise ConfigError(f"{where}: {exc}") from None
             parsed[name] = dict(params)
+        pipeline = None
+        if doc.get("pipeline") is not None:
+            pipeline = Pipeline.parse(doc["pipeline"], list(parsed), where)
+            for key in ("combine", "selector"):
+                if doc.get(key):
+                    raise ConfigError(f"{where}: with a pipeline, scores are combined by its "
+                                      f"combine stage; remove '{key}' (docs/configuration.md)")
         combine = _parse_combine(where, doc.get("combine") or {}, list(parsed))
         selector = doc.get("selector") or {}
         if not isinstance(selector, dict):
@@ -140,7 +149,27 @@ class Config:
             make_reuser(reuse.get("method"), {k: v for k, v in reuse.items() if k != "method"})
         abstain = _parse_abstain(where, doc.get("abstain"), list(parsed))
         return cls(strategies=parsed, combine=combine, selector=dict(selector), reuse=dict(reuse),
-                   source=source, abstain=abstain)
+                   source=source, abstain=abstain, pipeline=pipeline)
+
+    def to_dict(self) -> dict[str, Any]:
+        """A mapping ``from_dict`` reads back into an equal config (every default spelled out)."""
+        doc: dict[str, Any] = {"strategies": {n: dict(p) for n, p in self.strategies.items()}}
+        if self.pipeline is not None:
+            doc["pipeline"] = self.pipeline.to_list()
+        else:
+            c = self.combine
+            doc["combine"] = {"method": c.method, "weights": dict(c.weights),
+                              "normalise": c.normalise, "rrf_k": c.rrf_k}
+            if c.strategy is not None:
+                doc["combine"]["strategy"] = c.strategy
+        if self.selector:
+            doc["selector"] = dict(self.selector)
+        if self.reuse:
+            doc["reuse"] = dict(self.reuse)
+        if self.abstain is not None:
+            doc["abstain"] = {"alpha": self.abstain.alpha, "strategies": list(self.abstain.strategies),
+                              "min_similarity": dict(self.abstain.min_similarity)}
+        return doc
 
     def build(self) -> dict[str, Strategy]:
         """Fresh strategy objects, in config order."""
@@ -160,7 +189,11 @@ class Config:
         return make_reuser(self.reuse["method"], {k: v for k, v in self.reuse.items() if k != "method"})
 
     def with_strategies(self, names: list[str]) -> "Config":
-        """A copy restricted to ``names`` (each must be configured)."""
+        """A copy restricted to ``names`` (each must be configured; not with a pipeline, whose
+        stages name their strategies)."""
+        if self.pipeline is not None and list(names) != list(self.strategies):
+            raise ConfigError(f"{self.source or 'the config'} runs a pipeline of stages: its "
+                              "strategies cannot be chosen apart from it")
         missing = [n for n in names if n not in self.strategies]
         if missing:
             raise ConfigError(f"strategy {missing[0]!r} is not in {self.source or 'the config'}; "
@@ -176,7 +209,7 @@ class Config:
             abstain = AbstainSpec(abstain.alpha, tuple(n for n in abstain.strategies if n in names),
                                   {k: v for k, v in abstain.min_similarity.items() if k in names})
         return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.reuse,
-                      self.source, abstain)
+                      self.source, abstain, self.pipeline)
 
 
 def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | None:

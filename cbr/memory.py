@@ -33,6 +33,8 @@ from cbr.novelty import Calibration, judge
 from cbr.protocols import Encoder, Representation, Reuse, Reuser, Selector, Strategy
 from cbr.retained import LibraryWriter
 from cbr.segments import INDEX_DIR, StrategyIndex
+from cbr.staged import FunctionScorer
+from cbr.staged import run as run_pipeline
 from cbr.store import STORE_NAME, Store
 
 log = logging.getLogger(__name__)
@@ -391,11 +393,13 @@ class CaseMemory:
         self.refresh()
         if not self.cases:
             raise InputError(f"the case memory {self.name} is empty: retain a case first")
+        idx = np.arange(len(self.cases)) if candidates is None else \
+            np.array([self.index_of(c) for c in candidates], dtype=np.int64)
+        if strategy is None and self.config.pipeline is not None:
+            return self._retrieve_staged(target, k, idx)
         names = [strategy] if strategy is not None else list(self.strategies)
         reps = self._encode_target(target, names)
         raw = {n: self.similarity(n, reps[n]) for n in names}
-        idx = np.arange(len(self.cases)) if candidates is None else \
-            np.array([self.index_of(c) for c in candidates], dtype=np.int64)
         sub = {name: s[idx] for name, s in raw.items()}
         if strategy is not None:
             weights, signals = {strategy: 1.0}, {}
@@ -411,14 +415,58 @@ class CaseMemory:
         notes = [note for n in names for note in self.strategies[n].diagnose(reps[n])]
         retrieval = Retrieval(target, cands, best, weights or dict(self.config.combine.weights),
                               reps, signals, notes)
+        return self._judge(retrieval, {n: float(np.max(s)) for n, s in sub.items() if len(s)}, names)
+
+    def _judge(self, retrieval: Retrieval, best: dict[str, float], names: Sequence[str]) -> Retrieval:
+        """Set the abstention verdict from each strategy's best score (config ``abstain``)."""
         spec = self.config.abstain
-        if spec is not None and len(idx):
-            voters = [n for n in (spec.strategies or names) if n in sub]
-            verdict = judge({n: float(np.max(sub[n])) for n in voters},
+        if spec is not None and best:
+            voters = [n for n in (spec.strategies or names) if n in best]
+            verdict = judge({n: best[n] for n in voters},
                             {n: self.calibration(n) for n in voters}, spec)
             retrieval.abstained, retrieval.abstain_reason = verdict.abstained, verdict.reason
             retrieval.novelty = verdict.novelty
         return retrieval
+
+    def similarity_at(self, name: str, representation: Representation,
+                      positions: Sequence[int] | np.ndarray) -> tuple[np.ndarray, int]:
+        """One strategy's scores of a representation against the cases at ``positions`` only,
+        in that order, and how many cases were scored to get them. A ``decomposable`` strategy
+        prepares just those cases' representations (the scores ``similarity`` gives at those
+        positions, for a fraction of the comparisons); any other is scored against every case."""
+        strategy = self._strategy(name)
+        pos = np.asarray(positions, dtype=np.int64)
+        if not strategy.decomposable or len(pos) == len(self.cases):
+            return self.similarity(name, representation)[pos], len(self.cases)
+        order = np.argsort(pos, kind="stable")
+        prepared = strategy.prepare(self._reps_at(name, pos[order].tolist()))
+        s = np.asarray(strategy.similarity(representation, prepared), dtype=np.float64)
+        if s.shape != (len(pos),) or not np.isfinite(s).all():
+            raise InputError(f"strategy {name}: scores of shape {s.shape} for {len(pos)} cases, "
+                             "or NaN/infinite ones; its representations may be damaged")
+        out = np.empty(len(pos))
+        out[order] = s
+        return out, len(pos)
+
+    def _retrieve_staged(self, target: Demonstration, k: int, idx: np.ndarray) -> Retrieval:
+        """``retrieve`` by the config's pipeline (cbr/pipeline.py, run by cbr/staged.py)."""
+        pipeline = self.config.pipeline
+        assert pipeline is not None
+        names = pipeline.strategies
+        reps = self._encode_target(target, names)
+        scorer = FunctionScorer(
+            lambda n: (self.similarity(n, reps[n]), len(self.cases)),
+            lambda n, pos: self.similarity_at(n, reps[n], pos))
+        ranking = run_pipeline(pipeline, idx, scorer)
+        cands = [Candidate(self.cases[p], float(ranking.score[r]),
+                           {n: s[p] for n, s in ranking.scores.items() if p in s}, r + 1)
+                 for r, p in enumerate(ranking.order[:k].tolist())]
+        best = {n: self.cases[max(s, key=lambda p: (s[p], -p))].id
+                for n, s in ranking.scores.items() if s}
+        notes = [note for n in names for note in self.strategies[n].diagnose(reps[n])]
+        retrieval = Retrieval(target, cands, best, dict(ranking.weights), reps, {}, notes)
+        return self._judge(retrieval, {n: max(s.values()) for n, s in ranking.scores.items() if s},
+                           names)
 
     def _encode_target(self, target: Demonstration, names: Sequence[str]) -> dict[str, Representation]:
         """The target's representation for each strategy; the encodings run side by side (numpy
