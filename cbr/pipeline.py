@@ -5,7 +5,8 @@ A config may declare ``pipeline:``, a list of stages. Each stage is a node of a 
 ``library`` stands for every candidate case of a retrieval. Kinds:
 
 - ``shortlist``: ranks its input's candidates by one ``strategy`` and keeps the best ``k``.
-- ``rerank``: scores its input's candidates (only those) by each of ``strategies``.
+- ``rerank``: scores its input's candidates (only those) by each of ``strategies``; ``subset``
+  says how (``prepare`` an index of just them, or ``mask`` the whole library's scores).
 - ``combine``: fuses the strategy scores its inputs hold (``weighted`` or ``rrf``, as the
   top-level ``combine`` section, cbr/fusion.py); its inputs must hold the same candidates.
 
@@ -43,6 +44,12 @@ LIBRARY = "library"                      # the source node: every candidate of t
 FUSION_METHODS = ("rrf", "weighted", "single")
 NORMALISATIONS = ("rank", "minmax", "zscore")
 MAX_STAGES = 64
+#: how a stage after a shortlist scores the shortlisted cases: ``prepare`` an index of just those
+#: cases per target (cheap for an index that is a concatenation, e.g. of feature descriptors;
+#: exact for a decomposable strategy), or ``mask``: score against the whole library's index and
+#: keep the shortlist's rows (no comparison saved, no index built: for a strategy whose index is
+#: costly to build)
+SUBSET_MODES = ("prepare", "mask")
 
 
 @dataclass(frozen=True)
@@ -53,6 +60,7 @@ class ShortlistStage:
     input: str = LIBRARY
     strategy: str = ""
     k: int = ranged(100, 1, 1_000_000)
+    subset: str = choice("prepare", SUBSET_MODES)   # after a shortlist: how its cases are scored
 
     @property
     def inputs(self) -> tuple[str, ...]:
@@ -70,6 +78,7 @@ class RerankStage:
     kind: ClassVar[str] = "rerank"
     input: str = ""
     strategies: list = field(default_factory=list)
+    subset: str = choice("prepare", SUBSET_MODES)   # how the shortlisted cases are scored
 
     @property
     def inputs(self) -> tuple[str, ...]:

@@ -6,12 +6,13 @@ the stage's own ranking score (a shortlist's or a one-strategy rerank's: that st
 score; a combine's: the fused score) and the tiers below (the cases shortlists dropped, each
 tier in the order its shortlist ranked them, the most recent shortlist's first).
 
-Scoring goes through a ``Scorer``: a stage over the whole candidate set (scope ``library``) asks
-for the strategy's scores against every case (its prepared index, the fast path) and keeps the
-candidates'; a stage after a shortlist asks for the shortlisted cases only, which a memory
-answers by ``prepare`` over just those cases' representations when the strategy is
-``decomposable`` (the same scores, for a fraction of the comparisons), and otherwise by the
-full scores (no saving, and counted as such). ``cost`` counts, per strategy, the cases scored.
+Scoring goes through a ``Scorer``: a stage over the whole candidate set (scope ``library``), or
+one after a shortlist with ``subset: mask``, asks for the strategy's scores against every case
+(its prepared index) and keeps the candidates'; a stage after a shortlist with ``subset:
+prepare`` asks for the shortlisted cases only, which a memory answers by ``prepare`` over just
+those cases' representations when the strategy is ``decomposable`` (the same scores, for a
+fraction of the comparisons), and otherwise by the full scores (no saving, and counted as
+such). ``cost`` counts, per strategy, the cases scored.
 
 >>> import numpy as np
 >>> from cbr.pipeline import Pipeline
@@ -111,8 +112,8 @@ def run(pipeline: Pipeline, candidates: np.ndarray, scorer: Scorer) -> StagedRan
     full_rows: dict[str, np.ndarray] = {}
     seen: dict[str, dict[int, float]] = {}
 
-    def score_by(name: str, positions: np.ndarray, scope: str) -> np.ndarray:
-        if scope == LIBRARY:
+    def score_by(name: str, positions: np.ndarray, scope: str, subset: str = "prepare") -> np.ndarray:
+        if scope == LIBRARY or subset == "mask":
             if name not in full_rows:
                 full_rows[name], n = scorer.full(name)
                 cost[name] = cost.get(name, 0) + n
@@ -134,7 +135,7 @@ def run(pipeline: Pipeline, candidates: np.ndarray, scorer: Scorer) -> StagedRan
         if isinstance(stage, ShortlistStage):
             s = base.scores.get(stage.strategy)
             if s is None:
-                s = score_by(stage.strategy, base.positions, scope)
+                s = score_by(stage.strategy, base.positions, scope, stage.subset)
             order = _ranked(base.positions, s)
             keep, drop = order[:stage.k], order[stage.k:]
             kept = np.sort(keep)           # candidate order, as every stage holds them
@@ -144,7 +145,7 @@ def run(pipeline: Pipeline, candidates: np.ndarray, scorer: Scorer) -> StagedRan
             scores = dict(base.scores)
             for strategy in stage.strategies:
                 if strategy not in scores:
-                    scores[strategy] = score_by(strategy, base.positions, scope)
+                    scores[strategy] = score_by(strategy, base.positions, scope, stage.subset)
             score = scores[stage.strategies[0]] if len(stage.strategies) == 1 else None
             done[name] = StageOutput(base.positions, scores, score, base.below)
         else:

@@ -25,7 +25,7 @@ def test_default_config_loads_the_three_strategies():
 
 
 @pytest.mark.parametrize("doc, message", [
-    ({"strategies": {"fractal": {}}, "combin": {}}, r"unknown key\(s\) \['combin'\]; valid: abstain, combine, reuse, selector, strategies"),
+    ({"strategies": {"fractal": {}}, "combin": {}}, r"unknown key\(s\) \['combin'\]; valid: abstain, combine, pipeline, reuse, selector, strategies"),
     ({"strategies": {"fractl": {}}}, r"unknown strategy 'fractl'; valid: .*fractal"),
     ({"strategies": {"fractal": {"levls": 3}}}, r"strategy fractal: unknown parameter\(s\) \['levls'\]; valid: .*levels"),
     ({"strategies": {"fractal": {"levels": "many"}}}, r"parameter 'levels' must be an integer"),

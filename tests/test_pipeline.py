@@ -279,3 +279,16 @@ def test_the_staged_evaluation_is_leave_one_out_with_each_targets_own_shortlist(
         assert r.best.case.id == outcome.retrieved
     assert staged.cost["scored"] == {"fractal": n, "sift-matching": 3, "sift-transformation": 3}
     assert staged.cost["ms"] > 0
+
+
+def test_a_masked_rerank_scores_against_every_case_and_says_so():
+    p = Pipeline.parse([{"name": "mac", "kind": "shortlist", "strategy": "a", "k": 2},
+                        {"name": "fac", "kind": "rerank", "input": "mac", "strategies": ["b"],
+                         "subset": "mask"}], ["a", "b"])
+    a, b = np.array([5.0, 4.0, 3.0, 2.0]), np.array([0.0, 1.0, 2.0, 3.0])
+    r = run(p, np.arange(4), FixedScorer({"a": a, "b": b}))
+    assert r.order.tolist() == [1, 0, 2, 3] and r.cost == {"a": 4, "b": 4}
+    with pytest.raises(ConfigError, match="stage 'fac': parameter 'subset' must be one of prepare, mask"):
+        Pipeline.parse([{"name": "mac", "kind": "shortlist", "strategy": "a"},
+                        {"name": "fac", "kind": "rerank", "input": "mac", "strategies": ["b"],
+                         "subset": "all"}], ["a", "b"])

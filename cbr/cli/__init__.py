@@ -103,9 +103,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "protocol) to this file")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--table", action="extend", nargs="+", metavar="TABLE",
-                   help="which tables to print: top1, top3, paper, agreement (default: top1 top3 "
-                   "paper); agreement counts targets by how many single strategies got them right, "
-                   "and how many of those each ensemble got right")
+                   help="which tables to print: top1, top3, paper, agreement, cost (default: top1 "
+                   "top3 paper cost); agreement counts targets by how many single strategies got "
+                   "them right, and how many of those each ensemble got right; cost: each column's "
+                   "mean scoring ms and cases scored per target")
     p.add_argument("--compare", action="extend", nargs="+", default=[], metavar="CONFIG",
                    help="also evaluate the combination of each of these configs, a column each "
                    "named after the file")
@@ -335,10 +336,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         protocols = [Protocol.load(p) for p in (args.protocol or DEFAULT_PROTOCOLS)]
     others = {Path(c).stem: CaseMemory.open(args.library, config=c) for c in args.compare}
     memory.encode_all(names)
-    matrices = score_matrices(memory, names)
-    results = evaluate_memory(memory, protocols, names, ensemble=not args.no_ensemble, matrices=matrices)
+    timings: dict = {}
+    matrices = None if memory.config.pipeline is not None else score_matrices(memory, names, timings)
+    results = evaluate_memory(memory, protocols, names, ensemble=not args.no_ensemble,
+                              matrices=matrices, timings=timings)
     if others:
-        compare_combinations(memory, results, others, names, matrices)
+        compare_combinations(memory, results, others, names, matrices, timings)
     print(format_table(results, markdown=args.markdown, tables=tables))
     if args.json_out:
         Path(args.json_out).write_text(json.dumps([r.to_dict() for r in results], indent=1))

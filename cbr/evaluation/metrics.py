@@ -50,6 +50,9 @@ class StrategyResult:
     strategy: str
     outcomes: list[Outcome]
     kind: str = "strategy"
+    #: what one target's retrieval cost, when measured: ``ms`` (mean wall time of the similarity
+    #: computations per target) and ``scored`` (strategy -> mean cases scored per target)
+    cost: dict[str, Any] | None = None
 
     def summary(self) -> dict[str, Any]:
         n = len(self.outcomes)
@@ -69,7 +72,8 @@ class StrategyResult:
         return {"strategy": self.strategy, "kind": self.kind, "accuracy": correct / n if n else None, "correct": correct,
                 "targets": n, "wilson95": list(interval) if interval else None,
                 "top3": top3 / n if n else None, "mrr": mrr if n else None,
-                "per_label": per_label, "confusion": confusion}
+                "per_label": per_label, "confusion": confusion} | \
+            ({"cost": self.cost} if self.cost is not None else {})
 
 
 @dataclass

@@ -2,7 +2,9 @@
 
 A protocol with no target prints "n/a"; a protocol that carries ``paper_results`` gets the
 published figures in a table of their own. ``agreement`` counts, per protocol, the targets by how
-many single strategies got them right, and how many of those each ensemble got right.
+many single strategies got them right, and how many of those each ensemble got right. ``cost``
+(when measured, e.g. by ``vcbr evaluate``) gives each column's mean scoring time per target and
+the cases it scored per target, summed over its strategies.
 """
 
 from __future__ import annotations
@@ -12,8 +14,8 @@ from typing import Sequence
 from cbr.errors import InputError
 from cbr.evaluation.metrics import ProtocolResult
 
-TABLES = ("top1", "top3", "paper", "agreement")
-DEFAULT_TABLES = ("top1", "top3", "paper")
+TABLES = ("top1", "top3", "paper", "agreement", "cost")
+DEFAULT_TABLES = ("top1", "top3", "paper", "cost")   # cost: printed when it was measured
 
 
 def check_tables(tables: Sequence[str]) -> tuple[str, ...]:
@@ -36,15 +38,24 @@ def _top3(s: dict) -> str:
     return "n/a" if s["top3"] is None else f"{100 * s['top3']:.1f}% / {s['mrr']:.3f}"
 
 
+def _cost(s: dict) -> str:
+    cost = s.get("cost")
+    if not cost:
+        return "-"
+    return f"{cost['ms']:.1f} ms / {sum(cost['scored'].values()):.0f}"
+
+
 def rows(results: Sequence[ProtocolResult], pad: bool = True) -> dict[str, list[list[str]]]:
-    """The tables as rows of cells: top-1, top-3 / MRR, and the published results."""
+    """The tables as rows of cells: top-1, top-3 / MRR, the published results and the cost."""
     names = [r.strategy for r in results[0].results] if results else []
-    out: dict[str, list[list[str]]] = {"top1": [], "top3": [], "paper": []}
+    out: dict[str, list[list[str]]] = {"top1": [], "top3": [], "paper": [], "cost": []}
     for pr in results:
         summaries = [r.summary() for r in pr.results]
         n = summaries[0]["targets"] if summaries else 0
         out["top1"].append([pr.protocol.name, str(n)] + [_top1(s, pad) for s in summaries])
         out["top3"].append([pr.protocol.name, ""] + [_top3(s) for s in summaries])
+        if any(s.get("cost") for s in summaries):
+            out["cost"].append([pr.protocol.name, ""] + [_cost(s) for s in summaries])
         ref = pr.protocol.paper_results
         if ref:
             out["paper"].append([pr.protocol.name, str(pr.protocol.paper_targets or "")] +
@@ -86,7 +97,8 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
     titles = {"top1": f"Top-1 accuracy [Wilson 95 % interval] on {results[0].library}",
               "top3": "Top-3 accuracy / mean reciprocal rank",
               "paper": "Published results (the protocol's paper_results), same layout",
-              "agreement": "Targets by how many single strategies got them right"}
+              "agreement": "Targets by how many single strategies got them right",
+              "cost": "Cost per target: ms of scoring / cases scored (summed over strategies)"}
     width = max(22, *(len(n) + 2 for n in names))
     lines: list[str] = []
     for key in (k for k in TABLES if k in tables):
