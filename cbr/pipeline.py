@@ -52,13 +52,20 @@ MAX_STAGES = 64
 SUBSET_MODES = ("prepare", "mask")
 
 
+def _said(default: Any, allowed: str) -> Any:
+    """A parameter whose allowed values are said in words (the docs' tables show them)."""
+    if isinstance(default, (list, dict)):
+        return field(default_factory=lambda: type(default)(default), metadata={"allowed": allowed})
+    return field(default=default, metadata={"allowed": allowed})
+
+
 @dataclass(frozen=True)
 class ShortlistStage:
     """Keep the ``k`` candidates of ``input`` that ``strategy`` scores highest."""
 
     kind: ClassVar[str] = "shortlist"
-    input: str = LIBRARY
-    strategy: str = ""
+    input: str = _said(LIBRARY, "a stage, or `library`")
+    strategy: str = _said("", "a configured strategy (required)")
     k: int = ranged(100, 1, 1_000_000)
     subset: str = choice("prepare", SUBSET_MODES)   # after a shortlist: how its cases are scored
 
@@ -76,8 +83,8 @@ class RerankStage:
     """Score the candidates of ``input`` (only those) by each of ``strategies``."""
 
     kind: ClassVar[str] = "rerank"
-    input: str = ""
-    strategies: list = field(default_factory=list)
+    input: str = _said("", "a stage, or `library` (required)")
+    strategies: list = _said([], "configured strategies, at least one")
     subset: str = choice("prepare", SUBSET_MODES)   # how the shortlisted cases are scored
 
     @property
@@ -90,11 +97,11 @@ class CombineStage:
     """Fuse the strategy scores held by ``inputs`` (cbr/fusion.py)."""
 
     kind: ClassVar[str] = "combine"
-    inputs: list = field(default_factory=list)
+    inputs: list = _said([], "stages holding the same candidates (required)")
     method: str = choice("rrf", FUSION_METHODS)
     normalise: str = choice("rank", NORMALISATIONS)
-    weights: dict = field(default_factory=dict)
-    strategy: str = ""                      # for method single; default: the first strategy
+    weights: dict = _said({}, "strategy -> finite number >= 0 (1 when not given)")
+    strategy: str = _said("", "for `single`: a strategy the inputs hold (default: the first)")
     rrf_k: float = ranged(10.0, 0.001, 1e6)
 
     @property

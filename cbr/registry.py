@@ -164,7 +164,10 @@ def check_params(obj: Any, where: str | None = None) -> None:
 
 
 def allowed(f: dataclasses.Field) -> str:
-    """The allowed values of a field, as the docs show them."""
+    """The allowed values of a field, as the docs show them (``metadata["allowed"]``: in words,
+    for a value no range or list of choices describes)."""
+    if "allowed" in f.metadata:
+        return str(f.metadata["allowed"])
     if "choices" in f.metadata:
         return " \\| ".join(f"`{c}`" for c in f.metadata["choices"])
     if "range" in f.metadata:

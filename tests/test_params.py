@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from cbr.errors import ConfigError
+from cbr.pipeline import KINDS
 from cbr.registry import (REUSERS, STRATEGIES, available, make_reuser, make_strategy,
                           parameter_table)
 
@@ -23,13 +24,16 @@ END = "<!-- end of the generated parameter tables -->"
 
 
 def tables() -> str:
-    """One table per strategy and reuse step that visual-cbr itself registers."""
+    """One table per strategy and reuse step that visual-cbr itself registers, and one per
+    kind of pipeline stage (cbr/pipeline.py)."""
     parts = [BEGIN]
     for group, what in ((STRATEGIES, "strategy"), (REUSERS, "reuse method")):
         for name, ep in sorted(available(group).items()):
             if ep.dist is not None and ep.dist.name != "visual-cbr":
                 continue   # a plugin of another package (the tests register one)
             parts.append(f"\n#### {what} `{name}`\n\n{parameter_table(ep.load())}")
+    for kind, cls in KINDS.items():
+        parts.append(f"\n#### pipeline stage `{kind}`\n\n{parameter_table(cls)}")
     parts.append(END)
     return "\n".join(parts)
 
