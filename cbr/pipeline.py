@@ -169,7 +169,7 @@ class Pipeline:
             if name in stages:
                 raise ConfigError(f"{here}: two stages have this name")
             kind = item.get("kind")
-            if kind not in KINDS:
+            if not isinstance(kind, str) or kind not in KINDS:
                 raise ConfigError(f"{here}: kind {kind!r} is unknown; valid: {', '.join(KINDS)}")
             params = {k: v for k, v in item.items() if k not in ("name", "kind")}
             stages[name] = build(KINDS[kind], params, here)
@@ -236,12 +236,14 @@ def _check_stage(here: str, stage: Stage, stages: dict[str, Stage], strategies: 
     if isinstance(stage, ShortlistStage) and not stage.strategy:
         raise ConfigError(f"{here}: 'strategy' must name the strategy that shortlists")
     names = list(stage.strategies)
-    if len(set(names)) != len(names):
-        raise ConfigError(f"{here}: a strategy is named twice")
     for s in names:
         if not isinstance(s, str) or s not in strategies:
             raise ConfigError(f"{here}: strategy {s!r} is not configured; configured: "
                               f"{', '.join(strategies)}")
+    if len(set(names)) != len(names):
+        raise ConfigError(f"{here}: a strategy is named twice")
+    if isinstance(stage, CombineStage) and not isinstance(stage.weights, dict):
+        raise ConfigError(f"{here}: weights must map strategy names to numbers")
 
 
 def _check_combine(here: str, stage: CombineStage, held: tuple[str, ...]) -> None:

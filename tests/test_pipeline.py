@@ -292,3 +292,23 @@ def test_a_masked_rerank_scores_against_every_case_and_says_so():
         Pipeline.parse([{"name": "mac", "kind": "shortlist", "strategy": "a"},
                         {"name": "fac", "kind": "rerank", "input": "mac", "strategies": ["b"],
                          "subset": "all"}], ["a", "b"])
+
+
+@pytest.mark.parametrize("stages, message", [
+    ([{"name": "mac", "kind": ["shortlist"]}], r"stage 'mac': kind \['shortlist'\] is unknown"),
+    ([{"name": "mac", "kind": "shortlist", "strategy": "fractal"},
+      {"name": "fac", "kind": "rerank", "input": "mac", "strategies": [["x"]]}],
+     r"stage 'fac': strategy \['x'\] is not configured"),
+    ([{"name": "mac", "kind": "shortlist", "strategy": "fractal"},
+      {"name": "out", "kind": "combine", "inputs": ["mac"], "weights": [1, 2]}],
+     r"stage 'out': weights must map strategy names to numbers"),
+    ([{"name": "mac", "kind": "shortlist", "strategy": "fractal"},
+      {"name": "out", "kind": "combine", "inputs": [{"a": 1}]}],
+     r"stage 'out': needs inputs"),
+    ([{"name": ["mac"], "kind": "shortlist"}], r"pipeline\[0\]: every stage needs a 'name'"),
+    ([{"name": f"s{i}", "kind": "shortlist", "strategy": "fractal"} for i in range(65)],
+     r"pipeline has 65 stages; 64 at most"),
+])
+def test_hostile_stage_values_are_refused_in_one_line(stages, message):
+    with pytest.raises(ConfigError, match=message):
+        Config.from_dict({"strategies": THREE, "pipeline": stages})
