@@ -18,6 +18,7 @@ representations were already cached (encoding runs in a child process, see ``run
 from __future__ import annotations
 
 import json
+import math
 import os
 import resource
 import statistics
@@ -30,6 +31,7 @@ from typing import Any, Iterator, Sequence
 import numpy as np
 
 from cbr.config import Config
+from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
 from cbr.library import load_library
 from cbr.memory import CaseMemory
 from cbr.protocols import Representation
@@ -86,9 +88,25 @@ def _nbytes(obj: Any, seen: set | None = None) -> tuple[int, int]:
     return sum(p[0] for p in parts), sum(p[1] for p in parts)
 
 
-def library_cases(n_cases: int) -> tuple[Path, list]:
-    from cbr.bench.speed import bench_library
+def bench_library(n_cases: int) -> Path:
+    """A rendered library of at least ``n_cases`` distinct demonstrations, cached on disk: the
+    smallest one already there that is large enough (so 1,000, 3,000 and 10,000 cases can be
+    the first cases of one library, encoded once), else a new one."""
+    base = Path(os.environ.get("VCBR_BENCH_DIR", Path.home() / ".cache" / "visual-cbr"))
+    per = len(SKILLS) * len(KINDS) * len(ORIENTATIONS)
+    found = sorted((int(p.name[6:-1]), p) for p in base.glob("bench-*p")
+                   if p.name[6:-1].isdigit() and (p / "cases.yaml").exists())
+    for participants, lib in found:
+        if participants * per >= n_cases:
+            return lib
+    participants = max(1, math.ceil(n_cases / per))
+    lib = base / f"bench-{participants}p"
+    print(f"rendering a {participants}-participant library into {lib} (once)", file=sys.stderr)
+    generate_library(lib, seed=99, participants=participants)
+    return lib
 
+
+def library_cases(n_cases: int) -> tuple[Path, list]:
     lib = bench_library(n_cases)
     _, cases = load_library(lib)
     if len(cases) < n_cases:

@@ -28,8 +28,7 @@ import numpy as np
 
 from cbr.case import to_grey, to_working_size
 from cbr.config import Config, read_yaml, shipped
-from cbr.bench.growth import encode_missing_in_child, measure
-from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
+from cbr.bench.growth import bench_library, encode_missing_in_child, measure
 from cbr.library import load_library
 from cbr.registry import make_strategy
 
@@ -46,24 +45,6 @@ class Check:
     @property
     def met(self) -> bool:
         return self.value <= self.target
-
-
-def bench_library(n_cases: int) -> Path:
-    """A rendered library of at least ``n_cases`` distinct demonstrations, cached on disk: the
-    smallest one already there that is large enough (so 1,000, 3,000 and 10,000 cases can be
-    the first cases of one library, encoded once), else a new one."""
-    base = Path(os.environ.get("VCBR_BENCH_DIR", Path.home() / ".cache" / "visual-cbr"))
-    per = len(SKILLS) * len(KINDS) * len(ORIENTATIONS)
-    found = sorted((int(p.name[6:-1]), p) for p in base.glob("bench-*p")
-                   if p.name[6:-1].isdigit() and (p / "cases.yaml").exists())
-    for participants, lib in found:
-        if participants * per >= n_cases:
-            return lib
-    participants = max(1, math.ceil(n_cases / per))
-    lib = base / f"bench-{participants}p"
-    print(f"rendering a {participants}-participant library into {lib} (once)", file=sys.stderr)
-    generate_library(lib, seed=99, participants=participants)
-    return lib
 
 
 def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
