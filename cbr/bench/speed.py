@@ -14,8 +14,6 @@ its target from configs/bench.yaml and whether it was met.
 from __future__ import annotations
 
 import json
-import math
-import os
 import statistics
 import sys
 import time
@@ -27,7 +25,7 @@ import cv2
 import numpy as np
 
 from cbr.case import to_grey, to_working_size
-from cbr.config import Config, read_yaml, shipped
+from cbr.config import read_yaml, shipped
 from cbr.bench.growth import bench_library, encode_missing_in_child, measure
 from cbr.library import load_library
 from cbr.registry import make_strategy
