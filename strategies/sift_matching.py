@@ -26,6 +26,7 @@ import os
 import numpy as np
 
 from cbr.case import Case, Demonstration
+from cbr.errors import ConfigError
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_matches
@@ -179,10 +180,13 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     ann_neighbours: int = ranged(8, 1, 256)
     ann_lists: int = ranged(0, 0, 1 << 20)
     ann_probe: int = ranged(4, 1, 1 << 20)
-    ann_code_bytes: int = choice(16, (8, 16, 32, 64))
+    ann_code_bytes: int = ranged(16, 1, 64)
 
     def __post_init__(self) -> None:
         check_params(self)
+        if 128 % self.ann_code_bytes:
+            raise ConfigError(f"{self.name}: parameter 'ann_code_bytes' must divide 128 (a "
+                              f"product quantiser splits the descriptor evenly), not {self.ann_code_bytes}")
 
     def uses_ann(self, n_cases: int) -> bool:
         """Whether ``prepare`` over ``n_cases`` builds the shortlist index (faiss installed)."""
