@@ -1,7 +1,7 @@
 # The default configuration: the paper's three strategies, combined by the learned meta-selector
 # (measured best, docs/meta.md). Every key is documented in docs/configuration.md.
 strategies:
-  fractal: {register: dominant, sample: 0.0625}   # register: measured (docs/fractal.md; the paper: none); sample: docs/scaling.md
+  fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
   sift-matching: {}
   sift-transformation: {}
 combine:

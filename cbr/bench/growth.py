@@ -191,9 +191,38 @@ def measure(n_cases: int, targets: int = 20, config: Config | None = None) -> di
     return result
 
 
-def encode_missing_in_child(n_cases: int) -> bool:
+def encode_missing_in_child(n_cases: int, config_path: str | None = None) -> bool:
     """``encode_missing`` in a child process, so that encoding's memory is not the measuring
     process's; True when it succeeded."""
     cmd = [sys.executable, "-c", "import sys; from cbr.bench.growth import encode_missing; "
-           "encode_missing(int(sys.argv[1]))", str(n_cases)]
+           "from cbr.config import Config; "
+           "encode_missing(int(sys.argv[1]), Config.load(sys.argv[2]) if sys.argv[2] else None)",
+           str(n_cases), config_path or ""]
     return subprocess.run(cmd).returncode == 0
+
+
+def growth_table(paths: Sequence[str]) -> str:
+    """Markdown: the figures of several ``--json`` files side by side, and per figure the
+    exponent b of a least-squares fit figure ~ a N^b (1: linear in the memory's size)."""
+    runs = sorted((json.loads(Path(p).read_text()) for p in paths), key=lambda r: r["cases"])
+    names = list(runs[0]["strategies"])
+    head = "| figure | " + " | ".join(f"{r['cases']:,} cases" for r in runs) + " | growth N^b |"
+    lines = [head, "|---" * (len(runs) + 2) + "|"]
+    n = np.log([r["cases"] for r in runs])
+
+    def row(label: str, values: list[float]) -> None:
+        ok = len(runs) > 1 and all(v > 0 for v in values)
+        b = f"{np.polyfit(n, np.log(values), 1)[0]:.2f}" if ok else "-"
+        lines.append(f"| {label} | " + " | ".join(f"{v:g}" for v in values) + f" | {b} |")
+
+    row("peak resident MB (whole process)", [r["rss_mb"] for r in runs])
+    for name in names:
+        for key, label in (("query_ms_p50", "query p50 ms"), ("query_ms_p95", "query p95 ms"),
+                           ("index_mb", "index MB in memory"), ("disk_mb", "index MB on disk"),
+                           ("index_build_s", "index build s")):
+            row(f"{name}: {label}", [r["strategies"][name][key] for r in runs])
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":   # python -m cbr.bench.growth out-1000.json out-3000.json ...
+    print(growth_table(sys.argv[1:]))

@@ -25,7 +25,7 @@ import cv2
 import numpy as np
 
 from cbr.case import to_grey, to_working_size
-from cbr.config import read_yaml, shipped
+from cbr.config import Config, read_yaml, shipped
 from cbr.bench.growth import bench_library, encode_missing_in_child, measure
 from cbr.library import load_library
 from cbr.registry import make_strategy
@@ -70,19 +70,21 @@ def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
 
 def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
               check: bool = False, targets: dict[str, Any] | None = None,
-              json_path: str | None = None) -> int:
+              json_path: str | None = None, config_path: str | None = None) -> int:
     """Print the figures and their targets (default: configs/bench.yaml); with ``check``, 1 when
     a target is missed; with ``json_path``, also write cbr/bench/growth.py's figures there."""
     targets = targets or read_yaml(shipped("bench.yaml"), "bench targets")
     lib = bench_library(n_cases)
     runs = max(3, repeat * 2)
-    if not encode_missing_in_child(n_cases):
+    if not encode_missing_in_child(n_cases, config_path):
         print("bench: encoding the library failed", file=sys.stderr)
         return 1
     enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
     checks = [Check(f"encode {targets['encode']['strategy']} / SIFT detectAndCompute (S_i + S_f)",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
-    growth = measure(n_cases, targets=max(20, 4 * repeat))
+    growth = measure(n_cases, targets=max(20, 4 * repeat),
+                     config=Config.load(config_path) if config_path else None)
+    growth["config"] = config_path or "default"
     times = {name: {"ms": s["query_ms_p50"], "prepare_s": s["index_build_s"],
                     "index_mb": s["index_mb"] + s["disk_mb"]}
              for name, s in growth["strategies"].items()}

@@ -439,7 +439,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if not 10 <= args.cases <= 35_000 or not 1 <= args.repeat <= 100:
         raise InputError("bench: --cases must be 10..35000 and --repeat 1..100")
     return run_bench(n_cases=args.cases, repeat=args.repeat, markdown=args.markdown, check=args.check,
-                     json_path=args.bench_json)
+                     json_path=args.bench_json, config_path=args.config)
 
 
 def cmd_explain(args: argparse.Namespace) -> int:
