@@ -113,14 +113,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
 
     p = sub.add_parser("generate", help="render a synthetic demonstration library")
-    p.add_argument("kind", choices=["tabletop"])
+    p.add_argument("kind", choices=["tabletop", "robot-sim"],
+                   help="tabletop: procedural renderer; robot-sim: a PyBullet robot arm (the sim "
+                   "extra, docs/robot-sim.md)")
     p.add_argument("out")
-    p.add_argument("--seed", type=int, default=2015)
-    p.add_argument("--participants", type=int, default=9)
-    p.add_argument("--orientations", type=int, default=3)
+    p.add_argument("--seed", type=int, help="default 2015 (tabletop), 2026 (robot-sim)")
+    p.add_argument("--participants", type=int, help="default 9 (tabletop), 6 (robot-sim)")
+    p.add_argument("--orientations", type=int, default=3, help="tabletop")
+    p.add_argument("--repetitions", type=int, default=3, help="robot-sim: start poses per participant, "
+                   "skill and object kind")
+    p.add_argument("--arm-in-view", type=float, default=0.35, help="robot-sim: share of final states "
+                   "with the arm left over the table")
     p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
-    p.add_argument("--clutter", type=float, default=0.15, help="share of states with a hand in view")
-    p.add_argument("--quality", type=int, default=75, help="JPEG quality")
+    p.add_argument("--clutter", type=float, default=0.15, help="tabletop: share of states with a hand "
+                   "in view")
+    p.add_argument("--quality", type=int, help="JPEG quality (default 75 tabletop, 80 robot-sim)")
     p.add_argument("--jitter", type=float, default=1.0,
                    help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
     p.add_argument("--sheet", help="also write a contact sheet (PNG/JPEG) of the library here")
@@ -354,14 +361,25 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 def cmd_generate(args: argparse.Namespace) -> int:
     import cv2
 
-    from cbr.datasets.tabletop import contact_sheet, generate_library
+    given = {k: v for k, v in (("seed", args.seed), ("participants", args.participants),
+                               ("quality", args.quality)) if v is not None}
+    if args.kind == "robot-sim":
+        from cbr.datasets import robot_sim
 
-    root = generate_library(args.out, seed=args.seed, participants=args.participants,
-                            orientations=args.orientations, skills=args.skills, clutter=args.clutter,
-                            quality=args.quality, jitter=args.jitter, show_progress=not args.quiet)
+        root = robot_sim.generate_library(args.out, repetitions=args.repetitions, skills=args.skills,
+                                          arm_in_view=args.arm_in_view,
+                                          show_progress=not args.quiet, **given)
+        sheet = (lambda: robot_sim.contact_sheet(root, group="r1", repetition=1))
+    else:
+        from cbr.datasets.tabletop import contact_sheet, generate_library
+
+        root = generate_library(args.out, orientations=args.orientations, skills=args.skills,
+                                clutter=args.clutter, jitter=args.jitter,
+                                show_progress=not args.quiet, **given)
+        sheet = (lambda: contact_sheet(root, group="p1", orientation=1))
     print(f"wrote {root / 'cases.yaml'}")
     if args.sheet:
-        cv2.imwrite(args.sheet, contact_sheet(root, group="p1", orientation=1))
+        cv2.imwrite(args.sheet, sheet())
         print(f"wrote {args.sheet}")
     return 0
 
