@@ -1,0 +1,76 @@
+"""The change-flow strategy (strategies/change_flow.py): it describes what changed, so a
+transformation done on another object is closer than another transformation on the same one."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from cbr.case import Demonstration
+from strategies.change_flow import DESCRIPTOR, DIM, ChangeFlowStrategy, changed_region
+
+
+def _table(seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    img = np.full((180, 300, 3), (150, 170, 185), np.float32)
+    img += rng.normal(0, 3, img.shape)
+    return img.clip(0, 255).astype(np.uint8)
+
+
+def _obj(img, centre, size, colour, angle=0.0, shape="box"):
+    out = img.copy()
+    if shape == "box":
+        pts = cv2.boxPoints(((float(centre[0]), float(centre[1])), (size * 1.6, size), angle)).astype(np.int32)
+        cv2.fillConvexPoly(out, pts, colour, cv2.LINE_AA)
+    else:
+        cv2.ellipse(out, (int(centre[0]), int(centre[1])), (size, int(size * 0.6)), angle, 0, 360,
+                    colour, -1, cv2.LINE_AA)
+    return out
+
+
+def _demo(motion: str, size: int, colour, shape: str, seed: int) -> Demonstration:
+    base = _table(seed)
+    start = np.array([110.0, 90.0])
+    si = _obj(base, start, size, colour, 10.0, shape)
+    if motion == "slide":
+        sf = _obj(base, start + [55, 0], size, colour, 10.0, shape)
+    elif motion == "turn":
+        sf = _obj(base, start, size, colour, 55.0, shape)
+    else:                                                     # a long move up and right
+        sf = _obj(base, start + [120, -55], size, colour, 10.0, shape)
+    return Demonstration(si, sf)
+
+
+def test_same_motion_on_other_objects_beats_other_motions_on_the_same_object():
+    s = ChangeFlowStrategy()
+    motions = ("slide", "turn", "carry")
+    cases = [_demo(m, 16, (40, 40, 200), "box", 1) for m in motions]
+    prepared = s.prepare([s.encode(c) for c in cases])
+    for m in motions:
+        for size, colour, shape in ((24, (60, 180, 60), "ellipse"), (11, (200, 90, 30), "box")):
+            scores = s.similarity(s.encode(_demo(m, size, colour, shape, 7)), prepared)
+            assert motions[int(np.argmax(scores))] == m, (m, shape, scores)
+
+
+def test_descriptor_terms_mean_what_they_say():
+    s = ChangeFlowStrategy()
+    names = [n for n, _ in DESCRIPTOR]
+    slide = s.encode(_demo("slide", 16, (40, 40, 200), "box", 3))["descriptor"]
+    turn = s.encode(_demo("turn", 16, (40, 40, 200), "box", 3))["descriptor"]
+    assert slide[names.index("direction_x")] > 0.5 > abs(slide[names.index("direction_y")])
+    assert slide[names.index("displacement_rel")] > turn[names.index("displacement_rel")]
+    assert turn[names.index("rotation")] > slide[names.index("rotation")]
+    still = Demonstration(_table(4), _table(4))
+    rep = s.encode(still)
+    assert rep["descriptor"].shape == (DIM,) and rep["descriptor"][-1] == 1.0
+    assert s.diagnose(rep) and not s.diagnose(s.encode(_demo("slide", 16, (40, 40, 200), "box", 3)))
+
+
+def test_a_change_touching_the_border_is_dropped_or_kept_as_configured():
+    a = _table(5).astype(np.float32)
+    b = a.copy()
+    b[60:120, 0:40] = 255.0                   # an arm reaching in from the left edge
+    b[80:100, 150:170] = 0.0                  # an object appearing in the middle
+    drop = changed_region(a, b, 30.0, 20, True)
+    keep = changed_region(a, b, 30.0, 20, False)
+    assert drop[90, 160] and not drop[90, 20] and keep[90, 20]
