@@ -201,3 +201,27 @@ def test_compare_adds_another_configs_combination_as_a_column(tmp_path):
     theirs = next(r for r in alone.results if r.strategy == "ensemble").outcomes
     assert [(o.target, o.retrieved, o.score) for o in mine] == [(o.target, o.retrieved, o.score) for o in theirs]
     assert all(o.weights == {"fractal": 1.0, "sift-matching": 1.0, "sift-transformation": 1.0} for o in mine)
+
+
+def test_chance_is_the_mean_share_of_candidates_with_the_targets_label(tmp_path):
+    import yaml
+
+    from cbr import CaseMemory
+    from cbr.evaluation import evaluate_memory, format_table
+
+    lib = generate_library(tmp_path / "lib", participants=2, orientations=1, show_progress=False)
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text(yaml.safe_dump({"strategies": {"test-histogram": {}}}))
+    memory = CaseMemory.open(lib, config=cfg)
+    memory.show_progress = False
+    protocol = Protocol.load("loo")
+    result = evaluate_memory(memory, [protocol])[0]
+    cases = memory.cases
+    targets = protocol.target_indices(cases)
+    mask = protocol.candidate_mask(cases, targets)
+    shares = [np.mean([cases[j].label == cases[t].label for j in np.nonzero(row)[0]])
+              for row, t in zip(mask, targets)]
+    assert result.chance == pytest.approx(np.mean(shares))
+    assert result.to_dict()["chance"] == result.chance
+    text = format_table([result], markdown=True, tables=["chance"])
+    assert f"| loo | {len(targets)} | {100 * np.mean(shares):.1f}% |" in text

@@ -103,9 +103,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "protocol) to this file")
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--table", action="extend", nargs="+", metavar="TABLE",
-                   help="which tables to print: top1, top3, paper, agreement (default: top1 top3 "
-                   "paper); agreement counts targets by how many single strategies got them right, "
-                   "and how many of those each ensemble got right")
+                   help="which tables to print: top1, top3, paper, agreement, chance (default: top1 "
+                   "top3 paper); agreement counts targets by how many single strategies got them "
+                   "right, and how many of those each ensemble got right; chance is the top-1 "
+                   "accuracy of a random candidate")
     p.add_argument("--compare", action="extend", nargs="+", default=[], metavar="CONFIG",
                    help="also evaluate the combination of each of these configs, a column each "
                    "named after the file")

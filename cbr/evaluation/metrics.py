@@ -78,6 +78,9 @@ class ProtocolResult:
     library: str
     results: list[StrategyResult]
     skipped: list[str] = field(default_factory=list)   # targets with an empty library
+    #: expected top-1 accuracy of a uniformly random candidate: the mean over targets of the
+    #: share of its candidates that carry its label (None: no target)
+    chance: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {"library": self.library, "protocol": self.protocol.to_dict(),
@@ -86,7 +89,7 @@ class ProtocolResult:
                                 "correct": o.correct, "score": o.score}
                                | ({"weights": o.weights} if o.weights is not None else {})
                                for r in self.results for o in r.outcomes],
-                "skipped_targets": self.skipped}
+                "skipped_targets": self.skipped, "chance": self.chance}
 
 
 def rank_outcome(scores: np.ndarray, candidates: np.ndarray, labels: np.ndarray, target: int,

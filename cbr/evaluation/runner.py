@@ -59,12 +59,13 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
             per[ENSEMBLE] = []
         if len(names) > 1:
             per[ORACLE] = []
-        skipped = []
+        skipped, chance = [], []
         for row, t in enumerate(targets):
             cand = np.nonzero(mask[row])[0]
             if len(cand) == 0:
                 skipped.append(ids[t])
                 continue
+            chance.append(float(np.mean(labels[cand] == labels[t])))
             sub = {n: matrices[n][t, cand] for n in names}
             for n in names:
                 per[n].append(rank_outcome(sub[n], cand, labels, t, ids))
@@ -80,7 +81,8 @@ def evaluate(memory, protocols: Sequence[Protocol], strategies: Sequence[str] | 
         kinds = {ENSEMBLE: "ensemble", ORACLE: "oracle"}
         results.append(ProtocolResult(protocol, memory.name,
                                       [StrategyResult(n, o, kinds.get(n, "strategy"))
-                                       for n, o in per.items()], skipped))
+                                       for n, o in per.items()], skipped,
+                                      float(np.mean(chance)) if chance else None))
     return results
 
 

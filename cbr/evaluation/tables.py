@@ -2,7 +2,9 @@
 
 A protocol with no target prints "n/a"; a protocol that carries ``paper_results`` gets the
 published figures in a table of their own. ``agreement`` counts, per protocol, the targets by how
-many single strategies got them right, and how many of those each ensemble got right.
+many single strategies got them right, and how many of those each ensemble got right. ``chance``
+gives, per protocol, the top-1 accuracy a uniformly random candidate would have (the mean share
+of a target's candidates that carry its label).
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from typing import Sequence
 from cbr.errors import InputError
 from cbr.evaluation.metrics import ProtocolResult
 
-TABLES = ("top1", "top3", "paper", "agreement")
+TABLES = ("top1", "top3", "paper", "agreement", "chance")
 DEFAULT_TABLES = ("top1", "top3", "paper")
 
 
@@ -72,6 +74,15 @@ def agreement_rows(results: Sequence[ProtocolResult]) -> tuple[list[str], list[l
     return header, table
 
 
+def chance_rows(results: Sequence[ProtocolResult]) -> tuple[list[str], list[list[str]]]:
+    """Header and rows: per protocol, its targets and the chance level of top-1 accuracy."""
+    body = []
+    for pr in results:
+        n = len(pr.results[0].outcomes) if pr.results else 0
+        body.append([pr.protocol.name, str(n), "n/a" if pr.chance is None else f"{100 * pr.chance:.1f}%"])
+    return ["protocol", "targets", "chance"], body
+
+
 def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
                  tables: Sequence[str] = DEFAULT_TABLES) -> str:
     """Protocols x strategies: top-1 with Wilson 95 % interval, then top-3 and mean reciprocal
@@ -86,11 +97,13 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
     titles = {"top1": f"Top-1 accuracy [Wilson 95 % interval] on {results[0].library}",
               "top3": "Top-3 accuracy / mean reciprocal rank",
               "paper": "Published results (the protocol's paper_results), same layout",
-              "agreement": "Targets by how many single strategies got them right"}
+              "agreement": "Targets by how many single strategies got them right",
+              "chance": "Chance level of top-1 accuracy (a uniformly random candidate)"}
     width = max(22, *(len(n) + 2 for n in names))
     lines: list[str] = []
     for key in (k for k in TABLES if k in tables):
-        head, body = (header, cells[key]) if key != "agreement" else agreement_rows(results)
+        extra = {"agreement": agreement_rows, "chance": chance_rows}
+        head, body = extra[key](results) if key in extra else (header, cells[key])
         if not body:
             continue
         if lines:
@@ -99,7 +112,7 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
         if markdown:
             lines += ["", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
             lines += ["| " + " | ".join(r) + " |" for r in body]
-        elif key == "agreement":
+        elif key in extra:
             w = [max(len(h), *(len(r[j]) for r in body)) + 2 for j, h in enumerate(head)]
             lines.append("".join(f"{h:>{w[j]}}" if j > 1 else f"{h:<{w[j]}}" for j, h in enumerate(head)))
             lines += ["".join(f"{c:>{w[j]}}" if j > 1 else f"{c:<{w[j]}}" for j, c in enumerate(r))
