@@ -142,7 +142,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "`vcbr serve` (docs/serve.md)")
     p.add_argument("--abstain", action="store_true", help="instead: how often the memory abstains on "
                    "held-out demonstrations and on unrelated images (docs/serve.md)")
-    p.add_argument("--library", help="--serve, --abstain: the library (default cases/tabletop; --serve "
+    p.add_argument("--novelty", action="store_true", help="instead: hold one label out at a time and "
+                   "report how well the novelty score separates its demonstrations from known ones "
+                   "(AUROC) and the abstention trade-off (docs/novelty.md)")
+    p.add_argument("--library", help="--serve, --abstain, --novelty: the library (default cases/tabletop; --serve "
                    "copies it, never changes it)")
     _config_arg(p)
     p.add_argument("--clients", type=int, default=4, help="--serve: concurrent retrieving clients")
@@ -415,6 +418,11 @@ def cmd_serve(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from cbr.bench.speed import run_bench
 
+    if args.novelty:
+        from cbr.bench.novelty import run_novelty_report
+
+        return run_novelty_report(args.library or "cases/tabletop", args.config, markdown=args.markdown,
+                                  show_progress=not args.quiet)
     if args.abstain:
         from cbr.bench.abstain import run_abstain_report
 
