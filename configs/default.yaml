@@ -1,21 +1,26 @@
-# The default configuration: the paper's three strategies, combined by the learned meta-selector
-# (measured best, docs/meta.md). Every key is documented in docs/configuration.md.
+# The default configuration: the paper's three strategies and change-flow (a representation of
+# the change, not the objects: docs/change-flow.md), combined by the learned meta-selector
+# (measured best, docs/meta.md). Every key is documented in docs/configuration.md; which split
+# each default was chosen on: docs/results.md, "Transfer".
 strategies:
   fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
   sift-matching: {}
   sift-transformation: {}
+  change-flow: {}                 # added on robot-sim r1-r3 (development split), docs/results.md
 combine:
   method: selector
   normalise: rank
 selector:
   # Per target, P(each strategy's top-1 is right) from image and ranking signals weights the
   # rank-normalised scores. `vcbr evaluate` trains it by nested leave-one-out within each
-  # protocol and ignores `model`; retrieval uses `model`, made with
-  #   vcbr meta fit cases/tabletop -o configs/models/tabletop-selector.json
+  # protocol and ignores `model`; retrieval uses `model`, made (on the development split of
+  # robot-sim, participants r1-r3, with this file's strategies and a rules selector) by
+  #   vcbr meta fit cases/robot-sim -o configs/models/robot-sim-dev-selector.json \
+  #     --protocol docs/dev-splits/robot-sim-loo-dev.yaml --config <this file, selector: {kind: rules}>
   kind: learned
   output: weights       # weights | pick
   power: 4              # weights = P(right) ** power (1 and 4 measured, docs/meta.md)
-  model: models/tabletop-selector.json   # relative to this file
+  model: models/robot-sim-dev-selector.json   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
 # Answer "abstained" for a target too far from every case: a strategy finds it novel when its
 # best score is below all but alpha / 3 of the library's own nearest-case scores (cbr/novelty.py;

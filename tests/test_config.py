@@ -19,9 +19,9 @@ from cbr.store import dumps_representation, loads_representation
 REPO = Path(__file__).resolve().parent.parent
 
 
-def test_default_config_loads_the_three_strategies():
+def test_default_config_loads_the_four_strategies():
     config = Config.default()
-    assert list(config.build()) == ["fractal", "sift-matching", "sift-transformation"]
+    assert list(config.build()) == ["fractal", "sift-matching", "sift-transformation", "change-flow"]
 
 
 @pytest.mark.parametrize("doc, message", [

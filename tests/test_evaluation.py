@@ -128,7 +128,7 @@ def test_evaluate_cli_json_and_report(tmp_path):
     assert set(doc) >= {"library", "protocol", "results", "retrievals"}
     assert doc["protocol"]["library"]["differ"] == ["group"]
     strategies = {r["strategy"] for r in doc["results"]}
-    assert strategies == {"fractal", "sift-matching", "sift-transformation", "ensemble", "oracle"}
+    assert strategies == {"fractal", "sift-matching", "sift-transformation", "change-flow", "ensemble", "oracle"}
     for r in doc["results"]:
         assert set(r) >= {"strategy", "accuracy", "correct", "targets", "top3", "mrr", "per_label", "confusion"}
         assert r["targets"] == 24 and 0 <= r["accuracy"] <= 1
@@ -195,7 +195,8 @@ def test_compare_adds_another_configs_combination_as_a_column(tmp_path):
     compare_combinations(memory, results, {"equal": equal}, matrices=matrices)
     columns = [(r.strategy, r.kind) for r in results[0].results]
     assert columns == [("fractal", "strategy"), ("sift-matching", "strategy"), ("sift-transformation", "strategy"),
-                       ("ensemble", "ensemble"), ("equal", "ensemble"), ("oracle", "oracle")]
+                       ("change-flow", "strategy"), ("ensemble", "ensemble"), ("equal", "ensemble"),
+                       ("oracle", "oracle")]
     alone = evaluate_memory(equal, protocols)[0]
     mine = next(r for r in results[0].results if r.strategy == "equal").outcomes
     theirs = next(r for r in alone.results if r.strategy == "ensemble").outcomes
