@@ -1,4 +1,5 @@
-# For memories of thousands to tens of thousands of cases (docs/scaling.md): the default config
+# For memories of thousands to tens of thousands of cases (docs/scaling.md): the paper's three
+# strategies as configured by default (without change-flow, which is not yet measured at scale),
 # with a sixteenth of the fractal features that name a position kept (consistent sampling). The
 # SIFT shortlists need no setting: they start above 2,000 cases in every config. On the bundled
 # library's leave-one-out this costs fractal 1.2 points (64.8 -> 63.6 %), which is why it is not
