@@ -111,6 +111,12 @@ def build_parser() -> argparse.ArgumentParser:
                    "named after the file")
     p.add_argument("--report", help="write PNG charts and index.html to this folder (needs the viz extra)")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
+    p.add_argument("--camera", nargs="*", metavar="KIND", help="see each protocol's targets through "
+                   "another camera (docs/camera.md), the library clean: one protocol per value, "
+                   "each 'all' (the default kinds; the flag alone), 'clean' (no camera), a kind "
+                   "(exposure, defocus, pose, perspective, noise, jpeg) or kinds joined by '+'")
+    p.add_argument("--camera-strength", type=float, default=1.0, help="camera strength (default 1)")
+    p.add_argument("--camera-seed", type=int, default=2026, help="camera seed (default 2026)")
 
     p = sub.add_parser("generate", help="render a synthetic demonstration library")
     p.add_argument("kind", choices=["tabletop"])
@@ -333,6 +339,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                               same=tuple(args.same), differ=tuple(args.differ))]
     else:
         protocols = [Protocol.load(p) for p in (args.protocol or DEFAULT_PROTOCOLS)]
+    if args.camera is not None:
+        protocols = _through_cameras(protocols, args.camera, args.camera_strength, args.camera_seed)
     others = {Path(c).stem: CaseMemory.open(args.library, config=c) for c in args.compare}
     memory.encode_all(names)
     matrices = score_matrices(memory, names)
@@ -349,6 +357,22 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         index = write_report(results, memory, Path(args.report))
         print(f"wrote {index}", file=sys.stderr)
     return 0
+
+
+def _through_cameras(protocols, values: Sequence[str], strength: float, seed: int):
+    """Each protocol once per ``--camera`` value (``all``, ``clean``, kinds joined by '+')."""
+    from cbr.evaluation.camera import DEFAULT_KINDS, Camera
+
+    out = []
+    for protocol in protocols:
+        for v in values or ["all"]:
+            if v == "clean":
+                out.append(protocol.through(None) if protocol.camera else protocol)
+                continue
+            kinds = DEFAULT_KINDS if v == "all" else tuple(v.split("+"))
+            base = protocol.camera or Camera()
+            out.append(protocol.through(Camera(kinds, strength, seed, base.states)))
+    return out
 
 
 def cmd_generate(args: argparse.Namespace) -> int:

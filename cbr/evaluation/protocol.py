@@ -4,7 +4,9 @@ each target's library.
 A protocol says which label field counts as correct, which cases are targets and which cases
 form each target's library: cases matching ``library.where``, never the target itself, sharing
 the target's value of every ``same`` field and differing on every ``differ`` field. A protocol
-may carry a published result (``paper_results``) to print beside ours.
+may carry a published result (``paper_results``) to print beside ours, and a ``camera``
+(cbr/evaluation/camera.py): then each target is seen through that camera while its library stays
+clean (the target's own original is never a candidate, as the target itself never is).
 
 >>> Protocol.from_dict({"name": "loo"}).label_field
 'label'
@@ -12,7 +14,7 @@ may carry a published result (``paper_results``) to print beside ours.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -21,6 +23,7 @@ import numpy as np
 from cbr.case import Case
 from cbr.config import read_yaml, shipped
 from cbr.errors import ConfigError
+from cbr.evaluation.camera import Camera
 
 DEFAULT_PROTOCOLS = ("loo", "aggregate", "individual", "analogical")
 
@@ -39,6 +42,8 @@ class Protocol:
     paper_targets: int | None = None
     #: a published result to print beside ours: strategy -> top-1 accuracy in percent
     paper_results: dict[str, float] = field(default_factory=dict)
+    #: targets seen through another camera (None: as recorded)
+    camera: Camera | None = None
 
     @classmethod
     def load(cls, path: str | Path) -> "Protocol":
@@ -56,7 +61,7 @@ class Protocol:
         if not isinstance(doc, dict):
             raise ConfigError(f"{source}: a protocol must be a mapping")
         valid = {"name", "description", "label_field", "targets", "library", "paper_targets",
-                 "paper_results"}
+                 "paper_results", "camera"}
         unknown = set(doc) - valid
         if unknown:
             raise ConfigError(f"{source}: unknown key(s) {sorted(unknown)}; valid: {', '.join(sorted(valid))}")
@@ -81,13 +86,26 @@ class Protocol:
                    same=tuple(library.get("same") or ()), differ=tuple(library.get("differ") or ()),
                    description=str(doc.get("description", "")).strip(),
                    paper_targets=doc.get("paper_targets"),
-                   paper_results=_paper_results(doc.get("paper_results"), source))
+                   paper_results=_paper_results(doc.get("paper_results"), source),
+                   camera=Camera.from_dict(doc["camera"], source) if doc.get("camera") is not None
+                   and doc.get("camera") is not False else None)
+
+    def through(self, camera: Camera | None) -> "Protocol":
+        """This protocol with its targets seen through ``camera`` (None: clean), renamed
+        ``name+camera:<kinds>``; published results dropped (they were not measured so)."""
+        if camera is None:
+            return replace(self, camera=None)
+        base = self.name.split("+camera")[0]
+        return replace(self, name=f"{base}+camera:{camera.tag}", camera=camera, paper_results={})
 
     def to_dict(self) -> dict[str, Any]:
-        return {"name": self.name, "label_field": self.label_field,
-                "targets": {"where": self.targets_where},
-                "library": {"where": self.library_where, "same": list(self.same),
-                            "differ": list(self.differ)}}
+        out = {"name": self.name, "label_field": self.label_field,
+               "targets": {"where": self.targets_where},
+               "library": {"where": self.library_where, "same": list(self.same),
+                           "differ": list(self.differ)}}
+        if self.camera is not None:
+            out["camera"] = self.camera.to_dict()
+        return out
 
     def target_indices(self, cases: Sequence[Case]) -> np.ndarray:
         return np.nonzero(_where(cases, self.targets_where))[0]
