@@ -204,7 +204,8 @@ class LearnedSelector:
             if payload["format"] != MODEL_FORMAT or payload["version"] != 1:
                 raise ConfigError(f"{path}: not a visual-cbr selector model (format {payload.get('format')!r})")
             strategies = list(payload["strategies"])
-            if payload["features"] != learned_features(strategies):
+            features = learned_features(strategies)
+            if payload["features"] != features and not _older(payload["features"], features):
                 raise ConfigError(f"{path}: the model was trained on other signals; fit it again")
             coef = np.array([payload["models"][s]["coef"] for s in strategies], dtype=np.float64)
             intercept = np.array([payload["models"][s]["intercept"] for s in strategies], dtype=np.float64)
@@ -222,6 +223,14 @@ class LearnedSelector:
                 raise ConfigError(f"{path}: output must be weights or pick")
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
             raise ConfigError(f"{path}: the model file is incomplete or corrupted ({exc!r})"[:300]) from None
+        if payload["features"] != features:   # fitted before some signals existed: they weigh 0
+            at = [features.index(f) for f in payload["features"]]
+            full = np.zeros((len(strategies), len(features)))
+            full[:, at] = coef
+            coef = full
+            m, sc = np.zeros(len(features)), np.ones(len(features))
+            m[at], sc[at] = np.array(payload["scaler"]["mean"], float), np.array(payload["scaler"]["scale"], float)
+            mean, scale = m, sc
         return cls(strategies, mean, scale, coef, intercept, output or payload.get("output", "weights"),
                    dict(payload.get("meta") or {}))
 
@@ -299,6 +308,12 @@ def load_learned(spec: Mapping[str, Any], strategies: Sequence[str],
                         f"{list(strategies)}; fit it with this config")
     inner.power = float(spec.get("power", 1.0))
     return inner
+
+
+def _older(saved: Sequence[str], features: Sequence[str]) -> bool:
+    """Whether a model's signals are the current ones minus some added since (in order)."""
+    return len(saved) < len(features) and set(saved) <= set(features) and \
+        [f for f in features if f in set(saved)] == list(saved)
 
 
 def logit(p: float) -> float:

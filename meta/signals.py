@@ -10,6 +10,9 @@
 | `change_blobs` | log(1 + connected changed regions) | fragmented change: clutter |
 | `border_change` | share of changed pixels in regions touching the image border | a hand or arm left in view (it enters from an edge) |
 | `outside_change` | share of changed pixels outside the two largest regions | foreground blobs besides the main change |
+| `sharpness` | log(1 + variance of the Laplacian), mean of S_i and S_f | defocus, blur (docs/camera.md) |
+| `brightness` | mean grey level / 255, mean of S_i and S_f | under- or over-exposure |
+| `clipping` | share of pixels at 0-2 or 253-255 grey levels, mean of S_i and S_f | clipped exposure |
 """
 
 from __future__ import annotations
@@ -27,7 +30,8 @@ from strategies.sift import extract, make_sift, match_pair, nearest_collapse, ve
 from strategies.sift_matching import SiftMatchingStrategy
 
 SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
-           "change_area", "change_blobs", "border_change", "outside_change")
+           "change_area", "change_blobs", "border_change", "outside_change",
+           "sharpness", "brightness", "clipping")
 
 
 @dataclass
@@ -36,7 +40,7 @@ class SignalExtractor:
     memory caches them by image content like a strategy's representation."""
 
     name: ClassVar[str] = "meta-signals"
-    version: ClassVar[str] = "2"   # 2: change measured after camera-shake registration only
+    version: ClassVar[str] = "3"   # 2: change after camera-shake registration only; 3: camera signals
     score_params: ClassVar[tuple[str, ...]] = ()
     working_size: list = field(default_factory=lambda: [300, 180])
     nfeatures: int = 400
@@ -74,7 +78,20 @@ class SignalExtractor:
                "collapse": 1.0 - hit / queries if queries else 1.0,
                "inlier_share": float(inliers) / len(qi) if len(qi) else 0.0}
         out.update(self.change_signals(demonstration, size))
+        out.update(self.camera_signals(demonstration, size))
         return out
+
+    @staticmethod
+    def camera_signals(demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
+        """Sharpness, brightness and clipping of the two states at the working size."""
+        sharp, bright, clip = [], [], []
+        for src in (demonstration.initial, demonstration.final):
+            g = to_grey(to_working_size(src.image, size))
+            sharp.append(float(np.log1p(cv2.Laplacian(g, cv2.CV_32F).var())))
+            bright.append(float(g.mean()) / 255.0)
+            clip.append(float(((g <= 2) | (g >= 253)).mean()))
+        return {"sharpness": float(np.mean(sharp)), "brightness": float(np.mean(bright)),
+                "clipping": float(np.mean(clip))}
 
     def change_signals(self, demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
         a = to_grey(to_working_size(demonstration.initial.image, size)).astype(np.float32)
@@ -107,7 +124,8 @@ def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor
         same = isinstance(sm, SiftMatchingStrategy) and \
             list(sm.working_size) == list(extractor.working_size) and \
             (sm.nfeatures, sm.n_octave_layers, sm.contrast_threshold, sm.edge_threshold, sm.sigma) == \
-            (extractor.nfeatures, 3, 0.04, 10.0, 1.6)
+            (extractor.nfeatures, 3, 0.04, 10.0, 1.6) and \
+            (getattr(sm, "normalise", "none"), getattr(sm, "prefilter", 0.0)) == ("none", 0.0)
         if same:
             def features(demonstration: Demonstration, name: str = name):
                 rep = memory.encode(demonstration, name)

@@ -36,6 +36,8 @@ from cbr.case import Case, Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_arrows, side_by_side
+from strategies.photometric import NORMALISE
+from strategies.photometric import normalise as normalise_image
 
 # Dihedral transforms of a square block, in the order the paper lists its six, then the two
 # diagonal reflections. Ties between transforms go to the lower index (identity first).
@@ -473,6 +475,9 @@ class FractalStrategy(StrategyBase):
     salience: str = choice("count", ("count", "idf"))
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
+    #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
+    #: normalised (per channel) before blocks and colour shifts are coded
+    normalise: str = choice("none", NORMALISE)
 
     def __post_init__(self) -> None:
         check_params(self)
@@ -529,15 +534,22 @@ class FractalStrategy(StrategyBase):
         """Working-size (C, H, W) float32 image: grey by luminance, or the three BGR channels."""
         img = to_working_size(img, tuple(self.working_size))
         if self.colour == "grey":
-            return to_grey(img).astype(np.float32)[None]
+            return normalise_image(to_grey(img), self.normalise).astype(np.float32)[None]
         if img.ndim == 2:
             img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
-        return img.astype(np.float32).transpose(2, 0, 1).copy()
+        chans = [normalise_image(np.ascontiguousarray(img[:, :, c]), self.normalise) for c in range(3)]
+        return np.stack(chans).astype(np.float32)
 
-    def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
+    def registered(self, initial: np.ndarray, final: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The two prepared (C, H, W) images, S_f registered (``register``) onto S_i as
+        ``encode`` codes them."""
         a, b = self.prepare_image(initial), self.prepare_image(final)
         if self.register != "none":
             b = register_translation(a, b, self.register, self.max_shake)
+        return a, b
+
+    def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
+        a, b = self.registered(initial, final)
         gain = 1.0 if self.shift_model == "mean" else self.contraction
         transforms = TRANSFORM_SETS[self.transforms]
         rep: Representation = {"block_sizes": np.array(self.sizes(), dtype=np.int32)}
@@ -594,9 +606,7 @@ class FractalStrategy(StrategyBase):
         whose mean absolute difference between S_i and S_f (prepared and registered as ``encode``
         does) exceeds ``threshold`` grey levels."""
         b = self.sizes()[level]
-        a, f = self.prepare_image(demonstration.initial.image), self.prepare_image(demonstration.final.image)
-        if self.register != "none":
-            f = register_translation(a, f, self.register, self.max_shake)
+        a, f = self.registered(demonstration.initial.image, demonstration.final.image)
         diff = np.abs(a - f).mean(axis=0)
         ny, nx = diff.shape[0] // b, diff.shape[1] // b
         block_diff = diff[: ny * b, : nx * b].reshape(ny, b, nx, b).mean(axis=(1, 3)).ravel()

@@ -25,6 +25,8 @@ import cv2
 import numpy as np
 
 from cbr.case import to_grey, to_working_size
+from strategies.photometric import normalise as normalise_image
+from strategies.photometric import prefilter as prefilter_image
 
 MODES = ("paper", "ratio", "verified")
 _CHUNK = 1 << 23  # distance-matrix entries per chunk (32 MB of float32)
@@ -47,15 +49,17 @@ def make_sift(nfeatures: int, n_octave_layers: int, contrast_threshold: float,
 
 
 def extract(sift: cv2.SIFT, img: np.ndarray, working_size: Sequence[int] | None,
-            blur: int = 1) -> SiftFeatures:
+            blur: int = 1, normalise: str = "none", prefilter: float = 0.0) -> SiftFeatures:
     """SIFT keypoints and descriptors of an image brought to ``working_size`` (w, h; None: its
     own size), grey.
 
-    ``blur`` > 1 first applies a normalised box filter of that kernel size (cv2.blur).
+    ``normalise`` and ``prefilter`` (strategies/photometric.py) then normalise its intensities
+    and blur it by a Gaussian of that sigma; ``blur`` > 1 then applies a normalised box filter of
+    that kernel size (cv2.blur).
     """
     if working_size is not None:
         img = to_working_size(img, (int(working_size[0]), int(working_size[1])))
-    grey = to_grey(img)
+    grey = prefilter_image(normalise_image(to_grey(img), normalise), prefilter)
     if blur > 1:
         grey = cv2.blur(grey, (blur, blur))
     kps, desc = sift.detectAndCompute(grey, None)

@@ -17,6 +17,7 @@ from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_matches
+from strategies.photometric import NORMALISE
 from strategies.sift import (MODES, SiftFeatures, extract, make_sift, match_pair,
                              match_segments, verify)
 
@@ -46,6 +47,10 @@ class SiftParamsMixin:
     ratio: float = ranged(0.8, 0.01, 1.0)
     ransac_threshold: float = ranged(8.0, 0.1, 1000.0)
     min_verify: int = ranged(4, 2, 1000)
+    #: camera robustness (strategies/photometric.py, docs/camera.md): intensity normalisation and
+    #: a Gaussian pre-filter (sigma px at the working size) before SIFT, library and target alike
+    normalise: str = choice("none", NORMALISE)
+    prefilter: float = ranged(0.0, 0.0, 8.0)
 
     def _sift(self):
         return make_sift(self.nfeatures, self.n_octave_layers, self.contrast_threshold,
@@ -58,7 +63,7 @@ class SiftParamsMixin:
         return int(4 * (2 * w) * (2 * h) * (2 * self.n_octave_layers + 5) * 4 / 3)
 
     def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
-        return extract(self._sift(), img, self.working_size, blur)
+        return extract(self._sift(), img, self.working_size, blur, self.normalise, self.prefilter)
 
     def match(self, a: SiftFeatures, b: SiftFeatures) -> tuple[np.ndarray, np.ndarray]:
         return match_pair(a, b, self.matcher, self.ratio, self.ransac_threshold, self.min_verify)

@@ -206,3 +206,34 @@ class Camera:
                         label=case.label, group=case.group, metadata=dict(case.metadata))
         return Demonstration(initial, final, list(case.objects), dict(case.object_features),
                              dict(case.parameters), case.trajectory)
+
+
+def sheet(img: np.ndarray, camera: Camera, key: str, state: int = 0) -> np.ndarray:
+    """A figure: the image, then through each of the camera's kinds alone, then through all of
+    them, each captioned (docs/camera.md shows one)."""
+    tiles = [("as recorded", img)] + [(k, camera.with_kinds((k,)).apply(img, key, state))
+                                      for k in camera.kinds] + [(f"all {len(camera.kinds)} kinds", camera.apply(img, key, state))]
+    out = []
+    for caption, tile in tiles:
+        tile = tile if tile.ndim == 3 else cv2.cvtColor(tile, cv2.COLOR_GRAY2BGR)
+        band = np.full((22, tile.shape[1], 3), 255, np.uint8)
+        cv2.putText(band, caption, (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+        out.append(np.vstack([band, tile]))
+    cols = 4
+    while len(out) % cols:
+        out.append(np.full_like(out[0], 255))
+    rows = [np.hstack(out[i:i + cols]) for i in range(0, len(out), cols)]
+    return np.vstack(rows)
+
+
+if __name__ == "__main__":   # python -m cbr.evaluation.camera LIBRARY CASE_ID OUT.png [SEED]
+    import sys
+
+    from cbr.library import load_library
+
+    if len(sys.argv) < 4:
+        sys.exit("usage: python -m cbr.evaluation.camera LIBRARY CASE_ID OUT.png [SEED]")
+    _, cases = load_library(sys.argv[1])
+    case = next(c for c in cases if c.id == sys.argv[2])
+    cam = Camera(kinds=KINDS, seed=int(sys.argv[4]) if len(sys.argv) > 4 else 2026)
+    cv2.imwrite(sys.argv[3], sheet(case.initial.image, cam, case.id, 0))

@@ -1,0 +1,89 @@
+"""Camera-robust preprocessing (strategies/photometric.py), the strategies' parameters that use
+it, and the selector's camera signals (meta/signals.py)."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from cbr.case import Demonstration
+from cbr.evaluation.camera import Camera, defocus, exposure
+from meta.selectors import LearnedSelector
+from meta.signals import SIGNALS, SignalExtractor
+from strategies.fractal import FractalStrategy
+from strategies.photometric import normalise, prefilter
+from strategies.sift_matching import SiftMatchingStrategy
+from tests.test_camera import laplacian_variance, scene
+
+
+def test_meanstd_undoes_gain_and_offset():
+    ramp = np.add.outer(np.linspace(40, 160, 120), np.linspace(0, 60, 200))
+    grey = np.clip(ramp + np.random.default_rng(0).normal(0, 8, ramp.shape), 0, 255).astype(np.uint8)
+    darker = np.clip(grey.astype(np.float32) * 0.75 + 10, 0, 255).astype(np.uint8)
+    a, b = normalise(grey, "meanstd"), normalise(darker, "meanstd")
+    assert abs(float(a.mean()) - 128) < 1 and abs(float(a.std()) - 48) < 1
+    assert np.abs(a.astype(int) - b).mean() < 1.5
+    assert np.abs(grey.astype(int) - darker).mean() > 10
+    for mode in ("equalise", "clahe"):
+        assert normalise(grey, mode).dtype == np.uint8
+    assert normalise(grey, "none") is grey
+
+
+def test_prefilter_blurs_and_zero_is_identity():
+    img = scene(3)
+    assert prefilter(img, 0.0) is img
+    assert laplacian_variance(prefilter(img, 1.0)) < 0.5 * laplacian_variance(img)
+
+
+def test_sift_prefilter_and_normalise_are_parameters_that_change_the_features():
+    img = scene(4)
+    plain, filt = SiftMatchingStrategy(), SiftMatchingStrategy(prefilter=1.0, normalise="meanstd")
+    assert plain.get_params()["prefilter"] == 0.0
+    a, b = plain.features(img), filt.features(img)
+    assert len(a) and len(b) and not (len(a) == len(b) and np.array_equal(a.points, b.points))
+    with pytest.raises(Exception, match="prefilter"):
+        SiftMatchingStrategy(prefilter=-1.0)
+
+
+def test_fractal_normalise_makes_codes_exposure_invariant():
+    a, b = scene(5), np.roll(scene(5), 20, axis=1)
+    f = FractalStrategy(levels=2, min_block=30, normalise="meanstd")
+    dark = [a, exposure(b, 0.7, np.ones(3), 5.0)]   # the two states exposed differently
+    r1, r2 = f.encode_images(a, b), f.encode_images(*dark)
+    same = np.intersect1d(r1["L1/hash"], r2["L1/hash"]).size / r1["L1/hash"].size
+    plain = FractalStrategy(levels=2, min_block=30)
+    p1, p2 = plain.encode_images(a, b), plain.encode_images(*dark)
+    base = np.intersect1d(p1["L1/hash"], p2["L1/hash"]).size / p1["L1/hash"].size
+    assert same > base and same > 0.8
+
+
+def test_camera_signals_detect_blur_and_exposure():
+    img = scene(6)
+    ex = SignalExtractor()
+    clean = ex.camera_signals(Demonstration(img, img), (200, 120))
+    blurred = ex.camera_signals(Demonstration(defocus(img, 1.3), defocus(img, 1.3)), (200, 120))
+    bright = exposure(img, 1.6, np.ones(3), 40.0)
+    lit = ex.camera_signals(Demonstration(bright, bright), (200, 120))
+    assert blurred["sharpness"] < clean["sharpness"] - 0.5
+    assert lit["brightness"] > clean["brightness"] + 0.1 and lit["clipping"] > clean["clipping"]
+    assert {"sharpness", "brightness", "clipping"} <= set(SIGNALS)
+    through = Camera(seed=1).demonstration(Demonstration(img, img), "k")
+    assert ex.camera_signals(through, (200, 120))["sharpness"] < clean["sharpness"]
+
+
+def test_a_model_fitted_before_the_camera_signals_loads_with_zero_weight_on_them(tmp_path):
+    from importlib.resources import files
+
+    path = files("configs") / "models" / "tabletop-selector.json"
+    doc = json.loads(path.read_text())
+    assert "sharpness" not in doc["payload"]["features"]   # the shipped model predates them
+    model = LearnedSelector.load(path)
+    j = model.features.index("sharpness")
+    assert np.all(model.coef[:, j] == 0) and model.scale[j] == 1
+    signals = {f: 0.5 for f in model.features}
+    w1 = model.weights_from_signals(signals)
+    signals["sharpness"] = 9.0
+    assert model.weights_from_signals(signals) == w1
