@@ -2,7 +2,7 @@
 # (measured best, docs/meta.md). Every key is documented in docs/configuration.md.
 strategies:
   fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
-  sift-matching: {}
+  sift-matching: {sigma: 2.0}     # camera-robust: SIFT's base blur 2.0, not 1.6 (docs/camera.md)
   sift-transformation: {}
 combine:
   method: selector

@@ -89,3 +89,17 @@ def test_meta_fit_and_show(toy_library, tmp_path):
     model.write_text(model.read_text().replace('"intercept": ', '"intercept": 1'))
     bad = vcbr("meta", "show", model)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "corrupt" in bad.stderr
+
+
+def test_evaluate_camera_flag_gives_one_protocol_per_value(toy_library, tmp_path):
+    cfg = _toy_config(tmp_path)
+    out = vcbr("evaluate", toy_library, "--config", cfg, "--protocol", "loo", "--camera", "clean",
+               "all", "defocus+pose", "--camera-seed", "3", "--json", tmp_path / "r.json")
+    assert out.returncode == 0, out.stderr
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert [r["protocol"]["name"] for r in doc] == ["loo", "loo+camera:all", "loo+camera:defocus+pose"]
+    assert "camera" not in doc[0]["protocol"]
+    assert doc[2]["protocol"]["camera"] == {"kinds": ["defocus", "pose"], "strength": 1.0, "seed": 3,
+                                            "states": "independent"}
+    out = vcbr("evaluate", toy_library, "--config", cfg, "--protocol", "loo", "--camera", "fog")
+    assert out.returncode == 2 and "unknown kind" in out.stderr and len(out.stderr.strip().splitlines()) == 1
