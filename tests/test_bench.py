@@ -7,7 +7,7 @@ import json
 import re
 
 from cbr.bench.speed import run_bench
-from cbr.config import read_yaml, shipped
+from cbr.config import Config, read_yaml, shipped
 
 
 def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch, capsys):
@@ -19,8 +19,7 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     assert len(verdicts) == 5           # the encode ratio, one query target per strategy, memory
     figures = json.loads(out_json.read_text())
     assert figures["cases"] == 20 and figures["rss_mb"] > 50
-    assert set(figures["strategies"]) == set(figures["encode_ms"]) == {
-        "fractal", "sift-matching", "sift-transformation"}
+    assert set(figures["strategies"]) == set(figures["encode_ms"]) == set(Config.default().strategies)
     for s in figures["strategies"].values():
         assert 0 < s["query_ms_p50"] <= s["query_ms_p95"]
         assert s["index_build_s"] >= 0 and s["index_mb"] >= 0 and s["disk_mb"] >= 0

@@ -159,5 +159,12 @@ def test_camera_evaluation_is_reproducible_and_clean_alongside(toy_memory):
     protocols = [Protocol.load("loo"), Protocol.load("loo").through(Camera(("defocus",), seed=3))]
     a = evaluate_memory(toy_memory, protocols)
     b = evaluate_memory(toy_memory, protocols)
-    assert [r.to_dict() for r in a] == [r.to_dict() for r in b]
+
+    def outcomes(results):   # everything but the measured cost (wall time differs run to run)
+        out = [r.to_dict() for r in results]
+        for d in out:
+            for s in d["results"]:
+                s.pop("cost", None)
+        return out
+    assert outcomes(a) == outcomes(b)
     assert a[0].protocol.camera is None and a[1].protocol.camera.kinds == ("defocus",)

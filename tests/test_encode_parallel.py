@@ -23,9 +23,12 @@ from pathlib import Path
 
 import pytest
 
+from cbr.config import Config
 from cbr.errors import ConfigError
 from cbr.store import STORE_NAME
 from tests.conftest import PLUGIN_DIR
+
+S = len(Config.default().strategies)   # representations per demonstration under the default config
 
 REPO = Path(__file__).resolve().parent.parent
 ENV = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
@@ -69,9 +72,9 @@ def reference(rendered, tmp_path_factory) -> tuple[Path, dict]:
     lib = fresh_copy(rendered, tmp_path_factory.mktemp("reference") / "lib")
     out = vcbr("encode", lib)
     assert out.returncode == 0, out.stderr[-2000:]
-    assert "encoded 12 of 12 demonstrations (36 representations) in this process" in out.stdout
+    assert f"encoded 12 of 12 demonstrations ({12 * S} representations) in this process" in out.stdout
     stored = blobs(lib)
-    assert len(stored) == 36 and len({k[1] for k in stored}) == 3
+    assert len(stored) == 12 * S and len({k[1] for k in stored}) == S
     return lib, stored
 
 
@@ -79,7 +82,7 @@ def test_workers_store_byte_for_byte_what_one_process_stores(rendered, reference
     lib = fresh_copy(rendered, tmp_path / "lib")
     out = vcbr("encode", lib, "--workers", "2")
     assert out.returncode == 0, out.stderr[-2000:]
-    assert "encoded 12 of 12 demonstrations (36 representations) on 2 local processes" in out.stdout
+    assert f"encoded 12 of 12 demonstrations ({12 * S} representations) on 2 local processes" in out.stdout
     assert "12 cases encoded and indexed" in out.stdout
     assert blobs(lib) == reference[1]
 
@@ -124,14 +127,14 @@ def test_killed_half_way_a_rerun_encodes_only_what_is_missing(rendered, referenc
         proc.wait(timeout=30)
     assert proc.returncode == -signal.SIGKILL
     kept = blobs(lib)
-    assert 0 < len(kept) < 36, len(kept)                 # killed half-way, batches kept
+    assert 0 < len(kept) < 12 * S, len(kept)                 # killed half-way, batches kept
     assert all(reference[1][k] == v for k, v in kept.items())
-    incomplete = 12 - sum(1 for c in {k[0] for k in kept} if sum(k[0] == c for k in kept) == 3)
+    incomplete = 12 - sum(1 for c in {k[0] for k in kept} if sum(k[0] == c for k in kept) == S)
     out = vcbr("encode", lib, "--workers", "2")
     assert out.returncode == 0, out.stderr[-2000:]
     m = SUMMARY.search(out.stdout)
     assert m, out.stdout
-    assert (int(m[1]), int(m[3])) == (incomplete, 36 - len(kept))   # only what was missing
+    assert (int(m[1]), int(m[3])) == (incomplete, 12 * S - len(kept))   # only what was missing
     assert blobs(lib) == reference[1]
 
 
@@ -146,10 +149,10 @@ def test_limit_stops_after_k_demonstrations_and_a_rerun_goes_on(rendered, refere
     assert report.encoded == {n: 5 for n in memory.strategies}
     assert "7 still missing: run it again to go on" in report.summary()
     first = blobs(lib)
-    assert len(first) == 15 and all(reference[1][k] == v for k, v in first.items())
+    assert len(first) == 5 * S and all(reference[1][k] == v for k, v in first.items())
     memory.store.close()
     out = vcbr("encode", lib)                            # in one process this time
-    assert "encoded 7 of 12 demonstrations (21 representations) in this process" in out.stdout
+    assert f"encoded 7 of 12 demonstrations ({7 * S} representations) in this process" in out.stdout
     assert blobs(lib) == reference[1]
 
 
