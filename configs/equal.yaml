@@ -1,10 +1,12 @@
-# The three strategies with equal weights on rank-normalised scores: the baseline ensemble.
+# The default config's strategies with equal weights on rank-normalised scores: the baseline
+# ensemble (the same strategies and parameters, so `vcbr evaluate --compare` can set it beside it).
 strategies:
   fractal: {register: dominant}
-  sift-matching: {}
+  sift-matching: {sigma: 2.0}
   sift-transformation: {}
+  change-flow: {}
 combine:
   method: weighted
   normalise: rank
-  weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0}
+  weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0, change-flow: 1.0}
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

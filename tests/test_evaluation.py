@@ -201,7 +201,7 @@ def test_compare_adds_another_configs_combination_as_a_column(tmp_path):
     mine = next(r for r in results[0].results if r.strategy == "equal").outcomes
     theirs = next(r for r in alone.results if r.strategy == "ensemble").outcomes
     assert [(o.target, o.retrieved, o.score) for o in mine] == [(o.target, o.retrieved, o.score) for o in theirs]
-    assert all(o.weights == {"fractal": 1.0, "sift-matching": 1.0, "sift-transformation": 1.0} for o in mine)
+    assert all(o.weights == {name: 1.0 for name in memory.strategies} for o in mine)
 
 
 def test_chance_is_the_mean_share_of_candidates_with_the_targets_label(tmp_path):
