@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from cbr import CaseMemory
+from cbr.config import Config
 from cbr.datasets.tabletop import generate_library
 from cbr.evaluation import Protocol, evaluate_memory
 from tests.conftest import PLUGIN_DIR
@@ -77,9 +78,11 @@ def test_a_protocol_without_targets_is_na_and_the_report_is_whole(cli_report):
     assert run.returncode == 0, run.stderr
     rep = out / "rep"
     index = (rep / "index.html").read_text()
-    assert re.search(r"<td>aggregate</td><td[^>]*>0</td>\s*(<td[^>]*>n/a<br>top-3 / MRR n/a</td>){5}</tr>", index)
+    columns = len(Config.default().strategies) + 2                  # the strategies, ensemble, oracle
+    assert re.search(r"<td>aggregate</td><td[^>]*>0</td>\s*(<td[^>]*>n/a<br>top-3 / MRR n/a</td>){%d}</tr>"
+                     % columns, index)
     assert (rep / "accuracy.png").is_file() and not list(rep.glob("confusion-aggregate-*"))
-    assert len(list(rep.glob("confusion-loo-*.png"))) == 5          # 3 strategies, ensemble, oracle
+    assert len(list(rep.glob("confusion-loo-*.png"))) == columns
     for src in re.findall(r'(?:src|href)="([^"]+)"', index):
         assert (rep / src).is_file(), src
     assert [p.name for p in out.iterdir() if p.name.startswith(".")] == []   # no temporary folder left
