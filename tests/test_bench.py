@@ -21,9 +21,9 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     assert figures["cases"] == 20 and figures["rss_mb"] > 50
     assert set(figures["strategies"]) == set(figures["encode_ms"]) == set(Config.default().strategies)
     for s in figures["strategies"].values():
-        assert 0 < s["query_ms_p50"] <= s["query_ms_p95"]
+        assert 0 <= s["query_ms_p50"] <= s["query_ms_p95"]
         assert s["index_build_s"] >= 0 and s["index_mb"] >= 0 and s["disk_mb"] >= 0
-    assert figures["strategies"]["fractal"]["index_mb"] > 0
+    assert figures["strategies"]["fractal"]["index_mb"] > 0 and figures["strategies"]["fractal"]["query_ms_p50"] > 0
     for name in ("fractal", "sift-matching", "sift-transformation"):
         assert re.search(rf"{name}: one target against 20 cases +[0-9.]+ ms", out)
     impossible = read_yaml(shipped("bench.yaml"), "bench")

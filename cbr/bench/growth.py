@@ -178,8 +178,8 @@ def measure(n_cases: int, targets: int = 20, config: Config | None = None) -> di
             times.append(1000 * (time.perf_counter() - t))
         in_memory, on_disk = _nbytes(prepared)
         result["strategies"][name] = {
-            "query_ms_p50": round(float(np.percentile(times, 50)), 1),
-            "query_ms_p95": round(float(np.percentile(times, 95)), 1),
+            "query_ms_p50": round(float(np.percentile(times, 50)), 3),
+            "query_ms_p95": round(float(np.percentile(times, 95)), 3),
             "index_build_s": round(build, 1), "index_mb": round(in_memory / 1e6, 1),
             "disk_mb": round(on_disk / 1e6, 1)}
         print(f"{name}: built in {build:.1f} s, {in_memory / 1e6:.0f} MB "
