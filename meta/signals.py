@@ -13,6 +13,8 @@
 | `sharpness` | log(1 + variance of the Laplacian), mean of S_i and S_f | defocus, blur (docs/camera.md) |
 | `brightness` | mean grey level / 255, mean of S_i and S_f | under- or over-exposure |
 | `clipping` | share of pixels at 0-2 or 253-255 grey levels, mean of S_i and S_f | clipped exposure |
+| `pose_change` | the camera's rotation (degrees) plus 100 x abs(log scale) between S_i and S_f (strategies/registration.py; 0 without a reliable fit) | the camera bumped between the states |
+| `exposure_change` | abs(log ratio) of the two states' mean grey levels plus that of their standard deviations | the exposure changed between the states |
 """
 
 from __future__ import annotations
@@ -26,12 +28,13 @@ import numpy as np
 from cbr.case import Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Layout, Representation
 from strategies.fractal import register_translation
+from strategies.registration import camera_motion, flow_similarity
 from strategies.sift import extract, make_sift, match_pair, nearest_collapse, verify
 from strategies.sift_matching import SiftMatchingStrategy
 
 SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
            "change_area", "change_blobs", "border_change", "outside_change",
-           "sharpness", "brightness", "clipping")
+           "sharpness", "brightness", "clipping", "pose_change", "exposure_change")
 
 
 @dataclass
@@ -40,7 +43,7 @@ class SignalExtractor:
     memory caches them by image content like a strategy's representation."""
 
     name: ClassVar[str] = "meta-signals"
-    version: ClassVar[str] = "3"   # 2: change after camera-shake registration only; 3: camera signals
+    version: ClassVar[str] = "4"   # 2: change after camera-shake registration only; 3: camera signals; 4: pose and exposure change
     score_params: ClassVar[tuple[str, ...]] = ()
     working_size: list = field(default_factory=lambda: [300, 180])
     nfeatures: int = 400
@@ -83,15 +86,24 @@ class SignalExtractor:
 
     @staticmethod
     def camera_signals(demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
-        """Sharpness, brightness and clipping of the two states at the working size."""
-        sharp, bright, clip = [], [], []
+        """Sharpness, brightness and clipping of the two states at the working size, and how much
+        the camera's pose and exposure changed between them."""
+        sharp, bright, clip, grey = [], [], [], []
         for src in (demonstration.initial, demonstration.final):
             g = to_grey(to_working_size(src.image, size))
             sharp.append(float(np.log1p(cv2.Laplacian(g, cv2.CV_32F).var())))
             bright.append(float(g.mean()) / 255.0)
             clip.append(float(((g <= 2) | (g >= 253)).mean()))
+            grey.append(g)
+        h, w = demonstration.initial.image.shape[:2]
+        pixel = (w / size[0], h / size[1])
+        model = flow_similarity(grey[0], grey[1], pixel)
+        pose = 0.0 if model is None else camera_motion(model, pixel)
+        mean = [float(g.mean()) + 1.0 for g in grey]
+        std = [float(g.std()) + 1.0 for g in grey]
         return {"sharpness": float(np.mean(sharp)), "brightness": float(np.mean(bright)),
-                "clipping": float(np.mean(clip))}
+                "clipping": float(np.mean(clip)), "pose_change": float(pose),
+                "exposure_change": abs(float(np.log(mean[1] / mean[0]))) + abs(float(np.log(std[1] / std[0])))}
 
     def change_signals(self, demonstration: Demonstration, size: tuple[int, int]) -> dict[str, float]:
         a = to_grey(to_working_size(demonstration.initial.image, size)).astype(np.float32)

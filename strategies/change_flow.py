@@ -4,9 +4,15 @@ The paper's three strategies compare appearance (fractal codes, SIFT descriptors
 displacements tied to appearance. This one describes the transformation alone, so two
 demonstrations of one skill with different objects can look alike. Per demonstration:
 
-1. S_f is registered to S_i (the camera shake, as strategies/fractal.py does).
-2. The *changed region* M: pixels whose blurred colour differs by more than ``diff_threshold``,
-   opened, small regions (< ``min_region`` px) dropped; with ``border: drop`` the regions that
+1. S_f is brought into S_i's camera (strategies/registration.py): with ``colour: match`` its
+   colours are fitted onto S_i's per channel (another exposure or white balance); it is shifted
+   back by the camera shake (phase correlation, as strategies/fractal.py does), or with
+   ``register: similarity`` warped by the camera's rotation, scale and shift estimated from
+   optical flow over the static scene, when that fit exists, is more than a shift, and leaves
+   fewer pixels changed than the shift does.
+2. The *changed region* M: pixels whose blurred colour differs by more than ``diff_threshold``
+   (with ``tolerance`` t px: by more than that outside the other image's range within t px, so a
+   residual misregistration or blur difference of an edge is no change), opened, small regions (< ``min_region`` px) dropped; with ``border: drop`` the regions that
    touch the image border too (an arm or hand reaching in from an edge is not the skill).
 3. Inside M, *departure* (the pixel became more like the table: something left) and *arrival*
    (it became less like the table: something came), measured against the table colour, the
@@ -39,6 +45,7 @@ from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
 from strategies.fractal import register_translation
+from strategies.registration import match_colour, register_similarity
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (
@@ -51,11 +58,27 @@ DESCRIPTOR = (
 DIM = len(DESCRIPTOR)
 
 
+def tolerant_difference(a: np.ndarray, b: np.ndarray, tolerance: int) -> np.ndarray:
+    """Per pixel, how far each image's colour lies outside the range of the other's within
+    ``tolerance`` px (the smaller of the two ways, the largest over channels); 0 px is the plain
+    absolute difference. A residual misregistration or a blur difference of up to ``tolerance``
+    px moves an edge within the other image's neighbourhood range and is not a change."""
+    if tolerance <= 0:
+        return np.abs(a - b).max(axis=2)
+    kernel = np.ones((2 * tolerance + 1, 2 * tolerance + 1), np.uint8)
+
+    def outside(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        lo, hi = cv2.erode(y, kernel), cv2.dilate(y, kernel)
+        return np.maximum(np.maximum(lo - x, x - hi), 0)
+
+    return np.minimum(outside(a, b), outside(b, a)).max(axis=2)
+
+
 def changed_region(a: np.ndarray, b: np.ndarray, threshold: float, min_region: int,
-                   drop_border: bool) -> np.ndarray:
+                   drop_border: bool, tolerance: int = 0) -> np.ndarray:
     """Boolean mask of the changed pixels between two registered float BGR images."""
     ba, bb = cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0)
-    diff = np.abs(ba - bb).max(axis=2)
+    diff = tolerant_difference(ba, bb, tolerance)
     mask = (diff > threshold).astype(np.uint8)
     mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0     # registration border
     mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
@@ -83,12 +106,15 @@ class ChangeFlowStrategy(StrategyBase):
     (docs/change-flow.md)."""
 
     name: ClassVar[str] = "change-flow"
-    version: ClassVar[str] = "1"
+    version: ClassVar[str] = "5"
     score_params: ClassVar[tuple[str, ...]] = ("w_motion", "w_shape", "w_flow")
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
     min_region: int = ranged(20, 1, 100000)
     border: str = choice("drop", ("drop", "keep"))
+    register: str = choice("shake", ("shake", "similarity"))
+    colour: str = choice("none", ("none", "match"))
+    tolerance: int = ranged(0, 0, 5)
     w_motion: float = ranged(1.0, 0.0, 1000.0)
     w_shape: float = ranged(1.0, 0.0, 1000.0)
     w_flow: float = ranged(1.0, 0.0, 1000.0)
@@ -109,8 +135,24 @@ class ChangeFlowStrategy(StrategyBase):
             return img.astype(np.float32)
 
         a, b = colour(demonstration.initial.image), colour(demonstration.final.image)
-        b = register_translation(a.transpose(2, 0, 1), b.transpose(2, 0, 1), "shake").transpose(1, 2, 0)
-        return a, np.ascontiguousarray(b)
+        if self.colour == "match":
+            b = match_colour(b, a)
+        shaken = register_translation(a.transpose(2, 0, 1), b.transpose(2, 0, 1), "shake")
+        shaken = np.ascontiguousarray(shaken.transpose(1, 2, 0))
+        if self.register == "similarity":
+            h, w = demonstration.initial.image.shape[:2]
+            warped = register_similarity(a, b, to_grey(a.clip(0, 255).astype(np.uint8)),
+                                         to_grey(b.clip(0, 255).astype(np.uint8)),
+                                         (w / size[0], h / size[1]))
+            # keep the registration that explains more of the scene as unchanged: a fit that
+            # locked onto the moved object leaves the static scene misaligned
+            if warped is not None and self._changed_pixels(a, warped) < self._changed_pixels(a, shaken):
+                return a, np.ascontiguousarray(warped)
+        return a, shaken
+
+    def _changed_pixels(self, a: np.ndarray, b: np.ndarray) -> int:
+        ba, bb = cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0)
+        return int((tolerant_difference(ba, bb, self.tolerance) > self.diff_threshold).sum())
 
     def encode(self, demonstration: Demonstration) -> Representation:
         a, b = self._states(demonstration)
@@ -118,7 +160,8 @@ class ChangeFlowStrategy(StrategyBase):
         diag = math.hypot(w, h)
         vec = np.zeros(DIM, np.float32)
         arrows = np.zeros((0, 4), np.float32)
-        mask = changed_region(a, b, self.diff_threshold, self.min_region, self.border == "drop")
+        mask = changed_region(a, b, self.diff_threshold, self.min_region, self.border == "drop",
+                              self.tolerance)
         area = int(mask.sum())
         if area == 0:
             vec[DIM - 1] = 1.0

@@ -1,0 +1,122 @@
+"""Bringing S_f into S_i's camera: colour and geometry. Pure OpenCV / numpy functions of two
+images (docs/camera.md, "Registration beyond translation").
+
+- ``match_colour(b, a)``: ``b``'s colours mapped, per channel, by the straight line that best
+  carries its quantiles (2 % to 98 %) onto ``a``'s. Most of a tabletop scene does not change
+  between S_i and S_f, so the quantiles are the static scene's, and a camera's gain, offset and
+  white balance between the two states are undone (up to clipping).
+- ``flow_similarity(ga, gb, pixel)``: the similarity transform (rotation, uniform scale, shift)
+  of the *camera* between two grey images, fitted in the camera's own pixels (a strategy's
+  working size may stretch them): DIS optical flow from ``ga`` to ``gb`` sampled on a grid
+  where the image has texture, and a RANSAC fit (``cv2.estimateAffinePartial2D``) whose largest
+  consensus is the static scene; the moved object and an arm that entered are outliers. ``None``
+  when the fit is unsupported (too few inliers), confined to a part of the image (the inliers'
+  convex hull under ``min_spread`` of it: that is an object's motion, not the camera's) or
+  implausible for a camera bump.
+- ``camera_motion(model)``: how far such a transform is from a pure shift (degrees + 100 x
+  abs(log scale)); the meta-selector's ``pose_change`` signal.
+- ``register_similarity(a, b)``: ``b`` warped into ``a``'s frame by that transform, when it is
+  more than a shift.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+#: a camera bump: at most this rotation (radians) and this log-scale
+MAX_ROTATION, MAX_LOG_SCALE = math.radians(10.0), math.log(1.15)
+
+
+def match_colour(b: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """``b`` (float32 H x W x C) with each channel's quantiles fitted onto ``a``'s by a line."""
+    q = np.linspace(2, 98, 25)
+    out = np.empty_like(b, dtype=np.float32)
+    for c in range(b.shape[2]):
+        qb = np.percentile(b[..., c], q)
+        qa = np.percentile(a[..., c], q)
+        if float(qb[-1] - qb[0]) < 1e-3:
+            out[..., c] = b[..., c]
+            continue
+        gain, offset = np.polyfit(qb, qa, 1)
+        out[..., c] = b[..., c] * np.float32(gain) + np.float32(offset)
+    return np.clip(out, 0, 255)
+
+
+def flow_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),
+                    step: int = 3, min_inliers: int = 60, threshold: float = 1.0,
+                    min_spread: float = 0.1) -> np.ndarray | None:
+    """2 x 3 matrix T with gb(T x) ~ ga(x) for the static scene, or ``None``. ``pixel`` is the
+    camera's pixel size in these images' pixels (x, y): the similarity is fitted in the camera's
+    own pixels, where a bump is a rotation, a uniform scale and a shift."""
+    flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM).calc(ga, gb, None)
+    gx = cv2.Sobel(ga, cv2.CV_32F, 1, 0, ksize=3)
+    gy = cv2.Sobel(ga, cv2.CV_32F, 0, 1, ksize=3)
+    grad = np.hypot(gx, gy)[::step, ::step]
+    h, w = ga.shape
+    yy, xx = np.mgrid[0:h:step, 0:w:step]
+    keep = grad > max(np.percentile(grad, 80), 8.0)
+    margin = 6
+    keep &= (xx >= margin) & (yy >= margin) & (xx < w - margin) & (yy < h - margin)
+    if keep.sum() < min_inliers:
+        return None
+    src = np.stack([xx[keep], yy[keep]], axis=1).astype(np.float32)
+    f = flow[::step, ::step][keep]
+    dst = src + f
+    d = np.array(pixel, np.float32)
+    fitted, inliers = cv2.estimateAffinePartial2D(src * d, dst * d, method=cv2.RANSAC,
+                                                  ransacReprojThreshold=threshold * float(d.mean()),
+                                                  maxIters=2000, confidence=0.995, refineIters=10)
+    model = None if fitted is None else fitted / d[:, None] * np.array([d[0], d[1], 1.0])[None, :]
+    if model is None or int(inliers.sum()) < max(min_inliers, 0.2 * len(src)):
+        return None
+    hull = cv2.convexHull(src[inliers.ravel().astype(bool)])
+    if cv2.contourArea(hull) < min_spread * h * w:             # one object's motion, not the camera's
+        return None
+    rotation = math.atan2(fitted[1, 0], fitted[0, 0])
+    scale = math.hypot(fitted[0, 0], fitted[1, 0])
+    if abs(rotation) > MAX_ROTATION or abs(math.log(max(scale, 1e-6))) > MAX_LOG_SCALE:
+        return None
+    return model
+
+
+def camera_motion(model: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0)) -> float:
+    """How far a transform from ``flow_similarity`` is from a pure shift, in the camera's pixels:
+    its rotation in degrees plus 100 x abs(log scale) (a 1 % zoom counts as 1 degree)."""
+    d = np.asarray(pixel, np.float64)
+    native = d[:, None] * model[:, :2] / d[None, :]
+    rotation = abs(math.degrees(math.atan2(native[1, 0], native[0, 0])))
+    return rotation + 100.0 * abs(math.log(max(math.hypot(native[0, 0], native[1, 0]), 1e-6)))
+
+
+def compose(first: np.ndarray, then: np.ndarray) -> np.ndarray:
+    """The 2 x 3 transform x -> first(then(x))."""
+    return (np.vstack([first, [0, 0, 1]]) @ np.vstack([then, [0, 0, 1]]))[:2]
+
+
+def register_similarity(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.ndarray,
+                        pixel: tuple[float, float] = (1.0, 1.0), passes: int = 2,
+                        min_motion: float = 1.0) -> np.ndarray | None:
+    """``b`` (H x W x C) warped into ``a``'s frame by ``flow_similarity`` of the greys, or
+    ``None`` when there is no reliable transform or it is hardly more than a shift
+    (``camera_motion`` under ``min_motion``: a shift is better estimated by phase correlation, and
+    an unmoved camera should not be resampled). Each further pass fits the residual between
+    ``ga`` and the warped ``gb`` (optical flow is most accurate on small displacements) and
+    composes it with the transform so far."""
+    h, w = a.shape[:2]
+    flags = cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP
+
+    def warp(img: np.ndarray, model: np.ndarray) -> np.ndarray:
+        return cv2.warpAffine(img, model, (w, h), flags=flags, borderMode=cv2.BORDER_REPLICATE)
+
+    model = flow_similarity(ga, gb, pixel)
+    if model is None or camera_motion(model, pixel) < min_motion:
+        return None
+    for _ in range(passes - 1):
+        residual = flow_similarity(ga, warp(gb, model), pixel, threshold=0.5)
+        if residual is None:
+            break
+        model = compose(model, residual)
+    return warp(b, model)

@@ -1,0 +1,101 @@
+"""Bringing S_f into S_i's camera (strategies/registration.py) and change-flow's use of it: a
+camera's exposure and bump between the two states are undone, a moved object is not mistaken
+for the camera, and a residual misregistration of a pixel is not a change."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from cbr.case import Demonstration
+from strategies.change_flow import DESCRIPTOR, ChangeFlowStrategy, changed_region, tolerant_difference
+from strategies.registration import flow_similarity, match_colour, register_similarity
+
+
+def _texture(seed: int, shape=(180, 300)) -> np.ndarray:
+    """A smooth random texture, like a sand table: something for optical flow to follow."""
+    rng = np.random.default_rng(seed)
+    small = rng.uniform(60, 200, (shape[0] // 6, shape[1] // 6, 3)).astype(np.float32)
+    return cv2.GaussianBlur(cv2.resize(small, shape[::-1], interpolation=cv2.INTER_CUBIC), (0, 0), 1.5)
+
+
+def _bump(img: np.ndarray, angle: float, scale: float, shift) -> tuple[np.ndarray, np.ndarray]:
+    h, w = img.shape[:2]
+    m = cv2.getRotationMatrix2D((w / 2, h / 2), angle, scale)
+    m[:, 2] += shift
+    return cv2.warpAffine(img, m, (w, h), borderMode=cv2.BORDER_REFLECT), m
+
+
+def _grey(img: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(img.clip(0, 255).astype(np.uint8), cv2.COLOR_BGR2GRAY)
+
+
+def test_match_colour_undoes_a_gain_offset_and_white_balance():
+    a = _texture(1)
+    b = np.clip(a * np.array([0.8, 0.9, 0.75], np.float32) + 15.0, 0, 255)
+    assert np.abs(b - a).mean() > 10
+    assert np.abs(match_colour(b, a) - a).mean() < 1.0
+
+
+def test_flow_similarity_recovers_a_camera_bump_and_refuses_a_flat_image():
+    a = _texture(2)
+    b, m = _bump(a, 3.0, 1.03, (2.5, -1.5))
+    model = flow_similarity(_grey(a), _grey(b))
+    assert model is not None
+    h, w = a.shape[:2]
+    corners = np.array([[8, 8, 1], [w - 8, 8, 1], [8, h - 8, 1], [w - 8, h - 8, 1]], float).T
+    assert np.abs(model @ corners - m @ corners).max() < 0.75
+    warped = register_similarity(a, b, _grey(a), _grey(b))
+    inner = (slice(15, -15), slice(15, -15))
+    assert np.abs(warped[inner] - a[inner]).mean() < 0.25 * np.abs(b[inner] - a[inner]).mean()
+    flat = np.full((180, 300), 128, np.uint8)
+    assert flow_similarity(flat, flat) is None
+
+
+def test_a_pixel_of_misregistration_is_not_a_change_but_an_object_is():
+    a = _texture(3)
+    b = np.roll(a, 1, axis=1)                                  # a one-pixel residual
+    cv2.rectangle(b, (140, 70), (170, 100), (20, 20, 220), -1)    # and a new object
+    plain = changed_region(a, b, 30.0, 20, True, tolerance=0)
+    tolerant = changed_region(a, b, 30.0, 20, True, tolerance=1)
+    assert tolerant[75:95, 145:165].all()                     # the object is still a change
+    outside = np.ones(a.shape[:2], bool)
+    outside[65:106, 135:176] = False
+    assert tolerant[outside].sum() <= plain[outside].sum()
+    assert np.array_equal(tolerant_difference(a, a, 1), np.zeros(a.shape[:2], np.float32))
+
+
+def test_an_object_s_own_motion_is_not_taken_for_the_camera():
+    """A high-contrast object moved a little on a low-contrast table, the camera turned 1.5
+    degrees: the flow's largest consensus is the object's, confined to its part of the image, so
+    no camera transform is returned, and change-flow still describes the object's move."""
+    table = (_texture(4) - 128) * 0.2 + 128
+    obj = (_texture(5, (60, 80)) - 128) * 3 + 128
+    si, sf = table.copy(), table.copy()
+    si[40:100, 60:140] = obj
+    sf[46:106, 72:152] = obj
+    sf, _ = _bump(sf, 1.5, 1.0, (1.0, 0.5))
+    assert flow_similarity(_grey(si), _grey(sf), min_spread=0.0) is not None   # the object's fit
+    assert flow_similarity(_grey(si), _grey(sf)) is None
+    s = ChangeFlowStrategy(register="similarity", colour="match", tolerance=1)
+    vec = s.encode(Demonstration(si.clip(0, 255).astype(np.uint8), sf.clip(0, 255).astype(np.uint8)))
+    names = [n for n, _ in DESCRIPTOR]
+    assert vec["descriptor"][names.index("direction_x")] > 0.3
+    assert vec["descriptor"][names.index("unchanged")] == 0.0
+
+
+def test_change_flow_keeps_the_registration_that_leaves_less_changed(monkeypatch):
+    """When the similarity fit is worse than the shake estimate (here: forced 6 px off), the
+    registration that explains more of the scene as unchanged is kept."""
+    import strategies.change_flow as change_flow
+
+    a = _texture(7)
+    b = np.roll(a, 2, axis=1)
+    off = np.float32([[1, 0, 6], [0, 1, 0]])
+    monkeypatch.setattr(change_flow, "register_similarity",
+                        lambda a, b, ga, gb, pixel: cv2.warpAffine(b, off, b.shape[1::-1],
+                                                                   flags=cv2.WARP_INVERSE_MAP))
+    s = ChangeFlowStrategy(register="similarity")
+    ra, rb = s._states(Demonstration(a.astype(np.uint8), b.astype(np.uint8)))
+    inner = (slice(15, -15), slice(15, -15))
+    assert np.abs(ra[inner] - rb[inner]).mean() < 2.0
