@@ -4,9 +4,9 @@
 # each default was chosen on: docs/results.md, "Transfer".
 strategies:
   fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
-  sift-matching: {sigma: 2.0}     # camera-robust: SIFT's base blur 2.0, not 1.6 (docs/camera.md)
+  sift-matching: {sigma: 2.0, normalise: meanstd}   # camera-robust, chosen on the development splits (docs/camera.md)
   sift-transformation: {}
-  change-flow: {}                 # added on robot-sim r1-r3 (development split), docs/results.md
+  change-flow: {colour: match, register: similarity}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
 combine:
   method: selector
   normalise: rank

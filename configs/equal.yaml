@@ -2,9 +2,9 @@
 # ensemble (the same strategies and parameters, so `vcbr evaluate --compare` can set it beside it).
 strategies:
   fractal: {register: dominant}
-  sift-matching: {sigma: 2.0}
+  sift-matching: {sigma: 2.0, normalise: meanstd}
   sift-transformation: {}
-  change-flow: {}
+  change-flow: {colour: match, register: similarity}
 combine:
   method: weighted
   normalise: rank

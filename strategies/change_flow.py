@@ -45,7 +45,7 @@ from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
 from strategies.fractal import register_translation
-from strategies.registration import match_colour, register_similarity
+from strategies.registration import apply_lines, colour_lines, match_colour, register_similarity
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (
@@ -106,7 +106,7 @@ class ChangeFlowStrategy(StrategyBase):
     (docs/change-flow.md)."""
 
     name: ClassVar[str] = "change-flow"
-    version: ClassVar[str] = "5"
+    version: ClassVar[str] = "8"
     score_params: ClassVar[tuple[str, ...]] = ("w_motion", "w_shape", "w_flow")
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
@@ -135,20 +135,27 @@ class ChangeFlowStrategy(StrategyBase):
             return img.astype(np.float32)
 
         a, b = colour(demonstration.initial.image), colour(demonstration.final.image)
-        if self.colour == "match":
-            b = match_colour(b, a)
         shaken = register_translation(a.transpose(2, 0, 1), b.transpose(2, 0, 1), "shake")
         shaken = np.ascontiguousarray(shaken.transpose(1, 2, 0))
+        lines = colour_lines(shaken, a) if self.colour == "match" else None
+        candidates = [apply_lines(shaken, lines)]
         if self.register == "similarity":
             h, w = demonstration.initial.image.shape[:2]
-            warped = register_similarity(a, b, to_grey(a.clip(0, 255).astype(np.uint8)),
-                                         to_grey(b.clip(0, 255).astype(np.uint8)),
+            recoloured = apply_lines(b, lines)           # the flow needs one exposure
+
+            def grey(img: np.ndarray) -> np.ndarray:
+                return to_grey(img.clip(0, 255).astype(np.uint8))
+
+            warped = register_similarity(a, recoloured, grey(a), grey(recoloured),
                                          (w / size[0], h / size[1]))
-            # keep the registration that explains more of the scene as unchanged: a fit that
-            # locked onto the moved object leaves the static scene misaligned
-            if warped is not None and self._changed_pixels(a, warped) < self._changed_pixels(a, shaken):
-                return a, np.ascontiguousarray(warped)
-        return a, shaken
+            if warped is not None:
+                warped = np.ascontiguousarray(warped)
+                candidates.append(match_colour(warped, a) if self.colour == "match" else warped)
+        # keep the registration that explains more of the scene as unchanged: a fit that
+        # locked onto the moved object leaves the static scene misaligned
+        if len(candidates) == 1:
+            return a, candidates[0]
+        return a, min(candidates, key=lambda c: self._changed_pixels(a, c))
 
     def _changed_pixels(self, a: np.ndarray, b: np.ndarray) -> int:
         ba, bb = cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0)

@@ -1,10 +1,11 @@
 """Bringing S_f into S_i's camera: colour and geometry. Pure OpenCV / numpy functions of two
 images (docs/camera.md, "Registration beyond translation").
 
-- ``match_colour(b, a)``: ``b``'s colours mapped, per channel, by the straight line that best
-  carries its quantiles (2 % to 98 %) onto ``a``'s. Most of a tabletop scene does not change
-  between S_i and S_f, so the quantiles are the static scene's, and a camera's gain, offset and
-  white balance between the two states are undone (up to clipping).
+- ``colour_lines(b, a)`` / ``match_colour(b, a)``: ``b``'s colours (registered to ``a``)
+  mapped, per channel, by the straight line that gives its pixels ``a``'s mean and spread, over the pixels that agree with
+  it (iteratively trimmed): most of a scene does not change between S_i and S_f, so the fit is
+  the static scene's, and a camera's gain, offset and white balance between the two states are
+  undone (up to clipping). A line that moves no grey level by ``min_change`` is not applied.
 - ``flow_similarity(ga, gb, pixel)``: the similarity transform (rotation, uniform scale, shift)
   of the *camera* between two grey images, fitted in the camera's own pixels (a strategy's
   working size may stretch them): DIS optical flow from ``ga`` to ``gb`` sampled on a grid
@@ -30,19 +31,48 @@ import numpy as np
 MAX_ROTATION, MAX_LOG_SCALE = math.radians(10.0), math.log(1.15)
 
 
-def match_colour(b: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """``b`` (float32 H x W x C) with each channel's quantiles fitted onto ``a``'s by a line."""
-    q = np.linspace(2, 98, 25)
-    out = np.empty_like(b, dtype=np.float32)
+def colour_lines(b: np.ndarray, a: np.ndarray, min_change: float = 8.0,
+                 iterations: int = 3) -> list[tuple[float, float]] | None:
+    """Per channel, the line (gain, offset) that gives ``b``'s pixels (registered to ``a``)
+    ``a``'s mean and standard deviation over the pixels that agree with the line so far
+    (residual within 3 robust standard deviations): the static scene, not the change. Moments,
+    not least squares, so that a texture the registration left a pixel off does not flatten the
+    line (least squares shrinks its slope towards 0). ``None`` when no line moves a grey level
+    in [32, 224] by ``min_change`` or more (the same exposure)."""
+    m = 6
+    x = b[m:-m:2, m:-m:2].reshape(-1, b.shape[2]).astype(np.float64)
+    y = a[m:-m:2, m:-m:2].reshape(-1, a.shape[2]).astype(np.float64)
+    lines = []
     for c in range(b.shape[2]):
-        qb = np.percentile(b[..., c], q)
-        qa = np.percentile(a[..., c], q)
-        if float(qb[-1] - qb[0]) < 1e-3:
-            out[..., c] = b[..., c]
-            continue
-        gain, offset = np.polyfit(qb, qa, 1)
-        out[..., c] = b[..., c] * np.float32(gain) + np.float32(offset)
+        keep = np.ones(len(x), bool)
+        gain, offset = 1.0, 0.0
+        for _ in range(iterations):
+            if keep.sum() < 50 or float(x[keep, c].std()) < 1e-3:
+                break
+            xs, ys = x[keep, c], y[keep, c]
+            gain = float(ys.std()) / max(float(xs.std()), 1e-3)
+            offset = float(ys.mean()) - gain * float(xs.mean())
+            r = y[:, c] - (gain * x[:, c] + offset)
+            mad = float(np.median(np.abs(r[keep] - np.median(r[keep])))) * 1.4826
+            keep = np.abs(r) <= max(3.0 * mad, 4.0)
+        lines.append((gain, offset))
+    moved = max(abs(g * v + o - v) for g, o in lines for v in (32.0, 224.0))
+    return None if moved < min_change else lines
+
+
+def apply_lines(img: np.ndarray, lines: list[tuple[float, float]] | None) -> np.ndarray:
+    """``img`` (float32 H x W x C) with channel c mapped by ``lines[c]``, clipped to [0, 255]."""
+    if lines is None:
+        return img
+    out = np.empty_like(img, dtype=np.float32)
+    for c, (gain, offset) in enumerate(lines):
+        out[..., c] = img[..., c] * np.float32(gain) + np.float32(offset)
     return np.clip(out, 0, 255)
+
+
+def match_colour(b: np.ndarray, a: np.ndarray, min_change: float = 8.0) -> np.ndarray:
+    """``b`` (registered to ``a``) mapped by ``colour_lines(b, a)``."""
+    return apply_lines(b, colour_lines(b, a, min_change))
 
 
 def flow_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),

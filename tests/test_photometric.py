@@ -74,6 +74,24 @@ def test_camera_signals_detect_blur_and_exposure():
     assert ex.camera_signals(through, (200, 120))["sharpness"] < clean["sharpness"]
 
 
+def test_change_signals_see_a_bump_and_an_exposure_change_between_the_states():
+    """pose_change and exposure_change compare S_i with S_f: the same image twice is 0 for both,
+    a camera turned 3 degrees for S_f or S_f exposed 1.4 times brighter raises only its own."""
+    img = scene(6)
+    h, w = img.shape[:2]
+    turned = cv2.warpAffine(img, cv2.getRotationMatrix2D((w / 2, h / 2), 3.0, 1.0), (w, h),
+                            borderMode=cv2.BORDER_REFLECT)
+    bright = exposure(img, 1.4, np.ones(3), 0.0)
+    ex = SignalExtractor()
+    same = ex.camera_signals(Demonstration(img, img), (200, 120))
+    bump = ex.camera_signals(Demonstration(img, turned), (200, 120))
+    lit = ex.camera_signals(Demonstration(img, bright), (200, 120))
+    assert same["pose_change"] < 0.5 and same["exposure_change"] < 0.01
+    assert 2.0 < bump["pose_change"] < 4.5 and bump["exposure_change"] < 0.05
+    assert lit["exposure_change"] > 0.2 and lit["pose_change"] < 0.5
+    assert {"pose_change", "exposure_change"} <= set(SIGNALS)
+
+
 def test_a_model_fitted_before_the_camera_signals_loads_with_zero_weight_on_them(tmp_path):
     from importlib.resources import files
 
