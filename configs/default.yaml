@@ -9,7 +9,7 @@ strategies:
   change-flow: {colour: match, register: similarity}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
 combine:
   method: selector
-  normalise: rank
+  normalise: zscore    # re-chosen on the development splits (docs/results.md); was rank
 selector:
   # Per target, P(each strategy's top-1 is right) from image and ranking signals weights the
   # rank-normalised scores. `vcbr evaluate` trains it by nested leave-one-out within each

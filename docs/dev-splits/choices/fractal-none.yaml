@@ -1,0 +1,2 @@
+strategies:
+  fractal: {register: none}
