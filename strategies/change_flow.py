@@ -74,11 +74,15 @@ def tolerant_difference(a: np.ndarray, b: np.ndarray, tolerance: int) -> np.ndar
     return np.minimum(outside(a, b), outside(b, a)).max(axis=2)
 
 
+def blurred_difference(a: np.ndarray, b: np.ndarray, tolerance: int = 0) -> np.ndarray:
+    """``tolerant_difference`` of the two images after a 5 x 5 Gaussian blur."""
+    return tolerant_difference(cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0), tolerance)
+
+
 def changed_region(a: np.ndarray, b: np.ndarray, threshold: float, min_region: int,
                    drop_border: bool, tolerance: int = 0) -> np.ndarray:
     """Boolean mask of the changed pixels between two registered float BGR images."""
-    ba, bb = cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0)
-    diff = tolerant_difference(ba, bb, tolerance)
+    diff = blurred_difference(a, b, tolerance)
     mask = (diff > threshold).astype(np.uint8)
     mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0     # registration border
     mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
@@ -158,8 +162,7 @@ class ChangeFlowStrategy(StrategyBase):
         return a, min(candidates, key=lambda c: self._changed_pixels(a, c))
 
     def _changed_pixels(self, a: np.ndarray, b: np.ndarray) -> int:
-        ba, bb = cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0)
-        return int((tolerant_difference(ba, bb, self.tolerance) > self.diff_threshold).sum())
+        return int((blurred_difference(a, b, self.tolerance) > self.diff_threshold).sum())
 
     def encode(self, demonstration: Demonstration) -> Representation:
         a, b = self._states(demonstration)

@@ -16,7 +16,7 @@ images (docs/camera.md, "Registration beyond translation").
   implausible for a camera bump.
 - ``camera_motion(model)``: how far such a transform is from a pure shift (degrees + 100 x
   abs(log scale)); the meta-selector's ``pose_change`` signal.
-- ``register_similarity(a, b)``: ``b`` warped into ``a``'s frame by that transform, when it is
+- ``register_similarity(a, b, ga, gb, pixel)``: ``b`` warped into ``a``'s frame by that transform, when it is
   more than a shift.
 """
 
@@ -35,7 +35,7 @@ def colour_lines(b: np.ndarray, a: np.ndarray, min_change: float = 8.0,
                  iterations: int = 3) -> list[tuple[float, float]] | None:
     """Per channel, the line (gain, offset) that gives ``b``'s pixels (registered to ``a``)
     ``a``'s mean and standard deviation over the pixels that agree with the line so far
-    (residual within 3 robust standard deviations): the static scene, not the change. Moments,
+    (residual within 3 robust standard deviations, and at least 4 grey levels): the static scene, not the change. Moments,
     not least squares, so that a texture the registration left a pixel off does not flatten the
     line (least squares shrinks its slope towards 0). ``None`` when no line moves a grey level
     in [32, 224] by ``min_change`` or more (the same exposure)."""
@@ -79,8 +79,12 @@ def flow_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] =
                     step: int = 3, min_inliers: int = 60, threshold: float = 1.0,
                     min_spread: float = 0.1) -> np.ndarray | None:
     """2 x 3 matrix T with gb(T x) ~ ga(x) for the static scene, or ``None``. ``pixel`` is the
-    camera's pixel size in these images' pixels (x, y): the similarity is fitted in the camera's
-    own pixels, where a bump is a rotation, a uniform scale and a shift."""
+    size of one of these images' pixels in camera pixels (x, y; camera width / working width,
+    camera height / working height): the similarity is fitted in the camera's own pixels, where a
+    bump is a rotation, a uniform scale and a shift."""
+    margin = 6
+    if min(ga.shape) <= 4 * margin:
+        return None
     flow = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_MEDIUM).calc(ga, gb, None)
     gx = cv2.Sobel(ga, cv2.CV_32F, 1, 0, ksize=3)
     gy = cv2.Sobel(ga, cv2.CV_32F, 0, 1, ksize=3)
@@ -88,7 +92,6 @@ def flow_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] =
     h, w = ga.shape
     yy, xx = np.mgrid[0:h:step, 0:w:step]
     keep = grad > max(np.percentile(grad, 80), 8.0)
-    margin = 6
     keep &= (xx >= margin) & (yy >= margin) & (xx < w - margin) & (yy < h - margin)
     if keep.sum() < min_inliers:
         return None

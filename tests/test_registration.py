@@ -8,8 +8,9 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration
-from strategies.change_flow import DESCRIPTOR, ChangeFlowStrategy, changed_region, tolerant_difference
-from strategies.registration import flow_similarity, match_colour, register_similarity
+from strategies.change_flow import (DESCRIPTOR, ChangeFlowStrategy, blurred_difference, changed_region,
+                                    tolerant_difference)
+from strategies.registration import camera_motion, flow_similarity, match_colour, register_similarity
 
 
 def _texture(seed: int, shape=(180, 300)) -> np.ndarray:
@@ -53,16 +54,34 @@ def test_flow_similarity_recovers_a_camera_bump_and_refuses_a_flat_image():
 
 
 def test_a_pixel_of_misregistration_is_not_a_change_but_an_object_is():
-    a = _texture(3)
-    b = np.roll(a, 1, axis=1)                                  # a one-pixel residual
-    cv2.rectangle(b, (140, 70), (170, 100), (20, 20, 220), -1)    # and a new object
-    plain = changed_region(a, b, 30.0, 20, True, tolerance=0)
-    tolerant = changed_region(a, b, 30.0, 20, True, tolerance=1)
-    assert tolerant[75:95, 145:165].all()                     # the object is still a change
+    rng = np.random.default_rng(3)
+    blocks = rng.uniform(40, 220, (18, 30, 3)).astype(np.float32)
+    a = cv2.resize(blocks, (300, 180), interpolation=cv2.INTER_NEAREST)    # sharp edges
+    b = np.roll(a, 1, axis=1)                                               # a one-pixel residual
+    cv2.rectangle(b, (140, 70), (170, 100), (255, 0, 255), -1)              # and a new object
     outside = np.ones(a.shape[:2], bool)
-    outside[65:106, 135:176] = False
-    assert tolerant[outside].sum() <= plain[outside].sum()
+    outside[62:109, 132:179] = False
+    outside[:, :4] = outside[:, -4:] = False
+    assert (blurred_difference(a, b, 0)[outside] > 30).sum() > 500          # edges everywhere
+    assert (blurred_difference(a, b, 1)[outside] > 30).sum() == 0
+    tolerant = changed_region(a, b, 30.0, 20, True, tolerance=1)
+    assert tolerant[75:95, 145:165].all()                                   # the object is still a change
+    assert not tolerant[outside].any()
     assert np.array_equal(tolerant_difference(a, a, 1), np.zeros(a.shape[:2], np.float32))
+
+
+def test_a_bump_is_measured_in_the_camera_s_pixels_when_the_working_size_stretches_them():
+    """A camera image 600 x 360 turned 3 degrees and zoomed 2 %, both states resized unevenly
+    to 300 x 100: the fit in camera pixels gives the bump back (3 + 100 log 1.02 = 4.98)."""
+    big = cv2.resize(_texture(9), (600, 360), interpolation=cv2.INTER_CUBIC)
+    turned, _ = _bump(big, 3.0, 1.02, (0.0, 0.0))
+    small = [cv2.resize(x, (300, 100), interpolation=cv2.INTER_AREA) for x in (big, turned)]
+    pixel = (600 / 300, 360 / 100)
+    model = flow_similarity(_grey(small[0]), _grey(small[1]), pixel)
+    assert model is not None
+    assert abs(camera_motion(model, pixel) - (3.0 + 100 * np.log(1.02))) < 0.6
+    assert abs(camera_motion(model) - camera_motion(model, pixel)) > 1.0   # stretched, it is not one
+    assert flow_similarity(np.zeros((20, 20), np.uint8), np.zeros((20, 20), np.uint8)) is None
 
 
 def test_an_object_s_own_motion_is_not_taken_for_the_camera():

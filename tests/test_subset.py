@@ -34,7 +34,7 @@ def test_accuracy_over_the_kept_targets_only_with_the_oracle_recomputed():
 
 def test_where_is_parsed_and_bad_terms_are_refused():
     assert parse_where(["group=p7,p8", "label=pour"]) == {"group": {"p7", "p8"}, "label": {"pour"}}
-    for bad in ("group", "=p7", "group="):
+    for bad in ("group", "=p7", "group=", "group=,"):
         with pytest.raises(InputError):
             parse_where([bad])
 

@@ -28,7 +28,10 @@ def parse_where(items: Sequence[str]) -> dict[str, set[str]]:
         field, sep, values = item.partition("=")
         if not sep or not field or not values:
             raise InputError(f"{item!r}: expected FIELD=VALUE[,VALUE...]")
-        where.setdefault(field, set()).update(v for v in values.split(",") if v)
+        vals = {v for v in values.split(",") if v}
+        if not vals:
+            raise InputError(f"{item!r}: no value after {field}=")
+        where.setdefault(field, set()).update(vals)
     return where
 
 
@@ -57,12 +60,12 @@ def subset_accuracy(results: list[Mapping], keep: set[str]) -> list[dict]:
 
 def format_subset(rows: list[dict]) -> str:
     """A Markdown table, one row per protocol with kept targets."""
-    columns = list(rows[0]["accuracy"]) if rows else []
+    columns = list(dict.fromkeys(c for r in rows for c in r["accuracy"]))
     lines = ["| protocol | targets | " + " | ".join(columns) + " |",
              "|---|---|" + "---|" * len(columns)]
     for r in rows:
         if r["targets"]:
-            cells = ["-" if r["accuracy"][c] is None else f"{100 * r['accuracy'][c]:.1f}" for c in columns]
+            cells = ["-" if r["accuracy"].get(c) is None else f"{100 * r['accuracy'][c]:.1f}" for c in columns]
             lines.append(f"| {r['protocol']} | {r['targets']} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
