@@ -12,7 +12,7 @@ combine:
   normalise: zscore    # re-chosen on the development splits (docs/results.md); was rank
 selector:
   # Per target, P(each strategy's top-1 is right) from image and ranking signals weights the
-  # rank-normalised scores. `vcbr evaluate` trains it by nested leave-one-out within each
+  # z-scored scores. `vcbr evaluate` trains it by nested leave-one-out within each
   # protocol and ignores `model`; retrieval uses `model`, made (on the development split of
   # robot-sim, participants r1-r3, with this file's strategies and a rules selector) by
   #   vcbr meta fit cases/robot-sim -o configs/models/robot-sim-dev-selector.json \
