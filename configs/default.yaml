@@ -6,7 +6,7 @@ strategies:
   fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
   sift-matching: {sigma: 2.0, normalise: meanstd}   # camera-robust, chosen on the development splits (docs/camera.md)
   sift-transformation: {}
-  change-flow: {colour: match, register: similarity}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
+  change-flow: {colour: match, register: direct}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
 combine:
   method: selector
   normalise: zscore    # re-chosen on the development splits (docs/results.md); was rank

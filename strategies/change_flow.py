@@ -8,7 +8,9 @@ demonstrations of one skill with different objects can look alike. Per demonstra
    colours are fitted onto S_i's per channel (another exposure or white balance); it is shifted
    back by the camera shake (phase correlation, as strategies/fractal.py does), or with
    ``register: similarity`` warped by the camera's rotation, scale and shift estimated from
-   optical flow over the static scene, when that fit exists, is more than a shift, and leaves
+   optical flow over the static scene, or with ``register: direct`` estimated from the pixels
+   themselves (robust Gauss-Newton with a joint gain and offset; it holds on plain scenes with
+   too little texture for the flow fit), when that fit exists, is more than a shift, and leaves
    fewer pixels changed than the shift does.
 2. The *changed region* M: pixels whose blurred colour differs by more than ``diff_threshold``
    (with ``tolerance`` t px: by more than that outside the other image's range within t px, so a
@@ -45,7 +47,8 @@ from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
 from strategies.fractal import register_translation
-from strategies.registration import apply_lines, colour_lines, match_colour, register_similarity
+from strategies.registration import (apply_lines, colour_lines, match_colour, register_direct,
+                                     register_similarity)
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (
@@ -110,13 +113,13 @@ class ChangeFlowStrategy(StrategyBase):
     (docs/change-flow.md)."""
 
     name: ClassVar[str] = "change-flow"
-    version: ClassVar[str] = "8"
+    version: ClassVar[str] = "9"
     score_params: ClassVar[tuple[str, ...]] = ("w_motion", "w_shape", "w_flow")
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
     min_region: int = ranged(20, 1, 100000)
     border: str = choice("drop", ("drop", "keep"))
-    register: str = choice("shake", ("shake", "similarity"))
+    register: str = choice("shake", ("shake", "similarity", "direct"))
     colour: str = choice("none", ("none", "match"))
     tolerance: int = ranged(0, 0, 5)
     w_motion: float = ranged(1.0, 0.0, 1000.0)
@@ -143,15 +146,18 @@ class ChangeFlowStrategy(StrategyBase):
         shaken = np.ascontiguousarray(shaken.transpose(1, 2, 0))
         lines = colour_lines(shaken, a) if self.colour == "match" else None
         candidates = [apply_lines(shaken, lines)]
-        if self.register == "similarity":
+        if self.register != "shake":
             h, w = demonstration.initial.image.shape[:2]
             recoloured = apply_lines(b, lines)           # the flow needs one exposure
 
             def grey(img: np.ndarray) -> np.ndarray:
                 return to_grey(img.clip(0, 255).astype(np.uint8))
 
-            warped = register_similarity(a, recoloured, grey(a), grey(recoloured),
-                                         (w / size[0], h / size[1]))
+            pixel = (w / size[0], h / size[1])
+            if self.register == "similarity":
+                warped = register_similarity(a, recoloured, grey(a), grey(recoloured), pixel)
+            else:       # the direct fit has its own gain and offset; colour is matched after it
+                warped = register_direct(a, b, grey(a), grey(recoloured), pixel)
             if warped is not None:
                 warped = np.ascontiguousarray(warped)
                 candidates.append(match_colour(warped, a) if self.colour == "match" else warped)

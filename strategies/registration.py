@@ -18,6 +18,12 @@ images (docs/camera.md, "Registration beyond translation").
   abs(log scale)); the meta-selector's ``pose_change`` signal.
 - ``register_similarity(a, b, ga, gb, pixel)``: ``b`` warped into ``a``'s frame by that transform, when it is
   more than a shift.
+- ``direct_similarity(ga, gb, pixel)``: the same camera similarity fitted to the pixels themselves
+  rather than to optical flow: robust Gauss-Newton (Tukey weights, coarse to fine on a Gaussian
+  pyramid) of ``ga(x) ~ alpha gb(T x) + beta``, the gain and offset fitted jointly with the
+  geometry. It needs no texture to sample and no flow that holds across an exposure change, so
+  it holds on plain scenes where the flow fit is refused; the moved object and an arm are the
+  outliers the weights drop. ``register_direct`` warps ``b`` by it.
 """
 
 from __future__ import annotations
@@ -153,3 +159,92 @@ def register_similarity(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.nda
             break
         model = compose(model, residual)
     return warp(b, model)
+
+
+def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),
+                      levels: int = 4, iterations: int = 30, blur: float = 2.0,
+                      robust: float = 4.685) -> np.ndarray | None:
+    """2 x 3 matrix T with ``gb(T x) ~ alpha * ga(x) + beta`` over the pixels that agree (the
+    static scene), or ``None`` when the fit left the range of a camera bump. ``pixel`` as in
+    ``flow_similarity``: the similarity's rotation and uniform scale are those of the camera's
+    own pixels.
+
+    Gauss-Newton on (a, b, tx, ty, alpha, beta), with u = [[a, -b], [b, a]] x + t in camera
+    pixels, on both images blurred by ``blur`` px and on ``levels`` pyramid levels, coarse to
+    fine (a shift of 2^(levels-1) px is one pixel at the top), at most ``iterations`` steps per
+    level. Each step weighs a pixel's residual r by Tukey's biweight (1 - (r / c)^2)^2 with c =
+    ``robust`` robust standard deviations (1.4826 x the median absolute deviation), three times
+    wider for the first five steps at the top level, where the start may be far."""
+    d = np.asarray(pixel, np.float64)
+    if min(ga.shape) < 2 ** (levels + 2):
+        return None
+    p = np.array([1.0, 0.0, 0.0, 0.0, 1.0, 0.0])     # a, b, tx, ty (camera px), alpha, beta
+    pyr_a = [cv2.GaussianBlur(ga.astype(np.float32), (0, 0), blur)]
+    pyr_b = [cv2.GaussianBlur(gb.astype(np.float32), (0, 0), blur)]
+    for _ in range(levels - 1):
+        pyr_a.append(cv2.pyrDown(pyr_a[-1]))
+        pyr_b.append(cv2.pyrDown(pyr_b[-1]))
+    for level in range(levels - 1, -1, -1):
+        a, b = pyr_a[level].astype(np.float64), pyr_b[level]
+        s = 2.0 ** level
+        h, w = a.shape
+        yy, xx = np.mgrid[0:h, 0:w].astype(np.float64)
+        x, y = xx * s * d[0], yy * s * d[1]            # these pixels in camera pixels
+        margin = (xx >= 2) & (yy >= 2) & (xx < w - 2) & (yy < h - 2)
+        gx = cv2.Sobel(b, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+        gy = cv2.Sobel(b, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+        for step in range(iterations):
+            mx = ((p[0] * x - p[1] * y + p[2]) / (d[0] * s)).astype(np.float32)
+            my = ((p[1] * x + p[0] * y + p[3]) / (d[1] * s)).astype(np.float32)
+            inside = margin & (mx >= 0) & (my >= 0) & (mx <= w - 1) & (my <= h - 1)
+            if inside.sum() < 64:
+                return None
+
+            def sample(img: np.ndarray) -> np.ndarray:
+                return cv2.remap(img, mx, my, cv2.INTER_LINEAR,
+                                 borderMode=cv2.BORDER_REPLICATE)[inside].astype(np.float64)
+
+            bw, gu, gv = sample(b), sample(gx) / (d[0] * s), sample(gy) / (d[1] * s)
+            xi, yi = x[inside], y[inside]
+            r = p[4] * bw + p[5] - a[inside]
+            gu, gv = p[4] * gu, p[4] * gv
+            jac = np.stack([gu * xi + gv * yi, gv * xi - gu * yi, gu, gv, bw, np.ones_like(bw)], 1)
+            sigma = 1.4826 * float(np.median(np.abs(r - np.median(r)))) + 1e-3
+            c = robust * sigma * (3.0 if level == levels - 1 and step < 5 else 1.0)
+            u = r / c
+            weight = np.where(np.abs(u) < 1.0, (1.0 - u * u) ** 2, 0.0)
+            jw = jac * weight[:, None]
+            try:
+                delta = -np.linalg.solve(jw.T @ jac + 1e-6 * np.eye(6), jw.T @ r)
+            except np.linalg.LinAlgError:
+                return None
+            p += delta
+            if max(100.0 * abs(delta[0]), 100.0 * abs(delta[1]), abs(delta[2]), abs(delta[3])) < 1e-3 * s:
+                break
+    rotation, scale = math.atan2(p[1], p[0]), math.hypot(p[0], p[1])
+    extent = max(ga.shape[1] * d[0], ga.shape[0] * d[1])
+    if (not np.isfinite(p).all() or abs(rotation) > MAX_ROTATION
+            or abs(math.log(max(scale, 1e-6))) > MAX_LOG_SCALE or math.hypot(p[2], p[3]) > 0.15 * extent):
+        return None
+    native = np.array([[p[0], -p[1], p[2]], [p[1], p[0], p[3]], [0.0, 0.0, 1.0]])
+    to_camera = np.diag([d[0], d[1], 1.0])
+    return (np.linalg.inv(to_camera) @ native @ to_camera)[:2]
+
+
+def register_direct(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.ndarray,
+                    pixel: tuple[float, float] = (1.0, 1.0), min_motion: float = 1.0,
+                    max_shift: float = 2.0) -> np.ndarray | None:
+    """``b`` (H x W x C) warped into ``a``'s frame by ``direct_similarity`` of the greys, or
+    ``None`` when there is no fit, or when it is hardly more than a shift (``camera_motion``
+    under ``min_motion``) that is small enough for a phase-correlation shake fit (the centre
+    moves at most ``max_shift`` px): an unmoved camera should not be resampled."""
+    model = direct_similarity(ga, gb, pixel)
+    if model is None:
+        return None
+    h, w = a.shape[:2]
+    centre = np.array([w / 2.0, h / 2.0])
+    moved = float(np.hypot(*(model[:, :2] @ centre + model[:, 2] - centre)))
+    if camera_motion(model, pixel) < min_motion and moved <= max_shift:
+        return None
+    return cv2.warpAffine(b, model, (w, h), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+                          borderMode=cv2.BORDER_REPLICATE)
