@@ -10,7 +10,8 @@ import numpy as np
 from cbr.case import Demonstration
 from strategies.change_flow import (DESCRIPTOR, ChangeFlowStrategy, blurred_difference, changed_region,
                                     tolerant_difference)
-from strategies.registration import camera_motion, flow_similarity, match_colour, register_similarity
+from strategies.registration import (camera_motion, direct_similarity, flow_similarity, match_colour,
+                                     register_direct, register_similarity)
 
 
 def _texture(seed: int, shape=(180, 300)) -> np.ndarray:
@@ -118,3 +119,47 @@ def test_change_flow_keeps_the_registration_that_leaves_less_changed(monkeypatch
     ra, rb = s._states(Demonstration(a.astype(np.uint8), b.astype(np.uint8)))
     inner = (slice(15, -15), slice(15, -15))
     assert np.abs(ra[inner] - rb[inner]).mean() < 2.0
+
+
+def _plain_table(objects) -> np.ndarray:
+    """A plain table (one colour, a faint light gradient) with a dark tray outline and a few
+    blocks: the robot-sim look, too little texture for a flow fit of the whole image."""
+    h, w = 240, 320
+    yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+    img = np.dstack([150 + 0.05 * xx, 140 + 0.04 * yy, 120 + 0.0 * xx]).astype(np.float32)
+    cv2.rectangle(img, (180, 20), (260, 90), (70, 60, 50), -1)
+    for (x, y), colour in objects:
+        cv2.rectangle(img, (x, y), (x + 24, y + 14), colour, -1)
+    return cv2.GaussianBlur(img, (0, 0), 0.8)
+
+
+def _corner_error(model: np.ndarray, truth: np.ndarray, w: int, h: int) -> float:
+    corners = np.array([[8, 8, 1], [w - 8, 8, 1], [8, h - 8, 1], [w - 8, h - 8, 1]], float).T
+    return float(np.abs(model @ corners - truth @ corners).max())
+
+
+def test_direct_similarity_registers_a_plain_scene_through_another_exposure():
+    """A bump of 3 degrees, 3 % and (6, -4) px, the exposure changed, one block moved and a bright
+    arm in from the edge: the direct fit recovers the camera within a pixel at the corners,
+    and register_direct brings S_f's static scene back onto S_i's."""
+    si = _plain_table([((60, 150), (40, 160, 40)), ((120, 60), (200, 200, 40))])
+    sf = _plain_table([((60, 150), (40, 160, 40)), ((150, 170), (200, 200, 40))])
+    cv2.rectangle(sf, (0, 180), (110, 239), (235, 235, 235), -1)           # an arm
+    sf = np.clip(sf * 0.8 + 25.0, 0, 255)
+    bumped, m = _bump(sf, 3.0, 1.03, (6.0, -4.0))
+    model = direct_similarity(_grey(si), _grey(bumped))
+    assert model is not None
+    assert _corner_error(model, m, 320, 240) < 1.0
+    warped = register_direct(si, bumped, _grey(si), _grey(bumped))
+    tray = (slice(15, 95), slice(175, 265))                                 # static, has edges
+    unbumped = np.clip(_plain_table([]) * 0.8 + 25.0, 0, 255)
+    assert np.abs(warped[tray] - unbumped[tray]).mean() < 0.25 * np.abs(bumped[tray] - unbumped[tray]).mean()
+
+
+def test_register_direct_leaves_an_unmoved_camera_alone_and_refuses_nonsense():
+    si = _plain_table([((60, 150), (40, 160, 40))])
+    sf = _plain_table([((200, 150), (40, 160, 40))])                    # the object moved, not the camera
+    assert register_direct(si, sf, _grey(si), _grey(sf)) is None
+    flat = np.full((240, 320), 128, np.uint8)
+    assert register_direct(si, si, flat, flat) is None
+    assert direct_similarity(np.zeros((20, 20), np.uint8), np.zeros((20, 20), np.uint8)) is None
