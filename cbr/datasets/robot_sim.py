@@ -402,29 +402,13 @@ def generate_library(out: str | Path, seed: int = 2026, participants: int = 6, r
 
 def contact_sheet(library_dir: str | Path, group: str = "r1", repetition: int = 1) -> np.ndarray:
     """One row per skill and object kind: initial | final of one participant's demonstration."""
+    from cbr.datasets.sheet import contact_sheet as assemble, first_of_each
     from cbr.library import load_library
 
-    def text(img, s, org, scale, colour=(30, 30, 30)):
-        cv2.putText(img, s, org, cv2.FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv2.LINE_AA)
-
     _, cases = load_library(library_dir, check_images=False)
-    rows = []
-    for skill in SKILLS:
-        for kind in KINDS:
-            pick = [c for c in cases if c.label == skill and c.metadata.get("object_kind") == kind
-                    and c.group == group and c.metadata.get("repetition") == repetition]
-            if not pick:
-                continue
-            c = pick[0]
-            label = np.full((H, 130, 3), 255, np.uint8)
-            text(label, skill, (6, 96), 0.45)
-            text(label, f"objects: {kind}", (6, 118), 0.42, (90, 90, 90))
-            text(label, f"{c.group}, arm {'in' if c.metadata.get('arm_final') else 'out'}", (6, 140),
-                 0.42, (90, 90, 90))
-            rows.append(np.hstack([label, c.initial.image, np.full((H, 4, 3), 255, np.uint8), c.final.image]))
+    rows = [(c, [c.label, f"objects: {c.metadata['object_kind']}",
+                 f"{c.group}, arm {'in' if c.metadata.get('arm_final') else 'out'}"])
+            for c in first_of_each(cases, SKILLS, KINDS, "object_kind", group, repetition=repetition)]
     if not rows:
         raise InputError(f"no demonstration of {group} at repetition {repetition} in {library_dir}")
-    head = np.full((24, rows[0].shape[1], 3), 255, np.uint8)
-    text(head, "initial state S_i", (130 + W // 2 - 60, 17), 0.5)
-    text(head, "final state S_f", (134 + W + W // 2 - 55, 17), 0.5)
-    return np.vstack([head] + [np.vstack([r, np.full((4, r.shape[1], 3), 255, np.uint8)]) for r in rows])
+    return assemble(rows, label_width=130)

@@ -482,30 +482,12 @@ def generate_library(out: str | Path, seed: int = 2015, participants: int = 9,
 
 def contact_sheet(library_dir: str | Path, group: str = "p1", orientation: int = 1) -> np.ndarray:
     """One row per skill and object set: initial | final of one participant's demonstration."""
+    from cbr.datasets.sheet import contact_sheet as assemble, first_of_each
     from cbr.library import load_library
 
-    def text(img: np.ndarray, s: str, org: tuple[int, int], scale: float, colour=(30, 30, 30),
-             centre: bool = False) -> None:
-        x = org[0] - cv2.getTextSize(s, cv2.FONT_HERSHEY_SIMPLEX, scale, 1)[0][0] // 2 if centre else org[0]
-        cv2.putText(img, s, (x, org[1]), cv2.FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv2.LINE_AA)
-
     _, cases = load_library(library_dir, check_images=False)
-    rows = []
-    for skill in SKILLS:
-        for kind in KINDS:
-            pick = [c for c in cases if c.label == skill and c.metadata.get("object_set") == kind
-                    and c.group == group and c.metadata.get("orientation") == orientation]
-            if not pick:
-                continue
-            c = pick[0]
-            label = np.full((H, 120, 3), 255, np.uint8)
-            text(label, skill, (6, 70), 0.45)
-            text(label, f"objects: {kind}", (6, 92), 0.42, (90, 90, 90))
-            text(label, c.group or "", (6, 114), 0.42, (90, 90, 90))
-            rows.append(np.hstack([label, c.initial.image, np.full((H, 4, 3), 255, np.uint8), c.final.image]))
+    rows = [(c, [c.label, f"objects: {c.metadata['object_set']}", c.group or ""])
+            for c in first_of_each(cases, SKILLS, KINDS, "object_set", group, orientation=orientation)]
     if not rows:
         raise InputError(f"no demonstration of {group} at orientation {orientation} in {library_dir}")
-    head = np.full((24, rows[0].shape[1], 3), 255, np.uint8)
-    text(head, "initial state S_i", (120 + W // 2, 17), 0.5, centre=True)
-    text(head, "final state S_f", (124 + W + W // 2, 17), 0.5, centre=True)
-    return np.vstack([head] + [np.vstack([r, np.full((4, r.shape[1], 3), 255, np.uint8)]) for r in rows])
+    return assemble(rows, label_width=120)
