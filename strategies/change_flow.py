@@ -113,7 +113,7 @@ class ChangeFlowStrategy(StrategyBase):
     (docs/change-flow.md)."""
 
     name: ClassVar[str] = "change-flow"
-    version: ClassVar[str] = "9"
+    version: ClassVar[str] = "10"
     score_params: ClassVar[tuple[str, ...]] = ("w_motion", "w_shape", "w_flow")
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)

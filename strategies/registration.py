@@ -164,8 +164,10 @@ def register_similarity(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.nda
 def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),
                       levels: int = 4, iterations: int = 30, blur: float = 2.0,
                       robust: float = 4.685) -> np.ndarray | None:
-    """2 x 3 matrix T with ``gb(T x) ~ alpha * ga(x) + beta`` over the pixels that agree (the
-    static scene), or ``None`` when the fit left the range of a camera bump. ``pixel`` as in
+    """2 x 3 matrix T with ``ga(x) ~ alpha * gb(T x) + beta`` over the pixels that agree (the
+    static scene), or ``None`` when the fit left the range of a camera bump (rotation, scale, the
+    image centre moved by over 15 % of the longer side) or the gain left [0.5, 2] (a fit that
+    flattened ``gb`` instead of aligning it; the images come colour-matched, so it is near 1). ``pixel`` as in
     ``flow_similarity``: the similarity's rotation and uniform scale are those of the camera's
     own pixels.
 
@@ -221,10 +223,14 @@ def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float]
             p += delta
             if max(100.0 * abs(delta[0]), 100.0 * abs(delta[1]), abs(delta[2]), abs(delta[3])) < 1e-3 * s:
                 break
+    if not np.isfinite(p).all():
+        return None
     rotation, scale = math.atan2(p[1], p[0]), math.hypot(p[0], p[1])
     extent = max(ga.shape[1] * d[0], ga.shape[0] * d[1])
-    if (not np.isfinite(p).all() or abs(rotation) > MAX_ROTATION
-            or abs(math.log(max(scale, 1e-6))) > MAX_LOG_SCALE or math.hypot(p[2], p[3]) > 0.15 * extent):
+    cx, cy = ga.shape[1] * d[0] / 2.0, ga.shape[0] * d[1] / 2.0
+    centre_moved = math.hypot(p[0] * cx - p[1] * cy + p[2] - cx, p[1] * cx + p[0] * cy + p[3] - cy)
+    if (abs(rotation) > MAX_ROTATION or abs(math.log(max(scale, 1e-6))) > MAX_LOG_SCALE
+            or centre_moved > 0.15 * extent or not 0.5 <= p[4] <= 2.0):
         return None
     native = np.array([[p[0], -p[1], p[2]], [p[1], p[0], p[3]], [0.0, 0.0, 1.0]])
     to_camera = np.diag([d[0], d[1], 1.0])

@@ -156,10 +156,26 @@ def test_direct_similarity_registers_a_plain_scene_through_another_exposure():
     assert np.abs(warped[tray] - unbumped[tray]).mean() < 0.25 * np.abs(bumped[tray] - unbumped[tray]).mean()
 
 
+def test_direct_similarity_fits_the_camera_in_its_own_pixels():
+    """A bump of a 600 x 540 camera seen at a 300 x 180 working size (pixel (2, 3)): the fit,
+    brought back to camera pixels, is the bump; a fit that mixed up the axes is not."""
+    camera = cv2.resize(_texture(11), (600, 540), interpolation=cv2.INTER_CUBIC)
+    bumped, m = _bump(camera, 3.0, 1.02, (8.0, -6.0))
+    small = [cv2.resize(x, (300, 180), interpolation=cv2.INTER_AREA) for x in (camera, bumped)]
+    model = direct_similarity(_grey(small[0]), _grey(small[1]), (2.0, 3.0))
+    assert model is not None
+    d = np.diag([2.0, 3.0, 1.0])
+    native = (d @ np.vstack([model, [0, 0, 1]]) @ np.linalg.inv(d))[:2]
+    assert _corner_error(native, m, 600, 540) < 1.0
+
+
 def test_register_direct_leaves_an_unmoved_camera_alone_and_refuses_nonsense():
     si = _plain_table([((60, 150), (40, 160, 40))])
     sf = _plain_table([((200, 150), (40, 160, 40))])                    # the object moved, not the camera
-    assert register_direct(si, sf, _grey(si), _grey(sf)) is None
-    flat = np.full((240, 320), 128, np.uint8)
-    assert register_direct(si, si, flat, flat) is None
+    model = direct_similarity(_grey(si), _grey(sf))
+    assert model is not None and np.abs(model - np.eye(2, 3)).max() < 0.05   # fitted: no motion
+    assert register_direct(si, sf, _grey(si), _grey(sf)) is None            # so nothing is resampled
+    turned, _ = _bump(_texture(12), 25.0, 1.0, (0.0, 0.0))                  # beyond a camera bump
+    assert direct_similarity(_grey(_texture(12)), _grey(turned)) is None
+    assert direct_similarity(_grey(_texture(12)), _grey(_texture(13))) is None   # unrelated scenes
     assert direct_similarity(np.zeros((20, 20), np.uint8), np.zeros((20, 20), np.uint8)) is None

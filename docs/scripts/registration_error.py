@@ -2,7 +2,8 @@
 (docs/camera.md, "Registration beyond translation"): every demonstration of the given groups is
 seen through the camera model (cbr/evaluation/camera.py, `pose` and the other default kinds),
 whose true poses give the true transform between the two states; each fit is run as change-flow
-runs it (working size, colour line first) and its error is the largest displacement, in camera
+runs it (working size, colour line first; the flow fit for one pass, without
+`register_similarity`'s second pass on the residual) and its error is the largest displacement, in camera
 pixels, at 48 points over the image.
 
     python docs/scripts/registration_error.py cases/robot-sim --groups r1 r2 r3 --seed 7
