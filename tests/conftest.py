@@ -96,3 +96,33 @@ def serve_template(tmp_path_factory):
     from tests.serving import Template
 
     return Template(tmp_path_factory.mktemp("serve"))
+
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session")
+def encoded_tabletop(pytestconfig) -> Path:
+    """cases/tabletop seen through a folder in pytest's cache: its manifest copied, its image
+    folders linked, so nothing is written into the source tree. Every representation of the
+    default config is encoded there once per session on two worker processes (`vcbr encode
+    --workers 2`), and the selector's signals of every case after them: the tests over the
+    whole bundled library share one encoding, which survives between local runs."""
+    import shutil
+
+    from cbr import CaseMemory
+    from cbr.encoding import encode_missing
+    from meta.signals import signal_matrix
+
+    bundled = REPO / "cases" / "tabletop"
+    shadow = pytestconfig.cache.mkdir("vcbr-tabletop")
+    for item in bundled.iterdir():
+        link = shadow / item.name
+        if item.is_dir() and not link.exists():
+            link.symlink_to(item, target_is_directory=True)
+    shutil.copyfile(bundled / "cases.yaml", shadow / "cases.yaml")
+    memory = CaseMemory.open(shadow, show_progress=False)
+    encode_missing(memory, workers=2)
+    signal_matrix(memory)
+    memory.store.close()
+    return shadow

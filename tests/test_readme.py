@@ -1,5 +1,7 @@
 """The README's examples run as written: every command of its command-line block and its
-Python block, in a scratch copy of the repository's case libraries (they retain and revise)."""
+Python block, in a scratch copy of the repository's case libraries (they retain and revise).
+The copy's representation cache is warm, as after the quick start's `make demo`: the encoding
+itself is tested on its own (tests/test_encode_parallel.py, tests/test_memory.py)."""
 
 from __future__ import annotations
 
@@ -26,9 +28,11 @@ def test_the_quick_start_is_two_commands():
 
 
 @pytest.mark.slow
-def test_the_readme_examples_run_as_written(tmp_path):
+def test_the_readme_examples_run_as_written(tmp_path, encoded_tabletop):
     shutil.copytree(REPO / "cases", tmp_path / "cases",
                     ignore=shutil.ignore_patterns("feedback.jsonl", ".vcbr.lock"))
+    for store in encoded_tabletop.glob(".vcbr-cache.sqlite*"):   # the store and its WAL files
+        shutil.copyfile(store, tmp_path / "cases" / "tabletop" / store.name)
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin",
            "VCBR_BENCH_DIR": str(tmp_path / "bench")}
     # after the quick start: the generate line and the command line (not the service's block:

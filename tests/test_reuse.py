@@ -5,9 +5,7 @@ action model stays in the target image at a scale within the configured range.""
 from __future__ import annotations
 
 import os
-import shutil
 from collections import Counter
-from pathlib import Path
 
 import cv2
 import numpy as np
@@ -19,7 +17,6 @@ from cbr.memory import Candidate, Retrieval
 from strategies.reuse import SiftSimilarityReuse, within
 from tests.conftest import TOY_CONFIG
 
-REPO = Path(__file__).resolve().parent.parent
 CONFIG = Config.from_dict({**TOY_CONFIG, "reuse": {"method": "sift-similarity"}})
 TRAJ = np.array([[100.0, 50.0, 0.2], [150.0, 80.0, 0.1], [120.0, 200.0, 0.0]])  # last: off-image
 
@@ -79,27 +76,13 @@ def test_reuse_falls_back_to_the_next_candidate_then_to_the_identity():
     assert direct.estimated and direct.case_id == "good" and direct.reason == ""
 
 
-def bundled_library(pytestconfig) -> Path:
-    """cases/tabletop seen through a folder in pytest's cache: its manifest copied, its image
-    folders linked. Nothing is written into the source tree, and the representation cache
-    (~1.5 min to build with the default config) survives between local runs."""
-    bundled = REPO / "cases" / "tabletop"
-    shadow = pytestconfig.cache.mkdir("vcbr-tabletop")
-    for item in bundled.iterdir():
-        link = shadow / item.name
-        if item.is_dir() and not link.exists():
-            link.symlink_to(item, target_is_directory=True)
-    shutil.copyfile(bundled / "cases.yaml", shadow / "cases.yaml")
-    return shadow
-
-
 @pytest.mark.slow
-def test_reusing_the_top_1_of_bundled_cases_stays_in_the_image_at_a_sane_scale(pytestconfig):
+def test_reusing_the_top_1_of_bundled_cases_stays_in_the_image_at_a_sane_scale(encoded_tabletop):
     """Leave-one-out over cases/tabletop with the default config. Every ``VCBR_REUSE_STEP``-th
     case (default 6) is a target against all the others: one target costs about half a second
     (sift-matching against 323 cases), so all 324 take minutes. VCBR_REUSE_STEP=1 -s runs them
     all and prints the counts (docs/reliability.md)."""
-    memory = CaseMemory.open(bundled_library(pytestconfig), show_progress=False)
+    memory = CaseMemory.open(encoded_tabletop, show_progress=False)
     reuser = memory.reuser
     lo, hi = reuser.scale_range
     ids = [c.id for c in memory.cases]
