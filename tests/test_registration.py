@@ -179,3 +179,17 @@ def test_register_direct_leaves_an_unmoved_camera_alone_and_refuses_nonsense():
     assert direct_similarity(_grey(_texture(12)), _grey(turned)) is None
     assert direct_similarity(_grey(_texture(12)), _grey(_texture(13))) is None   # unrelated scenes
     assert direct_similarity(np.zeros((20, 20), np.uint8), np.zeros((20, 20), np.uint8)) is None
+
+
+def test_change_flow_register_direct_undoes_a_bump_that_shake_leaves():
+    """change-flow with ``register: direct``: a bumped plain scene whose block moved leaves
+    mostly the block changed; with the shake estimate alone the tray's edges are changed too."""
+    si = _plain_table([((60, 150), (40, 160, 40))])
+    sf, _ = _bump(_plain_table([((200, 150), (40, 160, 40))]), 3.0, 1.03, (6.0, -4.0))
+    demo = Demonstration(si.clip(0, 255).astype(np.uint8), sf.clip(0, 255).astype(np.uint8))
+    changed = {}
+    for register in ("shake", "direct"):
+        s = ChangeFlowStrategy(register=register, colour="match")
+        a, b = s._states(demo)
+        changed[register] = s._changed_pixels(a, b)
+    assert changed["direct"] < 0.6 * changed["shake"]
