@@ -167,9 +167,9 @@ def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float]
     """2 x 3 matrix T with ``ga(x) ~ alpha * gb(T x) + beta`` over the pixels that agree (the
     static scene), or ``None`` when the fit left the range of a camera bump (rotation, scale, the
     image centre moved by over 15 % of the longer side) or the gain left [0.5, 2] (a fit that
-    flattened ``gb`` instead of aligning it; the images come colour-matched, so it is near 1). ``pixel`` as in
-    ``flow_similarity``: the similarity's rotation and uniform scale are those of the camera's
-    own pixels.
+    flattened ``gb`` instead of aligning it; the images come colour-matched, so it is near 1).
+    ``pixel`` as in ``flow_similarity``: the similarity's rotation and uniform scale are those
+    of the camera's own pixels.
 
     Gauss-Newton on (a, b, tx, ty, alpha, beta), with u = [[a, -b], [b, a]] x + t in camera
     pixels, on both images blurred by ``blur`` px and on ``levels`` pyramid levels, coarse to
