@@ -295,15 +295,8 @@ def feature_subsets(spec: str | Sequence[str]) -> list[tuple[str, ...]]:
 
 
 def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
-                  shift_step: float, position_step: float, sample: float = 1.0) -> np.ndarray:
-    """Hashed features (uint64 viewed as int64) of an (N, 6 + C) code array, N * len(subsets).
-
-    ``sample`` < 1 keeps that share of the features that name a position (S or D): the same
-    share of the hash space for every demonstration (consistent sampling), so two demonstrations
-    keep or drop a feature they share together and the ratio model's sums are estimated, not
-    biased; features without a position (transform, colour shift, translation) are few, common
-    and always kept.
-    """
+                  shift_step: float, position_step: float) -> np.ndarray:
+    """Hashed features (uint64 viewed as int64) of an (N, 6 + C) code array, N * len(subsets)."""
     if len(codes) == 0:
         return np.empty(0, dtype=np.int64)
     cell = b * position_step
@@ -321,17 +314,25 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
         for name in combo:
             for v in values[name]:
                 h = _mix(h, v)
-        if sample < 1.0 and {"S", "D"} & set(combo):
-            # decided by bits of the hash that the index's hash table does not use for its slots
-            # (those are the top bits of h * _GOLDEN): kept features must not crowd its slots
-            with np.errstate(over="ignore"):
-                mixed = (h ^ (h >> np.uint64(31))) * _SAMPLE_MIX
-                h = h[(mixed >> np.uint64(11)) < np.uint64(int(sample * (1 << 53)))]
         out.append(h)
     return np.concatenate(out).view(np.int64)
 
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+
+
+def sampled(hashes: np.ndarray, sample: float) -> np.ndarray:
+    """Whether each feature hash is in the consistent sample of share ``sample``: decided by the
+    hash alone (so two demonstrations keep or drop a feature they share together, and the ratio
+    model's sums over kept features estimate the full ones), by bits that the index's hash table
+    does not use for its slots (the top bits of h * _GOLDEN), so kept features do not crowd them.
+    """
+    if sample >= 1.0:
+        return np.ones(len(hashes), bool)
+    h = hashes.view(np.uint64)
+    with np.errstate(over="ignore"):
+        mixed = (h ^ (h >> np.uint64(31))) * _SAMPLE_MIX
+    return (mixed >> np.uint64(11)) < np.uint64(int(sample * (1 << 53)))
 
 
 @dataclass
@@ -413,14 +414,20 @@ class FractalIndex:
     sizes: np.ndarray        # f(Y) of each case: its feature count, weighted by salience
     weights: np.ndarray | None = None   # salience per vocabulary id (None: every feature 1)
     unknown_weight: float = 1.0         # salience of a feature no case has
+    sample: float = 1.0      # share of the rare features kept (``sampled``); frequent ones all
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
-                dense_fraction: float, salience: str = "count",
+                dense_fraction: float, salience: str = "count", sample: float = 1.0,
                 part_size: int = 1 << 22) -> FractalIndex:
     """``salience``: ``count`` (f = number of features, the paper) or ``idf`` (each feature weighted
     by ln((1 + N) / (1 + df)) + 1, df = cases that have it: features every case shares, such as
     static background, weigh least).
+
+    ``sample`` < 1 keeps that share of the rare features (``sampled``: by hash, the same ones
+    for every demonstration) and every frequent one; f(Y) then counts the kept features only,
+    and ``intersections`` counts the target's the same way, so the ratio model compares the two
+    demonstrations on one feature set.
 
     The postings are sorted in parts of about ``part_size`` (by the top bits of the hash), so the
     sort's scratch memory is that of one part, not of the whole level; case numbers are kept in
@@ -439,7 +446,8 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     members = np.argsort(part, kind="stable") if bits else np.arange(len(allh))
     edges = np.searchsorted(part[members], np.arange((1 << bits) + 1)) if bits else [0, len(allh)]
     del part
-    vocab, dfs, rare_cases, rare_counts, rare_len, blocks, sizes = [], [], [], [], [], [], np.zeros(n)
+    vocab, dfs, rare_cases, rare_counts, rare_len, blocks = [], [], [], [], [], []
+    sizes, plain_sizes = np.zeros(n), np.zeros(n)
     for p in range(len(edges) - 1):
         take = members[edges[p]:edges[p + 1]]
         order = take[np.argsort(allh[take])]     # one part's postings, grouped by feature
@@ -449,6 +457,12 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
         first[1:] = h[1:] != h[:-1]
         ids = np.cumsum(first, dtype=np.int64) - 1              # feature of each posting, in part
         df = np.diff(np.append(np.flatnonzero(first), len(h)))
+        if sample < 1.0:
+            keep = ((df >= threshold) | sampled(h[first], sample))[ids]
+            h, o, c, first = h[keep], o[keep], c[keep], first[keep]
+            ids = np.cumsum(first, dtype=np.int64) - 1
+            df = np.diff(np.append(np.flatnonzero(first), len(h)))
+        plain_sizes += np.bincount(o, weights=c, minlength=n)
         frequent = df >= threshold
         dense_rows = np.cumsum(frequent) - 1
         block = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
@@ -480,9 +494,9 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
         return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, sizes, weights,
-                            float(np.log(1.0 + n) + 1.0))
-    sizes = np.array([c.sum() for c in counts], dtype=np.float64)
-    return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, sizes)
+                            float(np.log(1.0 + n) + 1.0), sample)
+    return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, plain_sizes, None, 1.0,
+                        sample)
 
 
 def intersections(index: FractalIndex, hashes: np.ndarray,
@@ -496,9 +510,11 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
     pos = index.vocab.lookup(hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)
+    # f(X) over the index's feature set: known features, and unknown ones in its sample
+    unknown = ~known if index.sample >= 1.0 else ~known & sampled(hashes, index.sample)
     w = index.weights
-    fx = float(counts.sum()) if w is None else \
-        float((tc * w[ids]).sum() + counts[~known].sum() * index.unknown_weight)
+    fx = float(tc.sum() + counts[unknown].sum()) if w is None else \
+        float((tc * w[ids]).sum() + counts[unknown].sum() * index.unknown_weight)
     rows = index.dense_row[ids]
     dense = rows >= 0
     if dense.any():
@@ -529,7 +545,7 @@ class FractalStrategy(StrategyBase):
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
-                                               "salience")
+                                               "salience", "sample", "sample_min_cases")
     prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
@@ -552,7 +568,10 @@ class FractalStrategy(StrategyBase):
     tie_weight: float = ranged(0.5, 0.0, 100.0)
     dense_fraction: float = ranged(0.1, 0.0, 1.0)
     salience: str = choice("count", ("count", "idf"))
-    sample: float = ranged(1.0, 0.001, 1.0)
+    #: an index over more than ``sample_min_cases`` cases keeps this share of the rare features
+    #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
+    sample: float = ranged(0.0625, 0.001, 1.0)
+    sample_min_cases: int = ranged(2000, 0, 10**9)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
     #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
@@ -636,12 +655,11 @@ class FractalStrategy(StrategyBase):
         for level, bsize in enumerate(self.sizes()):
             stride = (self.stride or max(1, bsize // 2)) if self.search == "dense" else 0
             codes = search_level(a, b, bsize, transforms, stride, gain, self.tie_weight)
-            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step,
-                                   self.sample)]
+            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step)]
             if self.mutual:
                 back = search_level(b, a, bsize, transforms, stride, gain, self.tie_weight)
                 feats.append(code_features(back, bsize, self._subsets, self.shift_step,
-                                           self.position_step, self.sample))
+                                           self.position_step))
             hashes, counts = np.unique(np.concatenate(feats), return_counts=True)
             rep[f"L{level}/codes"] = codes
             rep[f"L{level}/hash"] = hashes
@@ -663,9 +681,11 @@ class FractalStrategy(StrategyBase):
             for lv in range(levels):
                 hashes[lv].append(r[f"L{lv}/hash"])
                 counts[lv].append(r[f"L{lv}/count"])
+        sample = self.sample if len(case_reprs) > self.sample_min_cases else 1.0
         out = []
         for lv in range(levels):
-            out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience))
+            out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience,
+                                   sample))
             hashes[lv] = counts[lv] = []
         return out
 

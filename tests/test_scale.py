@@ -1,5 +1,5 @@
 """What lets a memory grow to 10,000 cases: the fractal index built in parts equals the one
-built whole, consistent feature sampling, the SIFT shortlist (faiss) scoring its cases exactly,
+built whole, consistent sampling of the index's rare features, the SIFT shortlist (faiss) scoring its cases exactly,
 descriptors kept on disk, and representations read lazily."""
 
 from __future__ import annotations
@@ -9,9 +9,9 @@ import pytest
 
 from cbr import CaseMemory, Config
 from cbr.errors import ConfigError
-from cbr.bench.growth import LazyRepresentations
+from cbr.memory import LazyRepresentations
 from cbr.datasets.tabletop import generate_library
-from strategies.fractal import FractalStrategy, build_index, code_features, feature_subsets, intersections
+from strategies.fractal import FractalStrategy, build_index, intersections, sampled
 from strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
 
 
@@ -35,24 +35,44 @@ def test_fractal_index_built_in_parts_scores_as_the_whole(salience):
         assert fa == pytest.approx(fb) and a[t] == pytest.approx(fa)   # a case shares all with itself
 
 
-def test_feature_sampling_is_consistent_and_keeps_features_without_positions():
+def test_index_sampling_keeps_frequent_features_and_samples_rare_ones_consistently():
     rng = np.random.default_rng(0)
-    codes = np.zeros((400, 7), np.float32)
-    codes[:, 0:4] = rng.integers(0, 50, (400, 4)) * 6
-    codes[:, 4] = rng.integers(0, 8, 400)
-    codes[:, 6] = rng.normal(0, 20, 400)
-    subsets = feature_subsets("all")
-    full = code_features(codes, 6, subsets, 8.0, 1.0)
-    half = code_features(codes, 6, subsets, 8.0, 1.0, sample=0.5)
-    other = code_features(codes[::-1], 6, subsets, 8.0, 1.0, sample=0.5)   # same codes, reordered
-    assert set(half) <= set(full) and set(half) == set(other)
-    free = [s for s in subsets if not {"S", "D"} & set(s)]
-    positioned = [s for s in subsets if {"S", "D"} & set(s)]
-    sampled = code_features(codes, 6, free + positioned, 8.0, 1.0, sample=0.5)
-    assert set(code_features(codes, 6, free, 8.0, 1.0)) <= set(sampled)     # never sampled
-    share = len(code_features(codes, 6, positioned, 8.0, 1.0, 0.25)) / len(
-        code_features(codes, 6, positioned, 8.0, 1.0))
-    assert 0.2 < share < 0.3
+    hashes, counts = _features(rng, 60)
+    full = build_index(hashes, counts, 0.1, "count")
+    half = build_index(hashes, counts, 0.1, "count", sample=0.5)
+    # every frequent feature stays; about half of the rare ones (as postings) do
+    np.testing.assert_array_equal(half.dense, full.dense)
+    share = len(half.rare_cases) / len(full.rare_cases)
+    assert 0.35 < share < 0.65
+    # the kept rare features are the hash-sampled ones, whichever case has them
+    kept = sampled(np.concatenate(hashes), 0.5)
+    assert 0.4 < kept.mean() < 0.6
+    assert sampled(hashes[0], 0.5).tolist() == sampled(hashes[0].copy(), 0.5).tolist()
+    # f(Y) counts the kept features only, and a case still shares all it kept with itself
+    assert np.all(half.sizes < full.sizes)
+    for t in range(5):
+        inter, fx = intersections(half, hashes[t], counts[t])
+        assert inter[t] == pytest.approx(fx) == pytest.approx(half.sizes[t])
+    # a feature of the target that no case has counts in f(X) only when it is in the sample
+    novel = rng.integers(-2**62, 2**62, 2000)
+    _, fx_new = intersections(half, novel, np.ones(len(novel), np.int32))
+    assert fx_new == sampled(novel, 0.5).sum()
+    assert intersections(full, novel, np.ones(len(novel), np.int32))[1] == len(novel)
+
+
+def test_fractal_samples_only_above_sample_min_cases():
+    rng = np.random.default_rng(3)
+    hashes, counts = _features(rng, 30)
+    reps = [{"block_sizes": np.array([6], np.int32), "L0/hash": h, "L0/count": c}
+            for h, c in zip(hashes, counts)]
+    small = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=30).prepare(reps)
+    large = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=29).prepare(reps)
+    assert small[0].sample == 1.0 and large[0].sample == 0.25
+    assert len(large[0].rare_cases) < 0.5 * len(small[0].rare_cases)
+    # the sampled scores estimate the full ones: the same case comes first for most targets
+    agree = [np.argmax(FractalStrategy(block_sizes=[6]).similarity(reps[t], ix)[np.arange(30) != t])
+             for ix in (small, large) for t in range(30)]
+    assert np.mean(np.array(agree[:30]) == np.array(agree[30:])) >= 0.5
     assert FractalStrategy(sample=0.25).get_params()["sample"] == 0.25
     with pytest.raises(ConfigError, match="sample"):
         FractalStrategy(sample=0.0)
@@ -102,7 +122,7 @@ def test_shortlisted_cases_score_exactly_and_the_rest_zero(sift_memory):
 
 def test_lazy_representations_read_what_the_memory_holds(sift_memory):
     memory, reps = sift_memory
-    lazy = LazyRepresentations(memory, "sift-matching")
+    lazy = LazyRepresentations(memory, "sift-matching", range(len(memory.cases)))
     assert len(lazy) == len(reps)
     for a, b in zip(lazy, reps):
         assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)

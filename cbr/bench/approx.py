@@ -4,9 +4,10 @@ leave-one-out on a library:
     python -m cbr.bench.approx sampling LIBRARY [N] [RATES...]   fractal feature sampling
     python -m cbr.bench.approx shortlist LIBRARY [N]              SIFT shortlists vs exact search
 
-``sampling`` encodes N cases of the library once (fractal, default config parameters, no
-sampling) and re-derives the features at each rate from the stored codes; it prints top-1
-leave-one-out accuracy, index size and query time per rate. ``shortlist`` forces the SIFT
+``sampling`` encodes N cases of the library once (fractal, default config parameters; the
+representations are the same at every rate) and indexes them at each rate with the sampling
+forced on (``sample_min_cases`` 0); it prints top-1 leave-one-out accuracy, index size and query
+time per rate. ``shortlist`` forces the SIFT
 shortlists on (``ann_min_cases`` / ``shortlist_min_cases`` 0) and prints, per setting, how often
 the top-1 case equals exact search's and both accuracies.
 """
@@ -44,26 +45,16 @@ def _loo(strategy: Any, reps: Sequence, labels: np.ndarray) -> tuple[list[int], 
 
 
 def sampling(library: str, n: int | None = 400, rates: Sequence[float] = (1.0, 0.25, 0.125, 0.0625)) -> None:
-    from strategies.fractal import code_features
+    from cbr.bench.growth import _nbytes
 
     cases, labels = _cases(library, n)
-    params = dict(Config.default().strategies["fractal"], sample=1.0)
-    base = make_strategy("fractal", params)
-    codes = [[r[f"L{lv}/codes"] for lv in range(len(base.sizes()))] for r in (base.encode(c) for c in cases)]
+    memory = CaseMemory(cases, Config.default(), Store(f"{library}/{STORE_NAME}"), library, "x")
+    reps = memory.representations("fractal")
+    params = Config.default().strategies["fractal"]
     print(f"{len(cases)} cases of {library}")
     for rate in rates:
-        st = make_strategy("fractal", dict(params, sample=rate))
-        reps = []
-        for per_level in codes:
-            rep = {}
-            for lv, b in enumerate(st.sizes()):
-                h, c = np.unique(code_features(per_level[lv], b, st._subsets, st.shift_step,
-                                               st.position_step, rate), return_counts=True)
-                rep[f"L{lv}/hash"], rep[f"L{lv}/count"] = h, c.astype(np.int32)
-            reps.append(rep)
+        st = make_strategy("fractal", dict(params, sample=rate, sample_min_cases=0))
         best, ms = _loo(st, reps, labels)
-        from cbr.bench.growth import _nbytes
-
         mb = _nbytes(st.prepare(reps))[0] / 1e6
         print(f"sample {rate:g}: leave-one-out top-1 {100 * np.mean(labels[best] == labels):.1f} %, "
               f"index {mb:.0f} MB, query {ms:.1f} ms")
