@@ -168,7 +168,8 @@ class Config:
             doc["reuse"] = dict(self.reuse)
         if self.abstain is not None:
             doc["abstain"] = {"alpha": self.abstain.alpha, "strategies": list(self.abstain.strategies),
-                              "min_similarity": dict(self.abstain.min_similarity)}
+                              "min_similarity": dict(self.abstain.min_similarity),
+                              "calibration_cases": self.abstain.calibration_cases}
         return doc
 
     def build(self) -> dict[str, Strategy]:
@@ -207,7 +208,8 @@ class Config:
         abstain = self.abstain
         if abstain is not None:
             abstain = AbstainSpec(abstain.alpha, tuple(n for n in abstain.strategies if n in names),
-                                  {k: v for k, v in abstain.min_similarity.items() if k in names})
+                                  {k: v for k, v in abstain.min_similarity.items() if k in names},
+                                  abstain.calibration_cases)
         return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.reuse,
                       self.source, abstain, self.pipeline)
 
@@ -221,7 +223,7 @@ def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | Non
         doc = {}
     if not isinstance(doc, dict):
         raise ConfigError(f"{source}: 'abstain' must be a mapping (alpha, strategies, min_similarity)")
-    _check_keys(f"{source}: abstain", doc, {"alpha", "strategies", "min_similarity"})
+    _check_keys(f"{source}: abstain", doc, {"alpha", "strategies", "min_similarity", "calibration_cases"})
     alpha = doc.get("alpha", 0.01)
     if isinstance(alpha, bool) or not isinstance(alpha, (int, float)) or not 0 < alpha < 1:
         raise ConfigError(f"{source}: abstain.alpha must be a number between 0 and 1, not {alpha!r}")
@@ -238,7 +240,11 @@ def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | Non
     for key, v in floors.items():
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise ConfigError(f"{source}: abstain.min_similarity.{key} must be a number")
-    return AbstainSpec(float(alpha), tuple(voters), {k: float(v) for k, v in floors.items()})
+    limit = doc.get("calibration_cases", 1000)
+    if isinstance(limit, bool) or not isinstance(limit, int) or limit < 1:
+        raise ConfigError(f"{source}: abstain.calibration_cases must be a whole number of at least "
+                          f"1, not {limit!r}")
+    return AbstainSpec(float(alpha), tuple(voters), {k: float(v) for k, v in floors.items()}, limit)
 
 
 def _parse_combine(source: str, doc: Any, names: list[str]) -> CombineSpec:

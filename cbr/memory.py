@@ -18,7 +18,7 @@ import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any, Iterable, Iterator, Mapping, Sequence
 
 import numpy as np
 from tqdm import tqdm
@@ -84,6 +84,56 @@ class Retrieval:
                                 "score": c.score, "scores": c.scores} for c in self.candidates],
                 "strategy_best": self.strategy_best, "weights": self.weights,
                 "signals": self.signals, "diagnostics": self.diagnostics}
+
+
+class LazyRepresentations(Sequence):
+    """One strategy's representations of some of a memory's cases, for ``prepare``: those not
+    held by the memory are read from the store a chunk at a time as they are iterated and not
+    kept, so preparing an index over tens of thousands of cases holds one chunk of them (the
+    strategies' ``prepare`` reads each case once). Those the store lacks are encoded (and kept)
+    first, as ``CaseMemory.representations`` does."""
+
+    chunk = 64   # the store's point look-ups serve up to this many keys without a table scan
+
+    def __init__(self, memory: "CaseMemory", name: str, positions: Iterable[int]) -> None:
+        self.memory, self.name = memory, name
+        self.strategy = memory._strategy(name)
+        self.positions = list(positions)
+        held = memory._reprs[name]
+        loose = [i for i in self.positions if held[i] is None]
+        if loose:
+            stored = memory.store.stored_keys(self.strategy)
+            absent = [i for i in loose if self._key(i) not in stored]
+            if absent:
+                memory._reps_at(name, absent)
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+    def _key(self, i: int) -> tuple[str, str]:
+        return self.memory.cases[i].id, self.memory.digests()[i]
+
+    def _read(self, positions: Sequence[int]) -> list[Representation]:
+        held = self.memory._reprs[self.name]
+        loose = [i for i in positions if held[i] is None]
+        found = {}
+        if loose:
+            keys = {i: self._key(i) for i in loose}
+            got = self.memory.store.get_many(self.strategy, list(keys.values()))
+            found = {i: got[k] for i, k in keys.items() if k in got}
+            if len(found) < len(loose):      # gone from the store since: encoded again, kept
+                again = [i for i in loose if i not in found]
+                found.update(zip(again, self.memory._reps_at(self.name, again)))
+        return [held[i] if held[i] is not None else found[i] for i in positions]
+
+    def __getitem__(self, i):  # type: ignore[override]
+        if isinstance(i, slice):
+            return self._read(self.positions[i])
+        return self._read([self.positions[i]])[0]
+
+    def __iter__(self) -> Iterator[Representation]:
+        for lo in range(0, len(self.positions), self.chunk):
+            yield from self._read(self.positions[lo:lo + self.chunk])
 
 
 class CaseMemory:
@@ -290,7 +340,7 @@ class CaseMemory:
         return out  # type: ignore[return-value]
 
     def _fetch(self, name: str):
-        return lambda positions: self._reps_at(name, positions)
+        return lambda positions: LazyRepresentations(self, name, positions)
 
     def prepared(self, name: str) -> Any:
         """The strategy's index over all case representations, as one object."""
@@ -312,10 +362,11 @@ class CaseMemory:
         return self._indexes[name].scores(representation, self.digests(), self._fetch(name))
 
     def calibration(self, name: str) -> np.ndarray:
-        """Every case's best score against the other cases under one strategy (cbr/novelty.py);
-        computed once per case and saved beside the index."""
+        """The cases' best scores against the other cases under one strategy (cbr/novelty.py;
+        at most ``abstain.calibration_cases`` of them); computed once per case, saved beside
+        the index."""
         def nearest(i: int) -> float:
-            s = self.similarity(name, self._reps_at(name, [i])[0]).copy()
+            s = self.similarity(name, LazyRepresentations(self, name, [i])[0]).copy()
             s[i] = -np.inf
             return float(s.max()) if len(s) > 1 else float("nan")
 
@@ -332,7 +383,8 @@ class CaseMemory:
                 bar.update(1)
             return value
 
-        out = self._calibration[name].scores(self.digests(), counted, progress)
+        limit = self.config.abstain.calibration_cases if self.config.abstain is not None else None
+        out = self._calibration[name].scores(self.digests(), counted, progress, limit)
         if bar is not None:
             bar.close()
         return out[np.isfinite(out)]

@@ -15,7 +15,11 @@ false-abstention rate is at most max(alpha, m / (n + 1)) (the union bound over t
 a library of six cases cannot do better than 1 / 7 per strategy). docs/serve.md reports the rate
 measured on demonstrations the calibration never saw, and on blank, noise and unrelated images.
 
-The calibration costs one scoring per case and strategy once; it is saved beside the prepared
+The calibration costs one scoring per case and strategy once, for at most ``calibration_cases``
+of them (default 1,000): beyond that, the cases whose content digests sort first, a sample fixed
+by content and as exchangeable with a target as the whole library, so the bound holds with n
+the sample's size; it keeps a memory of 10,000 cases from scoring every case against every
+other when it opens (O(n^2)). It is saved beside the prepared
 index (``.vcbr-index/<strategy>-<key>.calibration.json``, keyed like the index and by content
 digest). A retained case gets its own entry with one more scoring; the other cases' entries are
 not raised by it (their nearest case may now be the new one), which can only make abstaining
@@ -47,6 +51,7 @@ class AbstainSpec:
     alpha: float = 0.01
     strategies: tuple[str, ...] = ()              # voting strategies; empty: every configured one
     min_similarity: dict[str, float] = field(default_factory=dict)
+    calibration_cases: int = 1000     # at most this many cases are calibrated (a fixed sample)
 
 
 @dataclass
@@ -136,17 +141,23 @@ class Calibration:
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
             log.warning("%s: the abstention calibration %s is not usable (%s)", self.name, self.path, exc)
 
-    def scores(self, digests: Sequence[str],
-               nearest: Callable[[int], float], progress: Callable[[int], None] | None = None) -> np.ndarray:
-        """Every case's calibration score; missing ones computed by ``nearest(position)`` (the
-        best score of that case against all the others) and saved."""
+    def scores(self, digests: Sequence[str], nearest: Callable[[int], float],
+               progress: Callable[[int], None] | None = None, limit: int | None = None) -> np.ndarray:
+        """The calibration scores of every case, or of the ``limit`` cases whose digests sort
+        first; missing ones computed by ``nearest(position)`` (the best score of that case
+        against all the others) and saved."""
         if not self._loaded:
             self._load()
-        missing = [i for i, d in enumerate(digests) if d not in self.by_digest]
+        if limit is not None and limit < len(digests):
+            chosen = sorted(range(len(digests)), key=digests.__getitem__)[:limit]
+            digests = [digests[i] for i in chosen]
+        else:
+            chosen = list(range(len(digests)))
+        missing = [j for j, d in enumerate(digests) if d not in self.by_digest]
         if progress is not None and missing:
             progress(len(missing))
-        for i in missing:
-            self.by_digest[digests[i]] = float(nearest(i))
+        for j in missing:
+            self.by_digest[digests[j]] = float(nearest(chosen[j]))
         if missing or self._dirty:
             self._dirty = False
             self._save()

@@ -259,3 +259,27 @@ def test_prepare_case_does_the_retains_encoding_and_calibration_ahead(toy_librar
     assert len(calibration) == 7 and expected in calibration.tolist()
     saved = json.loads(next((toy_library / INDEX_DIR).glob("*.calibration.json")).read_text())
     assert saved["scores"][memory.case("odd/1").digest()] == expected   # under the stored files' digest
+
+
+def test_calibration_scores_a_fixed_sample_of_a_large_memory(toy_library):
+    config = Config.from_dict({**TOY_CONFIG, "abstain": {"alpha": 0.2, "calibration_cases": 3}})
+    memory = CaseMemory.open(toy_library, config=config)
+    strategy = memory.strategies["test-histogram"]
+    calls = []
+    sim = strategy.similarity
+    strategy.similarity = lambda r, p: calls.append(1) or sim(r, p)  # type: ignore[method-assign]
+    calibration = memory.calibration("test-histogram")
+    assert len(calibration) == 3 and len(calls) == 3          # three cases scored, not all six
+    # the three whose content digests sort first, each its best score against the others
+    digests = memory.digests()
+    for i in sorted(range(len(digests)), key=digests.__getitem__)[:3]:
+        s = memory.similarity("test-histogram", memory.encode(memory.cases[i], "test-histogram"))
+        s[i] = -np.inf
+        assert float(s.max()) in calibration.tolist()
+    before = len(calls)
+    assert memory.calibration("test-histogram").tolist() == calibration.tolist()
+    assert len(calls) == before                                # saved: not scored again
+    whole = CaseMemory.open(toy_library, config=Config.from_dict({**TOY_CONFIG, "abstain": {"alpha": 0.2}}))
+    assert len(whole.calibration("test-histogram")) == len(memory.cases)
+    with pytest.raises(VCBRError, match="calibration_cases"):
+        Config.from_dict({**TOY_CONFIG, "abstain": {"calibration_cases": 0}})
