@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+from pathlib import Path
 
 from cbr.bench.speed import run_bench
 from cbr.config import Config, read_yaml, shipped
@@ -23,6 +24,8 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     for s in figures["strategies"].values():
         assert 0 <= s["query_ms_p50"] <= s["query_ms_p95"]
         assert s["index_build_s"] >= 0 and s["index_mb"] >= 0 and s["disk_mb"] >= 0
+        assert s["build_rss_mb"] > 50        # built in a child process, then loaded mapped
+    assert not list(Path(figures["library"]).glob(".bench-index-*"))   # the saved indexes go
     assert figures["strategies"]["fractal"]["index_mb"] > 0 and figures["strategies"]["fractal"]["query_ms_p50"] > 0
     for name in ("fractal", "sift-matching", "sift-transformation"):
         assert re.search(rf"{name}: one target against 20 cases +[0-9.]+ ms", out)

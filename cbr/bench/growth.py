@@ -1,18 +1,23 @@
 """`vcbr bench --cases N --json FILE`: how query time, index size and memory grow with the memory.
 
-One process, as a retrieval service would be: a library of N distinct synthetic demonstrations
-is rendered once into ~/.cache/visual-cbr (or $VCBR_BENCH_DIR) and encoded through the normal
-representation cache (only what is missing is encoded); then, strategy after strategy of the
-config, the index is prepared from representations read lazily from the cache (never all of
-them at once), and one target at a time is compared with all N cases. Every index stays in
-memory until the end, so the resident figure is that of all of them together.
+A library of N distinct synthetic demonstrations is rendered once into ~/.cache/visual-cbr (or
+$VCBR_BENCH_DIR) and encoded through the normal representation cache (only what is missing,
+on every core, in a child process). Then, strategy after strategy of the config, a child process
+prepares the index from representations read lazily from the cache (never all of them at once,
+``cbr.memory.LazyRepresentations``) and saves it as a memory saves its index
+(cbr/segments.py); the measuring process loads each saved index memory-mapped, as a memory
+opened later or a server does, and compares one target at a time with all N cases. Every index
+stays loaded until the end, so the resident figure is that of all of them together, without the
+scratch memory of building them (a service loads its saved index; it does not build it at
+start).
 
 Figures per strategy: ``query_ms_p50`` / ``query_ms_p95`` over the targets (``similarity``
 against all N cases; targets are cases of the library, so their own row is one of the N),
-``index_build_s`` (``prepare``), ``index_mb`` (arrays in memory) and ``disk_mb`` (arrays the
-index keeps memory-mapped on disk); ``encode_ms`` per demonstration per strategy (median over a
-few); ``rss_mb``: the process's peak resident set (``ru_maxrss``), encoding excluded when the
-representations were already cached (encoding runs in a child process, see ``run_growth``).
+``index_build_s`` and ``build_rss_mb`` (the child's ``prepare`` and its peak resident set),
+``index_mb`` (the index's arrays, memory-mapped from the saved file where it could be saved)
+and ``disk_mb`` (arrays the index keeps in a file of its own, as SIFT matching's exact
+descriptors); ``encode_ms`` per demonstration per strategy (median over a few); ``rss_mb``: the
+measuring process's peak resident set (``ru_maxrss``: pages of mapped files it touched count).
 """
 
 from __future__ import annotations
@@ -24,53 +29,23 @@ import resource
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
-from typing import Any, Iterator, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
 from cbr.config import Config
 from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
 from cbr.library import load_library
-from cbr.memory import CaseMemory
-from cbr.protocols import Representation
+from cbr.memory import CaseMemory, LazyRepresentations
+from cbr.segments import Segment, StrategyIndex
 from cbr.store import STORE_NAME, Store
 
-CHUNK = 64   # the store's point look-ups serve up to this many keys without a table scan
-
-
-class LazyRepresentations(Sequence):
-    """One strategy's representations of a memory's cases, read from the store on demand (in
-    chunks when iterated), none of them kept."""
-
-    def __init__(self, memory: CaseMemory, name: str) -> None:
-        self.memory, self.strategy = memory, memory.strategies[name]
-        self.keys = [(c.id, c.digest()) for c in memory.cases]
-
-    def __len__(self) -> int:
-        return len(self.keys)
-
-    def _get(self, keys: list[tuple[str, str]]) -> list[Representation]:
-        found = self.memory.store.get_many(self.strategy, keys)
-        missing = [k for k in keys if k not in found]
-        if missing:
-            raise RuntimeError(f"{self.strategy.name}: {len(missing)} representations are not "
-                               f"cached (first: {missing[0][0]})")
-        return [found[k] for k in keys]
-
-    def __getitem__(self, i):  # type: ignore[override]
-        if isinstance(i, slice):
-            return [self[j] for j in range(*i.indices(len(self)))]
-        return self._get([self.keys[i]])[0]
-
-    def __iter__(self) -> Iterator[Representation]:
-        for lo in range(0, len(self.keys), CHUNK):
-            yield from self._get(self.keys[lo:lo + CHUNK])
-
-
 def _nbytes(obj: Any, seen: set | None = None) -> tuple[int, int]:
-    """(bytes in memory, bytes memory-mapped from disk) of the arrays in a prepared index."""
+    """(bytes of the index's arrays, bytes of arrays in a file of the index's own, ``np.memmap``)
+    of a prepared index."""
     seen = seen if seen is not None else set()
     if id(obj) in seen:
         return 0, 0
@@ -114,31 +89,20 @@ def library_cases(n_cases: int) -> tuple[Path, list]:
     return lib, cases[:n_cases]
 
 
-def encode_missing(n_cases: int, config: Config | None = None) -> dict[str, int]:
-    """Encode the library's missing representations into its cache, in chunks; returns how
-    many were encoded per strategy."""
+def _memory(n_cases: int, config: Config | None) -> tuple[Path, CaseMemory]:
     lib, cases = library_cases(n_cases)
-    memory = CaseMemory(cases, config or Config.default(), Store(lib / STORE_NAME), lib, "bench")
-    done = {}
-    for name, strategy in memory.strategies.items():
-        have = memory.store.stored_keys(strategy)
-        todo = [c for c in cases if (c.id, c.digest()) not in have]
-        print(f"{name}: {len(cases) - len(todo)} of {len(cases)} cached, {len(todo)} to encode",
-              file=sys.stderr)
-        from tqdm import tqdm
+    return lib, CaseMemory(cases, config or Config.default(), Store(lib / STORE_NAME), lib, "bench",
+                           show_progress=False)
 
-        with tqdm(total=len(todo), desc=f"encode {name}", unit="demo",
-                  disable=not todo) as bar:
-            memory.show_progress = False
-            for lo in range(0, len(todo), CHUNK):
-                chunk = todo[lo:lo + CHUNK]
-                memory.cached_encode(strategy, chunk)
-                for case in chunk:
-                    case.initial.release()
-                    case.final.release()
-                bar.update(len(chunk))
-        done[name] = len(todo)
-    return done
+
+def encode_missing(n_cases: int, config_path: str | None = None, workers: int | None = None) -> str:
+    """Encode the library's missing representations into its cache (``vcbr encode``'s path, on
+    ``workers`` processes, default every core); returns its one-line summary."""
+    from cbr.encoding import encode_missing as encode, max_workers
+
+    _, memory = _memory(n_cases, _config(config_path))
+    report = encode(memory, workers=workers or max_workers(), show_progress=True)
+    return report.summary()
 
 
 def encode_times(memory: CaseMemory, repeat: int = 5) -> dict[str, float]:
@@ -154,39 +118,75 @@ def encode_times(memory: CaseMemory, repeat: int = 5) -> dict[str, float]:
     return out
 
 
-def measure(n_cases: int, targets: int = 20, config: Config | None = None) -> dict[str, Any]:
+def build_saved(n_cases: int, config_path: str | None, name: str, folder: str) -> dict[str, float]:
+    """Prepare one strategy's index over the first ``n_cases`` cases from representations read
+    lazily, and save it in ``folder`` as a memory saves its index; run in a child process by
+    ``measure``. Returns the seconds ``prepare`` took and this process's peak resident MB."""
+    _, memory = _memory(n_cases, _config(config_path))
+    strategy = memory.strategies[name]
+    reps = LazyRepresentations(memory, name, range(len(memory.cases)))
+    t = time.perf_counter()
+    prepared = strategy.prepare(reps)
+    build = time.perf_counter() - t
+    index = StrategyIndex(strategy, folder)
+    index.segments = [Segment(list(memory.digests()), prepared, np.ones(len(memory.cases), bool))]
+    index.save()
+    return {"index_build_s": round(build, 1), "build_rss_mb": _peak_mb(resource.RUSAGE_SELF)}
+
+
+def _config(path: str | None) -> Config | None:
+    return Config.load(path) if path else None
+
+
+def _peak_mb(who: int) -> float:
+    return round(resource.getrusage(who).ru_maxrss / 1024, 1)
+
+
+def _in_child(call: str, *args: Any) -> Any:
+    """``cbr.bench.growth.<call>(*args)`` in a child process; its JSON result (None: it failed)."""
+    code = ("import json, sys; from cbr.bench import growth; "
+            f"print(json.dumps(growth.{call}(*json.loads(sys.argv[1]))))")
+    run = subprocess.run([sys.executable, "-c", code, json.dumps(args)], stdout=subprocess.PIPE,
+                         text=True)
+    if run.returncode != 0:
+        return None
+    return json.loads(run.stdout.strip().splitlines()[-1])
+
+
+def measure(n_cases: int, targets: int = 20, config_path: str | None = None) -> dict[str, Any]:
     """The figures of this module's docstring, as a JSON-ready dict."""
-    lib, cases = library_cases(n_cases)
-    memory = CaseMemory(cases, config or Config.default(), Store(lib / STORE_NAME), lib, "bench")
+    lib, memory = _memory(n_cases, _config(config_path))
     rng = np.random.default_rng(0)
     picks = sorted(rng.choice(n_cases, size=min(n_cases, targets + 1), replace=False).tolist())
     result: dict[str, Any] = {"cases": n_cases, "library": str(lib), "targets": len(picks) - 1,
                               "cpus": os.cpu_count(), "strategies": {}}
-    kept = {}
-    for name, strategy in memory.strategies.items():
-        reps = LazyRepresentations(memory, name)
-        t = time.perf_counter()
-        prepared = strategy.prepare(reps)
-        build = time.perf_counter() - t
-        kept[name] = prepared
-        target_reps = reps._get([reps.keys[i] for i in picks])
-        strategy.similarity(target_reps[0], prepared)       # warm-up: first-touch costs
-        times = []
-        for rep in target_reps[1:]:
-            t = time.perf_counter()
-            strategy.similarity(rep, prepared)
-            times.append(1000 * (time.perf_counter() - t))
-        in_memory, on_disk = _nbytes(prepared)
-        result["strategies"][name] = {
-            "query_ms_p50": round(float(np.percentile(times, 50)), 3),
-            "query_ms_p95": round(float(np.percentile(times, 95)), 3),
-            "index_build_s": round(build, 1), "index_mb": round(in_memory / 1e6, 1),
-            "disk_mb": round(on_disk / 1e6, 1)}
-        print(f"{name}: built in {build:.1f} s, {in_memory / 1e6:.0f} MB "
-              f"(+{on_disk / 1e6:.0f} MB on disk); query p50 "
-              f"{result['strategies'][name]['query_ms_p50']} ms", file=sys.stderr)
     result["encode_ms"] = encode_times(memory)
-    result["rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+    kept = {}
+    with tempfile.TemporaryDirectory(prefix=".bench-index-", dir=lib) as folder:
+        for name, strategy in memory.strategies.items():
+            built = _in_child("build_saved", n_cases, config_path, name, folder)
+            index = StrategyIndex(strategy, folder)
+            if built is None or not index.load():
+                raise RuntimeError(f"bench: {name}: the index was not built and saved")
+            prepared = kept[name] = index.segments[0].prepared
+            target_reps = LazyRepresentations(memory, name, picks)[:]
+            strategy.similarity(target_reps[0], prepared)       # warm-up: first-touch costs
+            times = []
+            for rep in target_reps[1:]:
+                t = time.perf_counter()
+                strategy.similarity(rep, prepared)
+                times.append(1000 * (time.perf_counter() - t))
+            in_memory, on_disk = _nbytes(prepared)
+            result["strategies"][name] = {
+                "query_ms_p50": round(float(np.percentile(times, 50)), 3),
+                "query_ms_p95": round(float(np.percentile(times, 95)), 3),
+                **built, "index_mb": round(in_memory / 1e6, 1), "disk_mb": round(on_disk / 1e6, 1)}
+            print(f"{name}: built in {built['index_build_s']:.1f} s (child peak "
+                  f"{built['build_rss_mb']:.0f} MB), {in_memory / 1e6:.0f} MB mapped "
+                  f"(+{on_disk / 1e6:.0f} MB own file); query p50 "
+                  f"{result['strategies'][name]['query_ms_p50']} ms", file=sys.stderr)
+        result["rss_mb"] = _peak_mb(resource.RUSAGE_SELF)
+        del kept
     result["load_average"] = [round(v, 2) for v in os.getloadavg()]
     return result
 
@@ -194,11 +194,10 @@ def measure(n_cases: int, targets: int = 20, config: Config | None = None) -> di
 def encode_missing_in_child(n_cases: int, config_path: str | None = None) -> bool:
     """``encode_missing`` in a child process, so that encoding's memory is not the measuring
     process's; True when it succeeded."""
-    cmd = [sys.executable, "-c", "import sys; from cbr.bench.growth import encode_missing; "
-           "from cbr.config import Config; "
-           "encode_missing(int(sys.argv[1]), Config.load(sys.argv[2]) if sys.argv[2] else None)",
-           str(n_cases), config_path or ""]
-    return subprocess.run(cmd).returncode == 0
+    summary = _in_child("encode_missing", n_cases, config_path)
+    if summary is not None:
+        print(summary, file=sys.stderr)
+    return summary is not None
 
 
 def growth_table(paths: Sequence[str]) -> str:

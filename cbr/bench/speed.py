@@ -82,8 +82,7 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
     enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
     checks = [Check(f"encode {targets['encode']['strategy']} / SIFT detectAndCompute (S_i + S_f)",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
-    growth = measure(n_cases, targets=max(20, 4 * repeat),
-                     config=Config.load(config_path) if config_path else None)
+    growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path)
     growth["config"] = config_path or "default"
     times = {name: {"ms": s["query_ms_p50"], "prepare_s": s["index_build_s"],
                     "index_mb": s["index_mb"] + s["disk_mb"]}
