@@ -40,6 +40,7 @@ from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_arrows, side_by_side
 from strategies.photometric import NORMALISE
 from strategies.photometric import normalise as normalise_image
+from strategies.threads import each_part, thread_count
 
 # Dihedral transforms of a square block, in the order the paper lists its six, then the two
 # diagonal reflections. Ties between transforms go to the lower index (identity first).
@@ -499,6 +500,23 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
                         sample)
 
 
+def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32) -> np.ndarray:
+    """sum over ``rows`` of min(dense[row], count) per case (column), exactly: ``step`` rows at a
+    time, so a chunk stays in cache between its gather, minimum and sum, and summed in uint16
+    (each chunk's sum is at most the sum of its counts, checked, else in int32), which is
+    faster than widening every cell. At 10,000 cases a target hits thousands of dense rows."""
+    out = np.zeros(dense.shape[1], np.int64)
+    if not len(rows):
+        return out
+    c = np.minimum(counts, 65535).astype(np.uint16)
+    acc = np.uint16 if int(counts.max()) * step <= 65535 else np.int32
+    for lo in range(0, len(rows), step):
+        block = dense[rows[lo:lo + step]]
+        np.minimum(block, c[lo:lo + step, None], out=block)
+        out += np.add.reduce(block, axis=0, dtype=acc)
+    return out
+
+
 def intersections(index: FractalIndex, hashes: np.ndarray,
                   counts: np.ndarray) -> tuple[np.ndarray, float]:
     """f(X & Y) for every case Y (sum over features of min(count in X, count in Y), weighted by
@@ -518,11 +536,11 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
     rows = index.dense_row[ids]
     dense = rows >= 0
     if dense.any():
-        block = index.dense[rows[dense]]                                  # (k, cases)
-        np.minimum(block, tc[dense][:, None].astype(np.uint16), out=block)
         if w is None:
-            inter += block.sum(axis=0, dtype=np.int32)
+            inter += dense_sums(index.dense, rows[dense], tc[dense])
         else:
+            block = index.dense[rows[dense]]                              # (k, cases)
+            np.minimum(block, tc[dense][:, None].astype(np.uint16), out=block)
             inter += w[ids[dense]].astype(np.float32) @ block.astype(np.float32)
     ids, tc = ids[~dense], tc[~dense]
     lo, hi = index.starts[ids].astype(np.int64), index.starts[ids + 1].astype(np.int64)
@@ -545,7 +563,7 @@ class FractalStrategy(StrategyBase):
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
-                                               "salience", "sample", "sample_min_cases")
+                                               "salience", "sample", "sample_min_cases", "threads")
     prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
@@ -577,6 +595,9 @@ class FractalStrategy(StrategyBase):
     #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
     #: normalised (per channel) before blocks and colour shifts are coded
     normalise: str = choice("none", NORMALISE)
+    #: threads a comparison spreads its levels over; 0: one per core from 1,000 cases
+    #: (strategies/threads.py)
+    threads: int = ranged(0, 0, 64)
 
     def __post_init__(self) -> None:
         check_params(self)
@@ -690,13 +711,19 @@ class FractalStrategy(StrategyBase):
         return out
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
-        """Tversky ratio-model similarity per level: (levels, n_cases)."""
-        out = np.zeros((len(index), len(index[0].sizes) if index else 0))
-        for level, idx in enumerate(index):
-            th, tc = target[f"L{level}/hash"], target[f"L{level}/count"]
-            inter, fx = intersections(idx, th, tc)
+        """Tversky ratio-model similarity per level: (levels, n_cases); the levels on
+        ``threads`` threads (numpy's gathers and sums release the GIL), largest first."""
+        n_cases = len(index[0].sizes) if index else 0
+        out = np.zeros((len(index), n_cases))
+
+        def level_scores(level: int) -> None:
+            idx = index[level]
+            inter, fx = intersections(idx, target[f"L{level}/hash"], target[f"L{level}/count"])
             denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
             out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
+
+        order = sorted(range(len(index)), key=lambda lv: -len(target[f"L{lv}/hash"]))
+        each_part(level_scores, order, thread_count(self.threads, n_cases, len(index)))
         return out
 
     def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:

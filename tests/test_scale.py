@@ -11,7 +11,7 @@ from cbr import CaseMemory, Config
 from cbr.errors import ConfigError
 from cbr.memory import LazyRepresentations
 from cbr.datasets.tabletop import generate_library
-from strategies.fractal import FractalStrategy, build_index, intersections, sampled
+from strategies.fractal import FractalStrategy, build_index, dense_sums, intersections, sampled
 from strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
 
 
@@ -127,3 +127,42 @@ def test_lazy_representations_read_what_the_memory_holds(sift_memory):
     for a, b in zip(lazy, reps):
         assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
     assert np.array_equal(lazy[3]["final/descriptors"], reps[3]["final/descriptors"])
+
+
+@pytest.mark.parametrize("big", [False, True])
+def test_dense_sums_equal_the_plain_minimum_sum(big):
+    rng = np.random.default_rng(5)
+    dense = rng.integers(0, 3000 if big else 40, (300, 50)).astype(np.uint16)
+    rows = rng.choice(300, 120, replace=False)
+    counts = rng.integers(1, 4000 if big else 30, 120)       # big: past what uint16 sums hold
+    expected = np.minimum(dense[rows].astype(np.int64), counts[:, None]).sum(axis=0)
+    np.testing.assert_array_equal(dense_sums(dense, rows, counts), expected)
+    assert dense_sums(dense, rows[:0], counts[:0]).tolist() == [0] * 50
+
+
+def test_fractal_levels_on_threads_score_as_on_one():
+    rng = np.random.default_rng(6)
+    levels = [_features(rng, 1200) for _ in range(3)]
+    reps = [{"block_sizes": np.array([24, 12, 6], np.int32),
+             **{f"L{lv}/{k}": levels[lv][j][i] for lv in range(3) for j, k in ((0, "hash"), (1, "count"))}}
+            for i in range(1200)]
+    one = FractalStrategy(block_sizes=[24, 12, 6], threads=1)
+    index = one.prepare(reps)
+    for t in (0, 3):
+        many = FractalStrategy(block_sizes=[24, 12, 6], threads=t)
+        for target in reps[:3]:
+            np.testing.assert_array_equal(many.similarity(target, index), one.similarity(target, index))
+
+
+def test_sift_transformation_levels_on_threads_score_as_on_one():
+    from strategies.sift_transformation import SiftTransformationStrategy
+
+    rng = np.random.default_rng(7)
+    reps = [{f"L{lv}/t": rng.random((int(rng.integers(0, 6)), 4)).astype(np.float32) for lv in range(3)}
+            for _ in range(1200)]
+    one = SiftTransformationStrategy(blur_levels=3, threads=1, shortlist=0)
+    index = one.prepare(reps)
+    for t in (0, 2):
+        many = SiftTransformationStrategy(blur_levels=3, threads=t, shortlist=0)
+        for target in reps[:4]:
+            np.testing.assert_array_equal(many.similarity(target, index), one.similarity(target, index))
