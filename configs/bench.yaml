@@ -8,4 +8,5 @@ query_ms:               # one target against --cases encoded cases (up to 10,000
   fractal: 100
   sift-matching: 100
   sift-transformation: 100
+  change-flow: 100
 rss_mb: 2048            # peak resident memory of the process holding every index of --cases cases

@@ -320,6 +320,7 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
 
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+IGNORED = -2   # ``FractalIndex.dense_row`` of a frequent feature the index's sample left out
 
 
 def sampled(hashes: np.ndarray, sample: float) -> np.ndarray:
@@ -420,15 +421,17 @@ class FractalIndex:
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
                 dense_fraction: float, salience: str = "count", sample: float = 1.0,
-                part_size: int = 1 << 22) -> FractalIndex:
+                dense_sample: float = 1.0, part_size: int = 1 << 22) -> FractalIndex:
     """``salience``: ``count`` (f = number of features, the paper) or ``idf`` (each feature weighted
     by ln((1 + N) / (1 + df)) + 1, df = cases that have it: features every case shares, such as
     static background, weigh least).
 
     ``sample`` < 1 keeps that share of the rare features (``sampled``: by hash, the same ones
-    for every demonstration) and every frequent one; f(Y) then counts the kept features only,
-    and ``intersections`` counts the target's the same way, so the ratio model compares the two
-    demonstrations on one feature set.
+    for every demonstration), ``dense_sample`` that share of the frequent ones (a frequent
+    feature left out stays in the vocabulary, marked ``IGNORED``, so that a target's copy of
+    it is left out too); f(Y) then counts the kept features only, and ``intersections`` counts
+    the target's the same way, so the ratio model compares the two demonstrations on one
+    feature set.
 
     The postings are sorted in parts of about ``part_size`` (by the top bits of the hash), so the
     sort's scratch memory is that of one part, not of the whole level; case numbers are kept in
@@ -447,7 +450,7 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     members = np.argsort(part, kind="stable") if bits else np.arange(len(allh))
     edges = np.searchsorted(part[members], np.arange((1 << bits) + 1)) if bits else [0, len(allh)]
     del part
-    vocab, dfs, rare_cases, rare_counts, rare_len, blocks = [], [], [], [], [], []
+    vocab, dfs, ignores, rare_cases, rare_counts, rare_len, blocks = [], [], [], [], [], [], []
     sizes, plain_sizes = np.zeros(n), np.zeros(n)
     for p in range(len(edges) - 1):
         take = members[edges[p]:edges[p + 1]]
@@ -458,13 +461,18 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
         first[1:] = h[1:] != h[:-1]
         ids = np.cumsum(first, dtype=np.int64) - 1              # feature of each posting, in part
         df = np.diff(np.append(np.flatnonzero(first), len(h)))
-        if sample < 1.0:
-            keep = ((df >= threshold) | sampled(h[first], sample))[ids]
-            h, o, c, first = h[keep], o[keep], c[keep], first[keep]
-            ids = np.cumsum(first, dtype=np.int64) - 1
-            df = np.diff(np.append(np.flatnonzero(first), len(h)))
+        fh = h[first]
+        ignored = np.zeros(len(fh), bool)
+        if sample < 1.0 or dense_sample < 1.0:
+            freq = df >= threshold
+            keep = np.where(freq, sampled(fh, dense_sample), sampled(fh, sample))
+            listed = keep | freq           # a frequent feature left out stays listed, as ignored
+            kept = keep[ids]
+            o, c = o[kept], c[kept]
+            ids = (np.cumsum(listed) - 1)[ids[kept]]
+            fh, df, ignored = fh[listed], df[listed], ~keep[listed]
         plain_sizes += np.bincount(o, weights=c, minlength=n)
-        frequent = df >= threshold
+        frequent = (df >= threshold) & ~ignored
         dense_rows = np.cumsum(frequent) - 1
         block = np.zeros((int(frequent.sum()), n), dtype=np.uint16)
         sel = frequent[ids]
@@ -472,18 +480,21 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
         blocks.append(block)
         rare_cases.append(o[~sel])
         rare_counts.append(np.minimum(c[~sel], 65535).astype(np.uint16))
-        rare_len.append(np.where(frequent, 0, df))
+        rare_len.append(np.where(frequent | ignored, 0, df))
         if salience == "idf":
             sizes += np.bincount(o, weights=c * (np.log((1.0 + n) / (1.0 + df)) + 1.0)[ids],
                                  minlength=n)
-        vocab.append(h[first])
+        vocab.append(fh)
         dfs.append(df)
+        ignores.append(ignored)
     del allh, members
     vocab = np.concatenate(vocab) if vocab else np.empty(0, np.int64)
     df = np.concatenate(dfs) if dfs else np.empty(0, np.int64)
-    frequent = df >= threshold
+    ignored = np.concatenate(ignores) if ignores else np.empty(0, bool)
+    frequent = (df >= threshold) & ~ignored
     dense_row = np.full(len(vocab), -1, dtype=np.int32)
     dense_row[frequent] = np.arange(int(frequent.sum()), dtype=np.int32)
+    dense_row[ignored] = IGNORED
     dense = np.concatenate(blocks) if blocks else np.zeros((0, n), np.uint16)
     del blocks
     starts = np.zeros(len(vocab) + 1, dtype=np.int64)
@@ -528,6 +539,8 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
     pos = index.vocab.lookup(hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)
+    live = index.dense_row[ids] != IGNORED
+    ids, tc = ids[live], tc[live]
     # f(X) over the index's feature set: known features, and unknown ones in its sample
     unknown = ~known if index.sample >= 1.0 else ~known & sampled(hashes, index.sample)
     w = index.weights
@@ -563,7 +576,8 @@ class FractalStrategy(StrategyBase):
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
-                                               "salience", "sample", "sample_min_cases", "threads")
+                                               "salience", "sample", "dense_sample", "sample_min_cases",
+                                               "threads")
     prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
@@ -589,6 +603,7 @@ class FractalStrategy(StrategyBase):
     #: an index over more than ``sample_min_cases`` cases keeps this share of the rare features
     #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
     sample: float = ranged(0.0625, 0.001, 1.0)
+    dense_sample: float = ranged(1.0, 0.001, 1.0)   # the same for the frequent features
     sample_min_cases: int = ranged(2000, 0, 10**9)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
@@ -702,11 +717,12 @@ class FractalStrategy(StrategyBase):
             for lv in range(levels):
                 hashes[lv].append(r[f"L{lv}/hash"])
                 counts[lv].append(r[f"L{lv}/count"])
-        sample = self.sample if len(case_reprs) > self.sample_min_cases else 1.0
+        large = len(case_reprs) > self.sample_min_cases
         out = []
         for lv in range(levels):
             out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience,
-                                   sample))
+                                   self.sample if large else 1.0,
+                                   self.dense_sample if large else 1.0))
             hashes[lv] = counts[lv] = []
         return out
 

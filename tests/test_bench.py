@@ -17,7 +17,7 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     assert run_bench(n_cases=20, repeat=2, json_path=str(out_json)) == 0
     out = capsys.readouterr().out
     verdicts = re.findall(r"target <= [0-9.]+ (?:x|ms|MB): (met|MISSED)", out)
-    assert len(verdicts) == 5           # the encode ratio, one query target per strategy, memory
+    assert len(verdicts) == 2 + len(Config.default().strategies)   # encode ratio, each strategy, memory
     figures = json.loads(out_json.read_text())
     assert figures["cases"] == 20 and figures["rss_mb"] > 50
     assert set(figures["strategies"]) == set(figures["encode_ms"]) == set(Config.default().strategies)
@@ -27,7 +27,7 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
         assert s["build_rss_mb"] > 50        # built in a child process, then loaded mapped
     assert not list(Path(figures["library"]).glob(".bench-index-*"))   # the saved indexes go
     assert figures["strategies"]["fractal"]["index_mb"] > 0 and figures["strategies"]["fractal"]["query_ms_p50"] > 0
-    for name in ("fractal", "sift-matching", "sift-transformation"):
+    for name in Config.default().strategies:
         assert re.search(rf"{name}: one target against 20 cases +[0-9.]+ ms", out)
     impossible = read_yaml(shipped("bench.yaml"), "bench")
     impossible["query_ms"]["fractal"] = 1e-9

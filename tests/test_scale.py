@@ -58,6 +58,13 @@ def test_index_sampling_keeps_frequent_features_and_samples_rare_ones_consistent
     _, fx_new = intersections(half, novel, np.ones(len(novel), np.int32))
     assert fx_new == sampled(novel, 0.5).sum()
     assert intersections(full, novel, np.ones(len(novel), np.int32))[1] == len(novel)
+    # the frequent features sampled too: fewer dense rows, and a case still its own best match
+    both = build_index(hashes, counts, 0.1, "count", sample=0.5, dense_sample=0.5)
+    assert 0 < both.dense.shape[0] < full.dense.shape[0]
+    for t in range(5):
+        inter, fx = intersections(both, hashes[t], counts[t])
+        assert inter[t] == pytest.approx(fx) == pytest.approx(both.sizes[t])
+        assert fx < intersections(half, hashes[t], counts[t])[1]
 
 
 def test_fractal_samples_only_above_sample_min_cases():

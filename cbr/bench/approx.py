@@ -1,7 +1,7 @@
 """What the approximations for large memories cost in accuracy (docs/scaling.md), by
 leave-one-out on a library:
 
-    python -m cbr.bench.approx sampling LIBRARY [N] [RATES...]   fractal feature sampling
+    python -m cbr.bench.approx sampling LIBRARY [N] [RATES...]   fractal feature sampling (r or r/d)
     python -m cbr.bench.approx shortlist LIBRARY [N]              SIFT shortlists vs exact search
 
 ``sampling`` encodes N cases of the library once (fractal, default config parameters; the
@@ -44,7 +44,9 @@ def _loo(strategy: Any, reps: Sequence, labels: np.ndarray) -> tuple[list[int], 
     return best, 1000 * (time.perf_counter() - t) / max(1, len(reps))
 
 
-def sampling(library: str, n: int | None = 400, rates: Sequence[float] = (1.0, 0.25, 0.125, 0.0625)) -> None:
+def sampling(library: str, n: int | None = 400,
+             rates: Sequence[str] = ("1", "0.25", "0.125", "0.0625")) -> None:
+    """Each rate is ``r`` (the rare features' share) or ``r/d`` (and the frequent ones')."""
     from cbr.bench.growth import _nbytes
 
     cases, labels = _cases(library, n)
@@ -53,10 +55,12 @@ def sampling(library: str, n: int | None = 400, rates: Sequence[float] = (1.0, 0
     params = Config.default().strategies["fractal"]
     print(f"{len(cases)} cases of {library}")
     for rate in rates:
-        st = make_strategy("fractal", dict(params, sample=rate, sample_min_cases=0))
+        rare, _, dense = str(rate).partition("/")
+        st = make_strategy("fractal", dict(params, sample=float(rare), dense_sample=float(dense or 1),
+                                           sample_min_cases=0))
         best, ms = _loo(st, reps, labels)
         mb = _nbytes(st.prepare(reps))[0] / 1e6
-        print(f"sample {rate:g}: leave-one-out top-1 {100 * np.mean(labels[best] == labels):.1f} %, "
+        print(f"sample {rate}: leave-one-out top-1 {100 * np.mean(labels[best] == labels):.1f} %, "
               f"index {mb:.0f} MB, query {ms:.1f} ms")
 
 
@@ -81,7 +85,7 @@ def shortlist(library: str, n: int | None = None) -> None:
 if __name__ == "__main__":
     what, lib, *rest = sys.argv[1:]
     if what == "sampling":
-        sampling(lib, int(rest[0]) if rest else 400, [float(r) for r in rest[1:]] or (1.0, 0.25, 0.125, 0.0625))
+        sampling(lib, int(rest[0]) if rest else 400, rest[1:] or ("1", "0.25", "0.125", "0.0625"))
     elif what == "shortlist":
         shortlist(lib, int(rest[0]) if rest else None)
     else:
