@@ -173,3 +173,12 @@ def test_sift_transformation_levels_on_threads_score_as_on_one():
         many = SiftTransformationStrategy(blur_levels=3, threads=t, shortlist=0)
         for target in reps[:4]:
             np.testing.assert_array_equal(many.similarity(target, index), one.similarity(target, index))
+
+
+def test_preparing_an_index_keeps_no_representation(sift_memory):
+    memory, reps = sift_memory
+    fresh = CaseMemory.open(memory.root, config=memory.config, show_progress=False)
+    scores = fresh.similarity("sift-matching", reps[0])
+    assert not fresh._indexes["sift-matching"].loaded_from_disk        # it was prepared here
+    assert all(r is None for r in fresh._reprs["sift-matching"])     # read a chunk at a time
+    np.testing.assert_allclose(scores, memory.similarity("sift-matching", reps[0]))
