@@ -402,14 +402,17 @@ class FractalIndex:
     """One level's features over all cases, in two tiers.
 
     Frequent features (in at least ``dense_fraction`` of the cases: static background codes,
-    common transforms and shifts) are a dense (features x cases) uint16 count matrix, so their
-    share of the intersection is one gather, minimum and column sum; the rest is an inverted
-    index (entries sorted by vocabulary id) that a target touches only where it has a feature.
+    common transforms and shifts) are a dense (features x cases) count matrix, so their share of
+    the intersection is one gather, minimum and column sum: uint8 for the rows whose counts fit
+    (nearly all), uint16 for the few that do not (``heavy``, numbered after them); the rest is
+    an inverted index (entries sorted by vocabulary id) that a target touches only where it has
+    a feature.
     """
 
     vocab: HashTable         # feature hash -> vocabulary id
-    dense_row: np.ndarray    # per vocabulary id: its row in ``dense``, or -1
-    dense: np.ndarray        # (frequent features, cases) uint16 counts
+    dense_row: np.ndarray    # per vocabulary id: its dense row (``dense``, then ``heavy``), or -1
+    dense: np.ndarray        # (frequent features, cases) uint8 counts, of rows up to 255
+    heavy: np.ndarray        # (frequent features, cases) uint16 counts, of rows above 255
     starts: np.ndarray       # per vocabulary id: first entry in the rare arrays (len V + 1)
     rare_cases: np.ndarray   # case of each rare entry
     rare_counts: np.ndarray  # count of each rare entry
@@ -497,6 +500,12 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     dense_row[ignored] = IGNORED
     dense = np.concatenate(blocks) if blocks else np.zeros((0, n), np.uint16)
     del blocks
+    big = dense.max(axis=1) > 255 if len(dense) else np.zeros(0, bool)
+    renumber = np.empty(len(dense), np.int32)
+    renumber[~big] = np.arange(int((~big).sum()), dtype=np.int32)
+    renumber[big] = int((~big).sum()) + np.arange(int(big.sum()), dtype=np.int32)
+    dense_row[frequent] = renumber[dense_row[frequent]]
+    heavy, dense = dense[big], dense[~big].astype(np.uint8)
     starts = np.zeros(len(vocab) + 1, dtype=np.int64)
     np.cumsum(np.concatenate(rare_len) if rare_len else [], out=starts[1:])
     starts = starts.astype(np.int32 if starts[-1] < 2 ** 31 else np.int64)
@@ -505,22 +514,25 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     table = HashTable.build(vocab)
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
-        return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, sizes, weights,
+        return FractalIndex(table, dense_row, dense, heavy, starts, rare_c, rare_k, sizes, weights,
                             float(np.log(1.0 + n) + 1.0), sample)
-    return FractalIndex(table, dense_row, dense, starts, rare_c, rare_k, plain_sizes, None, 1.0,
-                        sample)
+    return FractalIndex(table, dense_row, dense, heavy, starts, rare_c, rare_k, plain_sizes, None,
+                        1.0, sample)
 
 
 def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32) -> np.ndarray:
-    """sum over ``rows`` of min(dense[row], count) per case (column), exactly: ``step`` rows at a
-    time, so a chunk stays in cache between its gather, minimum and sum, and summed in uint16
-    (each chunk's sum is at most the sum of its counts, checked, else in int32), which is
-    faster than widening every cell. At 10,000 cases a target hits thousands of dense rows."""
+    """sum over ``rows`` of min(dense[row], count) per case (column), exactly, for a uint8 or
+    uint16 ``dense`` (a count above its largest value is that value: no cell holds more):
+    ``step`` rows at a time, so a chunk stays in cache between its gather, minimum and sum, and
+    summed in uint16 (a chunk's sum is at most the sum of its counts, checked, else in int32),
+    which is faster than widening every cell. At 10,000 cases a target hits thousands of dense
+    rows."""
     out = np.zeros(dense.shape[1], np.int64)
     if not len(rows):
         return out
-    c = np.minimum(counts, 65535).astype(np.uint16)
-    acc = np.uint16 if int(counts.max()) * step <= 65535 else np.int32
+    top = np.iinfo(dense.dtype).max
+    c = np.minimum(counts, top).astype(dense.dtype)
+    acc = np.uint16 if int(c.max()) * step <= 65535 else np.int32
     for lo in range(0, len(rows), step):
         block = dense[rows[lo:lo + step]]
         np.minimum(block, c[lo:lo + step, None], out=block)
@@ -549,12 +561,17 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
     rows = index.dense_row[ids]
     dense = rows >= 0
     if dense.any():
-        if w is None:
-            inter += dense_sums(index.dense, rows[dense], tc[dense])
-        else:
-            block = index.dense[rows[dense]]                              # (k, cases)
-            np.minimum(block, tc[dense][:, None].astype(np.uint16), out=block)
-            inter += w[ids[dense]].astype(np.float32) @ block.astype(np.float32)
+        light = len(index.dense)
+        for matrix, sel, first in ((index.dense, dense & (rows < light), 0),
+                                   (index.heavy, rows >= light, light)):
+            if not sel.any():
+                continue
+            if w is None:
+                inter += dense_sums(matrix, rows[sel] - first, tc[sel])
+            else:
+                block = matrix[rows[sel] - first].astype(np.float32)            # (k, cases)
+                np.minimum(block, tc[sel][:, None].astype(np.float32), out=block)
+                inter += w[ids[sel]].astype(np.float32) @ block
     ids, tc = ids[~dense], tc[~dense]
     lo, hi = index.starts[ids].astype(np.int64), index.starts[ids + 1].astype(np.int64)
     lengths = hi - lo
@@ -603,7 +620,7 @@ class FractalStrategy(StrategyBase):
     #: an index over more than ``sample_min_cases`` cases keeps this share of the rare features
     #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
     sample: float = ranged(0.0625, 0.001, 1.0)
-    dense_sample: float = ranged(1.0, 0.001, 1.0)   # the same for the frequent features
+    dense_sample: float = ranged(0.5, 0.001, 1.0)   # the same for the frequent features
     sample_min_cases: int = ranged(2000, 0, 10**9)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)

@@ -182,3 +182,17 @@ def test_preparing_an_index_keeps_no_representation(sift_memory):
     assert not fresh._indexes["sift-matching"].loaded_from_disk        # it was prepared here
     assert all(r is None for r in fresh._reprs["sift-matching"])     # read a chunk at a time
     np.testing.assert_allclose(scores, memory.similarity("sift-matching", reps[0]))
+
+
+def test_fractal_intersections_equal_the_minimum_sum_with_heavy_rows():
+    rng = np.random.default_rng(8)
+    hashes, counts = _features(rng, 40)
+    counts = [np.where(rng.random(len(c)) < 0.2, c * 4, c).astype(np.int32) for c in counts]  # up to ~1200
+    index = build_index(hashes, counts, 0.1, "count")
+    assert len(index.heavy) > 0 and len(index.dense) > 0 and index.dense.dtype == np.uint8
+    maps = [dict(zip(h.tolist(), c.tolist())) for h, c in zip(hashes, counts)]
+    for t in range(6):
+        inter, fx = intersections(index, hashes[t], counts[t])
+        expected = [sum(min(v, m.get(k, 0)) for k, v in maps[t].items()) for m in maps]
+        np.testing.assert_array_equal(inter, expected)
+        assert fx == counts[t].sum()
