@@ -1,7 +1,7 @@
 """What the approximations for large memories cost in accuracy (docs/scaling.md), by
 leave-one-out on a library:
 
-    python -m cbr.bench.approx sampling LIBRARY [N] [RATES...]   fractal feature sampling (r or r/d)
+    python -m cbr.bench.approx sampling LIBRARY[:M] [N] [RATES...]   fractal feature sampling (r or r/d)
     python -m cbr.bench.approx shortlist LIBRARY [N]              SIFT shortlists vs exact search
 
 ``sampling`` encodes N cases of the library once (fractal, default config parameters; the
@@ -28,7 +28,10 @@ from cbr.store import STORE_NAME, Store
 
 
 def _cases(library: str, n: int | None) -> tuple[list, np.ndarray]:
+    """N cases drawn (seed 0) from the library, or from its first M cases with LIBRARY:M."""
+    library, _, first = library.partition(":")
     _, cases = load_library(library)
+    cases = cases[:int(first)] if first else cases
     if n and n < len(cases):
         cases = [cases[i] for i in np.random.default_rng(0).permutation(len(cases))[:n]]
     return cases, np.array([c.label for c in cases])
@@ -50,7 +53,8 @@ def sampling(library: str, n: int | None = 400,
     from cbr.bench.growth import _nbytes
 
     cases, labels = _cases(library, n)
-    memory = CaseMemory(cases, Config.default(), Store(f"{library}/{STORE_NAME}"), library, "x")
+    root = library.partition(":")[0]
+    memory = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), root, "x")
     reps = memory.representations("fractal")
     params = Config.default().strategies["fractal"]
     print(f"{len(cases)} cases of {library}")
@@ -66,7 +70,8 @@ def sampling(library: str, n: int | None = 400,
 
 def shortlist(library: str, n: int | None = None) -> None:
     cases, labels = _cases(library, n)
-    lib_cases = CaseMemory(cases, Config.default(), Store(f"{library}/{STORE_NAME}"), library, "x")
+    root = library.partition(":")[0]
+    lib_cases = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), root, "x")
     settings = {"sift-matching": [dict(shortlist=100, ann_neighbours=k, ann_probe=p)
                                   for k, p in ((4, 4), (8, 4), (8, 8), (16, 8))],
                 "sift-transformation": [dict(shortlist=s) for s in (30, 60, 100)]}
