@@ -101,7 +101,7 @@ class LazyRepresentations(Sequence):
         self.positions = list(positions)
         held = memory._reprs[name]
         loose = [i for i in self.positions if held[i] is None]
-        if loose:
+        if len(loose) > self.chunk:   # fewer: ``_read`` encodes what it does not find
             stored = memory.store.stored_keys(self.strategy)
             absent = [i for i in loose if self._key(i) not in stored]
             if absent:
