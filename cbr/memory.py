@@ -384,7 +384,8 @@ class CaseMemory:
             return value
 
         limit = self.config.abstain.calibration_cases if self.config.abstain is not None else None
-        out = self._calibration[name].scores(self.digests(), counted, progress, limit)
+        variant = getattr(self.strategies[name], "index_variant", lambda n: "")(len(self.cases))
+        out = self._calibration[name].scores(self.digests(), counted, progress, limit, variant)
         if bar is not None:
             bar.close()
         return out[np.isfinite(out)]

@@ -110,6 +110,7 @@ class Calibration:
         safe = "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
         self.path = folder / f"{safe}-{key}.calibration.json" if folder is not None else None
         self.by_digest: dict[str, float] = {}
+        self.variant = ""
         self._loaded = False
         self._dirty = False
 
@@ -138,16 +139,21 @@ class Calibration:
             doc = json.loads(self.path.read_text(encoding="utf-8"))
             if doc.get("format") == CALIBRATION_FORMAT and doc.get("key") == self.key:
                 self.by_digest = {str(d): float(s) for d, s in doc["scores"].items()}
+                self.variant = str(doc.get("variant", ""))
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
             log.warning("%s: the abstention calibration %s is not usable (%s)", self.name, self.path, exc)
 
     def scores(self, digests: Sequence[str], nearest: Callable[[int], float],
-               progress: Callable[[int], None] | None = None, limit: int | None = None) -> np.ndarray:
+               progress: Callable[[int], None] | None = None, limit: int | None = None,
+               variant: str = "") -> np.ndarray:
         """The calibration scores of every case, or of the ``limit`` cases whose digests sort
         first; missing ones computed by ``nearest(position)`` (the best score of that case
-        against all the others) and saved."""
+        against all the others) and saved. Scores made under another ``index_variant`` of the
+        strategy are dropped first."""
         if not self._loaded:
             self._load()
+        if variant != self.variant:
+            self.by_digest, self.variant = {}, variant
         if limit is not None and limit < len(digests):
             chosen = sorted(range(len(digests)), key=digests.__getitem__)[:limit]
             digests = [digests[i] for i in chosen]
@@ -173,7 +179,8 @@ class Calibration:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                json.dump({"format": CALIBRATION_FORMAT, "key": self.key, "scores": self.by_digest}, fh)
+                json.dump({"format": CALIBRATION_FORMAT, "key": self.key, "variant": self.variant,
+                           "scores": self.by_digest}, fh)
             os.chmod(tmp, 0o644)
             os.replace(tmp, self.path)
         except OSError as exc:

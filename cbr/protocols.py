@@ -139,6 +139,7 @@ class StrategyBase:
     """Convenience base for dataclass strategies: parameters are the dataclass fields.
 
     Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
+    ``index_variant`` is the same at every size,
     ``diagnose`` and ``explain`` have nothing to say, ``prepared_types`` is empty (a prepared
     index of plain arrays, lists and dicts is saved as it is). ``layout`` must be written.
     Parameters state their allowed values in field metadata (``cbr.registry.ranged``/``choice``),
@@ -164,6 +165,13 @@ class StrategyBase:
 
     def prepare(self, case_reprs: Sequence[Representation]) -> Any:
         return list(case_reprs)
+
+    def index_variant(self, n_cases: int) -> str:
+        """How ``prepare`` indexes ``n_cases`` cases, when that depends on their number (an
+        approximation that starts at some size): scores of indexes of different variants are not
+        comparable, so a memory does not keep segments of different variants side by side
+        (cbr/segments.py) and recalibrates abstention when its variant changes. Default: one."""
+        return ""
 
     def diagnose(self, rep: Representation) -> list[str]:
         return []

@@ -4,8 +4,9 @@ A segment is the strategy's ``prepare`` over a run of cases, identified by the c
 digests, with an alive mask: a removed case is a tombstone (its row's scores are dropped), so a
 removal costs nothing, and a retain prepares only the new cases, as a segment of their own.
 Scores are the segments' alive scores concatenated, which is exact when the strategy is
-``decomposable`` (a case's score depends on that case alone); one that is not is always prepared
-whole. The newest two segments are merged while the older is no larger than the newer (a
+``decomposable`` (a case's score depends on that case alone); one that is not, or whose
+``index_variant`` at the memory's size differs from a small segment's (fractal's sampling above
+``sample_min_cases``), is always prepared whole. The newest two segments are merged while the older is no larger than the newer (a
 binary counter: at most 1 + log2(n) segments, and the first, big one is prepared again only
 when the cases after it are as many, i.e. after the library doubled); a segment whose
 tombstones pass a tenth of its rows (and ``grow_min``) is prepared again over its alive rows.
@@ -247,7 +248,9 @@ class StrategyIndex:
                 else:
                     dead.append((seg, int(r)))
         kept = p
-        if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0:
+        variant = getattr(self.strategy, "index_variant", None)
+        mixed = callable(variant) and variant(1) != variant(n)   # a small segment would differ
+        if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0 or mixed:
             return self._rebuild(digests, fetch)
         for seg, r in dead:
             seg.alive = seg.alive.copy()

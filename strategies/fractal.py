@@ -321,12 +321,13 @@ def code_features(codes: np.ndarray, b: int, subsets: list[tuple[str, ...]],
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 IGNORED = -2   # ``FractalIndex.dense_row`` of a frequent feature the index's sample left out
+CANDIDATE_CASES = 500   # cases a sampled index looks at first for features that may be frequent
 
 
 def sampled(hashes: np.ndarray, sample: float) -> np.ndarray:
     """Whether each feature hash is in the consistent sample of share ``sample``: decided by the
-    hash alone (so two demonstrations keep or drop a feature they share together, and the ratio
-    model's sums over kept features estimate the full ones), by bits that the index's hash table
+    hash alone (so two demonstrations keep or drop a feature they share together: the ratio
+    model compares them on one feature set), by bits that the index's hash table
     does not use for its slots (the top bits of h * _GOLDEN), so kept features do not crowd them.
     """
     if sample >= 1.0:
@@ -419,7 +420,7 @@ class FractalIndex:
     sizes: np.ndarray        # f(Y) of each case: its feature count, weighted by salience
     weights: np.ndarray | None = None   # salience per vocabulary id (None: every feature 1)
     unknown_weight: float = 1.0         # salience of a feature no case has
-    sample: float = 1.0      # share of the rare features kept (``sampled``); frequent ones all
+    sample: float = 1.0      # share of the rare features kept (``sampled``), for unknown ones
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
@@ -661,6 +662,15 @@ class FractalStrategy(StrategyBase):
         return worst + 16 * w * h * channels
 
     # -- encoding ---------------------------------------------------------------------------
+    def sampling(self, n_cases: int) -> bool:
+        """Whether an index of ``n_cases`` cases samples its features."""
+        return n_cases > self.sample_min_cases and min(self.sample, self.dense_sample) < 1.0
+
+    def index_variant(self, n_cases: int) -> str:
+        """``sampled`` above ``sample_min_cases`` (which features count depends on the whole
+        index's frequencies, so a sampled index is prepared whole), else ``full``."""
+        return "sampled" if self.sampling(n_cases) else "full"
+
     @property
     def decomposable(self) -> bool:
         """Scores against a set of cases equal the scores against its parts, so a memory may
@@ -726,21 +736,52 @@ class FractalStrategy(StrategyBase):
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
         """One index per level. The cases are read once (so ``case_reprs`` may load them
         lazily) and the levels built one after the other, each level's features dropped once
-        its index is built, so only one level's postings are sorted at a time."""
+        its index is built, so only one level's postings are sorted at a time.
+
+        A sampled index (``sampling``) keeps, as each case is read, only the features the
+        index may keep: those in the rare sample and those that may be frequent (in at least
+        half ``dense_fraction`` of ``CANDIDATE_CASES`` evenly spaced cases read first), so the
+        build holds a fraction of the features, not all of them (at 10,000 cases, gigabytes).
+        ``build_index`` then decides exactly on what it got; a frequent feature missed by the
+        first look (which a binomial bound makes vanishingly rare) is simply not kept, on both
+        sides, like any feature outside the sample."""
         levels = len(self.sizes())
+        large = self.sampling(len(case_reprs))
+        candidates = self._frequent_candidates(case_reprs, levels) if large else None
         hashes: list[list[np.ndarray]] = [[] for _ in range(levels)]
         counts: list[list[np.ndarray]] = [[] for _ in range(levels)]
         for r in case_reprs:
             for lv in range(levels):
-                hashes[lv].append(r[f"L{lv}/hash"])
-                counts[lv].append(r[f"L{lv}/count"])
-        large = len(case_reprs) > self.sample_min_cases
+                h, c = r[f"L{lv}/hash"], r[f"L{lv}/count"]
+                if candidates is not None:
+                    keep = sampled(h, self.sample) | (candidates[lv].lookup(h) >= 0)
+                    h, c = h[keep], c[keep]
+                hashes[lv].append(h)
+                counts[lv].append(c)
         out = []
         for lv in range(levels):
             out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience,
                                    self.sample if large else 1.0,
                                    self.dense_sample if large else 1.0))
             hashes[lv] = counts[lv] = []
+        return out
+
+    def _frequent_candidates(self, case_reprs: Sequence[Representation], levels: int) -> list[HashTable]:
+        """Per level, the features in at least half ``dense_fraction`` of an evenly spaced
+        sample of ``CANDIDATE_CASES`` cases."""
+        n = len(case_reprs)
+        picks = range(0, n, max(1, n // CANDIDATE_CASES))
+        seen: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        for i in picks:
+            r = case_reprs[i]
+            for lv in range(levels):
+                seen[lv].append(r[f"L{lv}/hash"])
+        floor = max(2, math.ceil(self.dense_fraction / 2 * len(picks)))
+        out = []
+        for lv in range(levels):
+            h, df = np.unique(np.concatenate(seen[lv]), return_counts=True)
+            out.append(HashTable.build(h[df >= floor]))
+            seen[lv] = []
         return out
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:

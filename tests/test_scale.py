@@ -10,6 +10,7 @@ import pytest
 from cbr import CaseMemory, Config
 from cbr.errors import ConfigError
 from cbr.memory import LazyRepresentations
+from cbr.segments import StrategyIndex
 from cbr.datasets.tabletop import generate_library
 from strategies.fractal import FractalStrategy, build_index, dense_sums, intersections, sampled
 from strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
@@ -76,10 +77,16 @@ def test_fractal_samples_only_above_sample_min_cases():
     large = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=29).prepare(reps)
     assert small[0].sample == 1.0 and large[0].sample == 0.25
     assert len(large[0].rare_cases) < 0.5 * len(small[0].rare_cases)
-    # the sampled scores estimate the full ones: the same case comes first for most targets
-    agree = [np.argmax(FractalStrategy(block_sizes=[6]).similarity(reps[t], ix)[np.arange(30) != t])
-             for ix in (small, large) for t in range(30)]
-    assert np.mean(np.array(agree[:30]) == np.array(agree[30:])) >= 0.5
+    # a memory keeps no full segment beside a sampled one: past the threshold it prepares whole
+    for floor, segments in ((100, [30, 2]), (20, [32])):
+        st = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=floor)
+        more = reps + [{**reps[0]}, {**reps[1]}]
+        index = StrategyIndex(st)
+        index.update([f"d{i}" for i in range(30)], lambda rows: [reps[i] for i in rows])
+        digests = [f"d{i}" for i in range(32)]
+        got = index.scores(more[5], digests, lambda rows: [more[i] for i in rows])
+        assert [seg.rows for seg in index.segments] == segments
+        np.testing.assert_allclose(got, st.similarity(more[5], st.prepare(more)))
     assert FractalStrategy(sample=0.25).get_params()["sample"] == 0.25
     with pytest.raises(ConfigError, match="sample"):
         FractalStrategy(sample=0.0)
@@ -196,3 +203,17 @@ def test_fractal_intersections_equal_the_minimum_sum_with_heavy_rows():
         expected = [sum(min(v, m.get(k, 0)) for k, v in maps[t].items()) for m in maps]
         np.testing.assert_array_equal(inter, expected)
         assert fx == counts[t].sum()
+
+
+def test_sampled_prepare_reads_only_what_the_index_may_keep_and_equals_the_full_build():
+    rng = np.random.default_rng(9)
+    hashes, counts = _features(rng, 80)
+    reps = [{"block_sizes": np.array([6], np.int32), "L0/hash": h, "L0/count": c}
+            for h, c in zip(hashes, counts)]
+    st = FractalStrategy(block_sizes=[6], sample=0.25, dense_sample=0.5, sample_min_cases=10)
+    got = st.prepare(reps)[0]
+    whole = build_index(hashes, counts, st.dense_fraction, "count", 0.25, 0.5)
+    for t in range(6):
+        np.testing.assert_array_equal(intersections(got, hashes[t], counts[t])[0],
+                                      intersections(whole, hashes[t], counts[t])[0])
+    np.testing.assert_array_equal(got.sizes, whole.sizes)

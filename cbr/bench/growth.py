@@ -14,9 +14,9 @@ start).
 Figures per strategy: ``query_ms_p50`` / ``query_ms_p95`` over the targets (``similarity``
 against all N cases; targets are cases of the library, so their own row is one of the N),
 ``index_build_s`` and ``build_rss_mb`` (the child's ``prepare`` and its peak resident set),
-``index_mb`` (the index's arrays, memory-mapped from the saved file where it could be saved)
-and ``disk_mb`` (arrays the index keeps in a file of its own, as SIFT matching's exact
-descriptors); ``encode_ms`` per demonstration per strategy (median over a few); ``rss_mb``: the
+``index_mb`` (the index's arrays, all memory-mapped from the saved file: only the pages a query
+touches become resident) and ``disk_mb`` (arrays in a file of the index's own, ``np.memmap``:
+0 for a loaded index); ``encode_ms`` per demonstration per strategy (median over a few); ``rss_mb``: the
 measuring process's peak resident set (``ru_maxrss``: pages of mapped files it touched count).
 """
 

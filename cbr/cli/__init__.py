@@ -267,7 +267,7 @@ def cmd_encode(args: argparse.Namespace) -> int:
     print(report.summary())
     if report.missing:
         return 0
-    memory.prepare_all()    # read lazily from the store (an entry that does not decode is encoded again)
+    memory.prepare_all()    # indexes prepared from the store, read lazily, or loaded as saved
     print(f"{memory.name}: {len(memory)} cases encoded and indexed for {', '.join(memory.strategies)}")
     if memory.read_only:
         print(f"note: {memory.root} is read-only: the new encodings were not cached", file=sys.stderr)
