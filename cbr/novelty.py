@@ -111,6 +111,7 @@ class Calibration:
         self.path = folder / f"{safe}-{key}.calibration.json" if folder is not None else None
         self.by_digest: dict[str, float] = {}
         self.variant = ""
+        self._chosen: tuple[tuple[int, int, int], list[int]] | None = None
         self._loaded = False
         self._dirty = False
 
@@ -155,7 +156,10 @@ class Calibration:
         if variant != self.variant:
             self.by_digest, self.variant = {}, variant
         if limit is not None and limit < len(digests):
-            chosen = sorted(range(len(digests)), key=digests.__getitem__)[:limit]
+            key = (hash(tuple(digests)), len(digests), limit)   # sorting 10,000 costs 4 ms
+            if self._chosen is None or self._chosen[0] != key:
+                self._chosen = (key, sorted(range(len(digests)), key=digests.__getitem__)[:limit])
+            chosen = self._chosen[1]
             digests = [digests[i] for i in chosen]
         else:
             chosen = list(range(len(digests)))
