@@ -421,6 +421,8 @@ class FractalIndex:
     weights: np.ndarray | None = None   # salience per vocabulary id (None: every feature 1)
     unknown_weight: float = 1.0         # salience of a feature no case has
     sample: float = 1.0      # share of the rare features kept (``sampled``), for unknown ones
+    frequent: HashTable | None = None    # a sampled index: its frequent features -> position
+    frequent_ids: np.ndarray | None = None   # ... in ``frequent_ids``, their vocabulary ids
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
@@ -513,12 +515,14 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     rare_c = np.concatenate(rare_cases) if rare_cases else np.empty(0, case_type)
     rare_k = np.concatenate(rare_counts) if rare_counts else np.empty(0, np.uint16)
     table = HashTable.build(vocab)
+    listed = np.flatnonzero(dense_row != -1).astype(np.int32) if sample < 1.0 else None
+    frequent_table = HashTable.build(vocab[listed]) if listed is not None else None
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
         return FractalIndex(table, dense_row, dense, heavy, starts, rare_c, rare_k, sizes, weights,
-                            float(np.log(1.0 + n) + 1.0), sample)
+                            float(np.log(1.0 + n) + 1.0), sample, frequent_table, listed)
     return FractalIndex(table, dense_row, dense, heavy, starts, rare_c, rare_k, plain_sizes, None,
-                        1.0, sample)
+                        1.0, sample, frequent_table, listed)
 
 
 def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32) -> np.ndarray:
@@ -541,6 +545,20 @@ def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: in
     return out
 
 
+def feature_ids(index: FractalIndex, hashes: np.ndarray) -> np.ndarray:
+    """Vocabulary id of each hash, -1 where the index does not list it. In a sampled index a
+    hash outside the rare sample can only be listed as a frequent feature, so it is looked up
+    in the small table of those (which stays in cache) and only the sample in the large one."""
+    if index.frequent is None or index.frequent_ids is None:
+        return index.vocab.lookup(hashes)
+    rare = sampled(hashes, index.sample)
+    pos = np.full(len(hashes), -1, dtype=np.int64)
+    pos[rare] = index.vocab.lookup(hashes[rare])
+    found = index.frequent.lookup(hashes[~rare])
+    pos[~rare] = np.where(found >= 0, index.frequent_ids[np.maximum(found, 0)], -1)
+    return pos
+
+
 def intersections(index: FractalIndex, hashes: np.ndarray,
                   counts: np.ndarray) -> tuple[np.ndarray, float]:
     """f(X & Y) for every case Y (sum over features of min(count in X, count in Y), weighted by
@@ -549,7 +567,7 @@ def intersections(index: FractalIndex, hashes: np.ndarray,
     inter = np.zeros(n)
     if len(hashes) == 0:
         return inter, 0.0
-    pos = index.vocab.lookup(hashes)
+    pos = feature_ids(index, hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)
     live = index.dense_row[ids] != IGNORED

@@ -12,7 +12,8 @@ from cbr.errors import ConfigError
 from cbr.memory import LazyRepresentations
 from cbr.segments import StrategyIndex
 from cbr.datasets.tabletop import generate_library
-from strategies.fractal import FractalStrategy, build_index, dense_sums, intersections, sampled
+from strategies.fractal import (FractalStrategy, build_index, dense_sums, feature_ids, intersections,
+                                sampled)
 from strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
 
 
@@ -217,3 +218,12 @@ def test_sampled_prepare_reads_only_what_the_index_may_keep_and_equals_the_full_
         np.testing.assert_array_equal(intersections(got, hashes[t], counts[t])[0],
                                       intersections(whole, hashes[t], counts[t])[0])
     np.testing.assert_array_equal(got.sizes, whole.sizes)
+
+
+def test_a_sampled_index_finds_every_listed_feature_through_its_two_tables():
+    rng = np.random.default_rng(10)
+    hashes, counts = _features(rng, 60)
+    index = build_index(hashes, counts, 0.1, "count", sample=0.25, dense_sample=0.5)
+    assert index.frequent is not None and len(index.frequent_ids) > 0
+    probe = np.concatenate(hashes[:5] + [rng.integers(-2**62, 2**62, 500)])
+    np.testing.assert_array_equal(feature_ids(index, probe), index.vocab.lookup(probe))

@@ -217,9 +217,13 @@ def growth_table(paths: Sequence[str]) -> str:
     row("peak resident MB (whole process)", [r["rss_mb"] for r in runs])
     for name in names:
         for key, label in (("query_ms_p50", "query p50 ms"), ("query_ms_p95", "query p95 ms"),
-                           ("index_mb", "index MB in memory"), ("disk_mb", "index MB on disk"),
-                           ("index_build_s", "index build s")):
-            row(f"{name}: {label}", [r["strategies"][name][key] for r in runs])
+                           ("index_mb", "index MB (mapped)"), ("index_build_s", "index build s"),
+                           ("build_rss_mb", "index build peak MB (child process)")):
+            if all(key in r["strategies"][name] for r in runs):
+                row(f"{name}: {label}", [r["strategies"][name][key] for r in runs])
+    for name in runs[0].get("encode_ms", {}):
+        if all(name in r.get("encode_ms", {}) for r in runs):
+            row(f"{name}: encode ms a demonstration", [r["encode_ms"][name] for r in runs])
     return "\n".join(lines)
 
 
