@@ -127,6 +127,20 @@ def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: i
     return faiss.serialize_index(index)
 
 
+def one_thread_search(searcher: Any, queries: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """``searcher.search`` on one OpenMP thread: a target's few hundred descriptors are too few
+    to share out, and on a loaded machine OpenMP's waiting threads made a query take seconds
+    (p95 2.3 s at 3,000 cases, load 7 on 2 cores); a server runs queries side by side anyway."""
+    import faiss
+
+    before = faiss.omp_get_max_threads()
+    faiss.omp_set_num_threads(1)
+    try:
+        return searcher.search(queries, k)
+    finally:
+        faiss.omp_set_num_threads(before)
+
+
 def have_faiss() -> bool:
     try:
         import faiss  # noqa: F401
@@ -261,8 +275,8 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
                 continue
             searcher = idx.searcher()
             searcher.nprobe = self.ann_probe
-            _, nearest = searcher.search(np.ascontiguousarray(q, dtype=np.float32),
-                                               self.ann_neighbours)
+            _, nearest = one_thread_search(searcher, np.ascontiguousarray(q, dtype=np.float32),
+                                           self.ann_neighbours)
             found = nearest >= 0
             seg = np.searchsorted(idx.starts, nearest[found], side="right") - 1
             pairs = np.unique(np.nonzero(found)[0] * n_cases + idx.owners[seg])

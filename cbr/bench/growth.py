@@ -131,7 +131,19 @@ def build_saved(n_cases: int, config_path: str | None, name: str, folder: str) -
     index = StrategyIndex(strategy, folder)
     index.segments = [Segment(list(memory.digests()), prepared, np.ones(len(memory.cases), bool))]
     index.save()
-    return {"index_build_s": round(build, 1), "build_rss_mb": _peak_mb(resource.RUSAGE_SELF)}
+    return {"index_build_s": round(build, 1), "build_rss_mb": _own_peak_mb()}
+
+
+def _own_peak_mb() -> float:
+    """This process's peak resident MB since it started: Linux's VmHWM (``ru_maxrss`` keeps,
+    across the exec that started a child, the peak of the parent it was forked from)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return round(int(line.split()[1]) / 1024, 1)
+    except OSError:
+        pass
+    return _peak_mb(resource.RUSAGE_SELF)
 
 
 def _config(path: str | None) -> Config | None:
