@@ -40,7 +40,6 @@ from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_arrows, side_by_side
 from strategies.photometric import NORMALISE
 from strategies.photometric import normalise as normalise_image
-from strategies.threads import each_part, thread_count
 
 # Dihedral transforms of a square block, in the order the paper lists its six, then the two
 # diagonal reflections. Ties between transforms go to the lower index (identity first).
@@ -516,7 +515,8 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     rare_k = np.concatenate(rare_counts) if rare_counts else np.empty(0, np.uint16)
     table = HashTable.build(vocab)
     listed = np.flatnonzero(dense_row != -1).astype(np.int32) if sample < 1.0 else None
-    frequent_table = HashTable.build(vocab[listed]) if listed is not None else None
+    # a sparse table (load 1/4): most of a target's lookups are misses, which probe to a gap
+    frequent_table = HashTable.build(vocab[listed], load=0.25) if listed is not None else None
     if salience == "idf":
         weights = np.log((1.0 + n) / (1.0 + df)) + 1.0
         return FractalIndex(table, dense_row, dense, heavy, starts, rare_c, rare_k, sizes, weights,
@@ -612,8 +612,7 @@ class FractalStrategy(StrategyBase):
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
-                                               "salience", "sample", "dense_sample", "sample_min_cases",
-                                               "threads")
+                                               "salience", "sample", "dense_sample", "sample_min_cases")
     prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
@@ -639,16 +638,13 @@ class FractalStrategy(StrategyBase):
     #: an index over more than ``sample_min_cases`` cases keeps this share of the rare features
     #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
     sample: float = ranged(0.0625, 0.001, 1.0)
-    dense_sample: float = ranged(0.5, 0.001, 1.0)   # the same for the frequent features
+    dense_sample: float = ranged(0.25, 0.001, 1.0)   # the same for the frequent features
     sample_min_cases: int = ranged(2000, 0, 10**9)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
     #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
     #: normalised (per channel) before blocks and colour shifts are coded
     normalise: str = choice("none", NORMALISE)
-    #: threads a comparison spreads its levels over; 0: one per core from 1,000 cases
-    #: (strategies/threads.py)
-    threads: int = ranged(0, 0, 64)
 
     def __post_init__(self) -> None:
         check_params(self)
@@ -803,19 +799,12 @@ class FractalStrategy(StrategyBase):
         return out
 
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
-        """Tversky ratio-model similarity per level: (levels, n_cases); the levels on
-        ``threads`` threads (numpy's gathers and sums release the GIL), largest first."""
-        n_cases = len(index[0].sizes) if index else 0
-        out = np.zeros((len(index), n_cases))
-
-        def level_scores(level: int) -> None:
-            idx = index[level]
+        """Tversky ratio-model similarity per level: (levels, n_cases)."""
+        out = np.zeros((len(index), len(index[0].sizes) if index else 0))
+        for level, idx in enumerate(index):
             inter, fx = intersections(idx, target[f"L{level}/hash"], target[f"L{level}/count"])
             denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
             out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
-
-        order = sorted(range(len(index)), key=lambda lv: -len(target[f"L{lv}/hash"]))
-        each_part(level_scores, order, thread_count(self.threads, n_cases, len(index)))
         return out
 
     def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:

@@ -30,7 +30,6 @@ from cbr.registry import check_params, choice, ranged
 from strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
 from strategies.sift import nearest_collapse
 from strategies.sift_matching import SiftParamsMixin
-from strategies.threads import each_part, thread_count
 
 _CHUNK = 1 << 22
 
@@ -93,7 +92,7 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     name: ClassVar[str] = "sift-transformation"
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("w_loc", "w_ang", "w_len", "combine_levels",
-                                               "shortlist", "shortlist_min_cases", "threads")
+                                               "shortlist", "shortlist_min_cases")
     prepared_types: ClassVar[tuple[type, ...]] = (TransformationIndex,)   # saved beside the cache
     blur_levels: int = ranged(7, 1, 10)
     w_loc: float = ranged(1.0, 0.0, 1000.0)
@@ -102,9 +101,6 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
     combine_levels: str = choice("min", ("min", "sum"))
     shortlist: int = ranged(500, 0, 100000)
     shortlist_min_cases: int = ranged(2000, 0, 10**9)
-    #: threads a comparison spreads its levels over; 0: one per core for an index of 1,000
-    #: cases or more (strategies/threads.py)
-    threads: int = ranged(0, 0, 64)
 
     def __post_init__(self) -> None:
         check_params(self)
@@ -180,18 +176,15 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
         the target has no transformation at that level."""
         n_cases = index[0].n_cases if index else 0
         out = np.full((self.blur_levels, n_cases), np.nan)
-
-        def level_distances(level: int) -> None:
-            idx, tu = index[level], target[f"L{level}/t"]
+        for level, idx in enumerate(index):
+            tu = target[f"L{level}/t"]
+            if len(tu) == 0:
+                continue
             # a case without transformations: every target transformation costs max_diff
             dist = np.full(n_cases, self.max_diff * len(tu))
             if len(idx.owners):
                 dist[idx.owners] = self._segment_sums(tu, idx)
             out[level] = dist
-
-        work = [lv for lv in range(len(index)) if len(target[f"L{lv}/t"])]
-        each_part(level_distances, sorted(work, key=lambda lv: -len(target[f"L{lv}/t"])),
-                  thread_count(self.threads, n_cases, len(work)))
         return out
 
     def _segment_sums(self, tu: np.ndarray, idx: TransformationIndex) -> np.ndarray:

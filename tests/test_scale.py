@@ -155,34 +155,6 @@ def test_dense_sums_equal_the_plain_minimum_sum(big):
     assert dense_sums(dense, rows[:0], counts[:0]).tolist() == [0] * 50
 
 
-def test_fractal_levels_on_threads_score_as_on_one():
-    rng = np.random.default_rng(6)
-    levels = [_features(rng, 1200) for _ in range(3)]
-    reps = [{"block_sizes": np.array([24, 12, 6], np.int32),
-             **{f"L{lv}/{k}": levels[lv][j][i] for lv in range(3) for j, k in ((0, "hash"), (1, "count"))}}
-            for i in range(1200)]
-    one = FractalStrategy(block_sizes=[24, 12, 6], threads=1)
-    index = one.prepare(reps)
-    for t in (0, 3):
-        many = FractalStrategy(block_sizes=[24, 12, 6], threads=t)
-        for target in reps[:3]:
-            np.testing.assert_array_equal(many.similarity(target, index), one.similarity(target, index))
-
-
-def test_sift_transformation_levels_on_threads_score_as_on_one():
-    from strategies.sift_transformation import SiftTransformationStrategy
-
-    rng = np.random.default_rng(7)
-    reps = [{f"L{lv}/t": rng.random((int(rng.integers(0, 6)), 4)).astype(np.float32) for lv in range(3)}
-            for _ in range(1200)]
-    one = SiftTransformationStrategy(blur_levels=3, threads=1, shortlist=0)
-    index = one.prepare(reps)
-    for t in (0, 2):
-        many = SiftTransformationStrategy(blur_levels=3, threads=t, shortlist=0)
-        for target in reps[:4]:
-            np.testing.assert_array_equal(many.similarity(target, index), one.similarity(target, index))
-
-
 def test_preparing_an_index_keeps_no_representation(sift_memory):
     memory, reps = sift_memory
     fresh = CaseMemory.open(memory.root, config=memory.config, show_progress=False)
