@@ -89,9 +89,10 @@ class Retrieval:
 class LazyRepresentations(Sequence):
     """One strategy's representations of some of a memory's cases, for ``prepare``: those not
     held by the memory are read from the store a chunk at a time as they are iterated and not
-    kept, so preparing an index over tens of thousands of cases holds one chunk of them (the
-    strategies' ``prepare`` reads each case once). Those the store lacks are encoded (and kept)
-    first, as ``CaseMemory.representations`` does."""
+    kept, so preparing an index over tens of thousands of cases holds one chunk of them (a
+    strategy's ``prepare`` iterates once, or once per part it indexes: each pass reads the store
+    again). Those the store lacks are encoded (and kept) first, as
+    ``CaseMemory.representations`` does."""
 
     chunk = 64   # the store's point look-ups serve up to this many keys without a table scan
 
