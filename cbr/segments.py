@@ -6,8 +6,9 @@ removal costs nothing, and a retain prepares only the new cases, as a segment of
 Scores are the segments' alive scores concatenated, which is exact when the strategy is
 ``decomposable`` (a case's score depends on that case alone); one that is not, or whose
 ``index_variant`` at the memory's size differs from a small segment's (an approximation that
-starts at some size), is always prepared whole. The newest two segments are merged while the older is no larger than the newer (a
-binary counter: at most 1 + log2(n) segments, and the first, big one is prepared again only
+starts at some size), is always prepared whole. The newest two segments are merged while the
+older is no larger than the newer (a binary counter: at most 1 + log2(n) segments, and the
+first, big one is prepared again only
 when the cases after it are as many, i.e. after the library doubled); a segment whose
 tombstones pass a tenth of its rows (and ``grow_min``) is prepared again over its alive rows.
 

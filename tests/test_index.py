@@ -283,3 +283,17 @@ def test_calibration_scores_a_fixed_sample_of_a_large_memory(toy_library):
     assert len(whole.calibration("test-histogram")) == len(memory.cases)
     with pytest.raises(VCBRError, match="calibration_cases"):
         Config.from_dict({**TOY_CONFIG, "abstain": {"calibration_cases": 0}})
+
+
+def test_calibration_scores_of_another_index_variant_are_made_again(tmp_path):
+    from cbr.novelty import Calibration
+
+    calls = []
+    nearest = lambda i: calls.append(i) or float(i)            # noqa: E731
+    first = Calibration("s", "k", tmp_path)
+    assert first.scores(["a", "b"], nearest, variant="full").tolist() == [0.0, 1.0]
+    again = Calibration("s", "k", tmp_path)                    # from the saved file
+    again.scores(["a", "b"], nearest, variant="full")
+    assert calls == [0, 1]                                     # same variant: nothing scored
+    again.scores(["a", "b"], nearest, variant="sampled")
+    assert calls == [0, 1, 0, 1]                               # another: every case again
