@@ -29,7 +29,8 @@ from strategies.photometric import normalise as normalise_image
 from strategies.photometric import prefilter as prefilter_image
 
 MODES = ("paper", "ratio", "verified")
-_CHUNK = 1 << 23  # distance-matrix entries per chunk (32 MB of float32)
+_CHUNK = 1 << 19  # distance-matrix entries per chunk: 2 MB of float32 stay in cache between the
+                  # product and the reductions (at 300 queries 1 << 23, 32 MB, took 1.8 x as long)
 
 
 @dataclass(frozen=True)
@@ -89,8 +90,13 @@ def match_segments(query: np.ndarray, base: np.ndarray, starts: np.ndarray,
     empty = SegmentMatches(*(np.zeros(0, np.int64),) * 3, np.zeros(0, bool))
     if len(query) == 0 or len(base) == 0:
         return empty
+    # squared distances straight from one product: [b, |b|^2, 1] . [-2q, 1, |q|^2]; every term
+    # is an integer below 2^24 for uint8 descriptors, so float32 holds them exactly
     q = query.astype(np.float32)
-    qn = np.einsum("ij,ij->i", q, q)
+    qa = np.empty((len(q), 130), np.float32)
+    qa[:, :128] = -2.0 * q
+    qa[:, 128] = 1.0
+    qa[:, 129] = np.einsum("ij,ij->i", q, q)
     ends = np.append(starts[1:], len(base))
     per_chunk = max(1, _CHUNK // len(q))
     out_q, out_b, out_s, out_r = [], [], [], []
@@ -100,11 +106,11 @@ def match_segments(query: np.ndarray, base: np.ndarray, starts: np.ndarray,
         while s1 < len(starts) and ends[s1] - starts[s0] <= per_chunk:
             s1 += 1
         lo, hi = int(starts[s0]), int(ends[s1 - 1])
-        b = base[lo:hi].astype(np.float32)
-        d = b @ q.T                                        # (m, n): columns are queries
-        d *= -2.0
-        d += np.einsum("ij,ij->i", b, b)[:, None]
-        d += qn[None, :]
+        b = np.empty((hi - lo, 130), np.float32)
+        b[:, :128] = base[lo:hi]
+        b[:, 128] = np.einsum("ij,ij->i", b[:, :128], b[:, :128])
+        b[:, 129] = 1.0
+        d = b @ qa.T                                       # (m, n): columns are queries
         local_starts = starts[s0:s1] - lo
         seg_of = np.repeat(np.arange(s0, s1), ends[s0:s1] - starts[s0:s1])
         nearest_q = d.argmin(axis=1)                        # for each base feature

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
-from strategies.sift import SiftFeatures, match_pair
+from strategies.sift import SiftFeatures, match_pair, match_segments
 from strategies.sift_matching import SiftMatchingStrategy
 from strategies.sift_transformation import SiftTransformationStrategy
 
@@ -147,3 +147,27 @@ def test_retrieval_carries_the_diagnostics():
     r = memory.retrieve(Demonstration(flat, flat))
     assert any("no SIFT features" in n for n in r.diagnostics)
     assert memory.retrieve(_demos()[4]).diagnostics == []
+
+
+def test_segment_matches_equal_a_float64_brute_force():
+    """The one-product distances are exact for uint8 descriptors, extreme values included."""
+    rng = np.random.default_rng(3)
+    q = rng.integers(0, 256, (40, 128)).astype(np.uint8)
+    q[0] = 255
+    lengths = rng.integers(1, 30, 12)
+    base = rng.integers(0, 256, (int(lengths.sum()), 128)).astype(np.uint8)
+    base[0], base[1] = 255, 0
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+    m = match_segments(q, base, starts, 0.8)
+    got = set(zip(m.query.tolist(), m.base.tolist(), m.ratio_ok.tolist()))
+    want = set()
+    d = ((base[:, None, :].astype(np.float64) - q[None].astype(np.float64)) ** 2).sum(-1)
+    for s, lo in enumerate(starts):
+        seg = d[lo:lo + lengths[s]]
+        for j in range(len(seg)):
+            i = int(np.argmin(seg[j]))
+            if seg[j, i] <= seg[:, i].min():            # cross-checked within the segment
+                col = np.sort(seg[:, i])
+                second = col[1] if len(col) > 1 else np.inf
+                want.add((i, int(lo + j), bool(seg[j, i] < 0.64 * second)))
+    assert got == want and len(got) > 12
