@@ -106,21 +106,25 @@ class DescriptorFile:
 
 def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: int,
               code_bytes: int) -> np.ndarray:
-    """A faiss IVF-PQ index of ``n`` descriptors given in ``chunks``, serialised to uint8.
+    """A faiss IVF-PQ fast-scan index of ``n`` descriptors given in ``chunks``, serialised to
+    uint8.
 
     ``lists`` inverted lists (0: about 2 sqrt(n), at most 1024, at most n / 64), trained on up
     to 32 evenly spaced points of ``sample`` a list; a product quantiser of ``code_bytes`` bytes
-    a vector. The training seed is fixed, so the same descriptors give the same index.
+    a vector, as 2 x ``code_bytes`` sub-quantisers of 4 bits: faiss's fast scan keeps their
+    distance tables in SIMD registers, which scanned a list about 3 times faster than 8-bit
+    codes of the same size with as good a shortlist (docs/scaling.md). The training seed is
+    fixed, so the same descriptors give the same index.
     """
     import faiss
 
     if lists == 0:
         lists = min(1024, int(2 ** round(math.log2(max(1.0, 2 * math.sqrt(n))))))
     lists = max(1, min(lists, n // 64 or 1))
-    index = faiss.IndexIVFPQ(faiss.IndexFlatL2(128), 128, lists, code_bytes, 8)
+    index = faiss.IndexIVFPQFastScan(faiss.IndexFlatL2(128), 128, lists, 2 * code_bytes, 4)
     index.cp.seed = index.pq.cp.seed = 2015
     index.cp.niter = index.pq.cp.niter = 10
-    step = max(1, len(sample) // (32 * lists + 256 * 40))
+    step = max(1, len(sample) // (40 * lists))       # faiss asks for 39 points a centroid
     index.train(np.ascontiguousarray(sample[::step], dtype=np.float32))
     for chunk in chunks:
         index.add(np.ascontiguousarray(chunk, dtype=np.float32))
@@ -194,7 +198,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
                                                "ann_lists", "ann_probe", "ann_code_bytes")
     prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
     score: str = choice("normalised", ("count", "normalised"))
-    shortlist: int = ranged(200, 0, 100000)
+    shortlist: int = ranged(150, 0, 100000)
     ann_min_cases: int = ranged(2000, 0, 10**9)
     ann_neighbours: int = ranged(8, 1, 256)
     ann_lists: int = ranged(0, 0, 1 << 20)
@@ -203,9 +207,10 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
 
     def __post_init__(self) -> None:
         check_params(self)
-        if 128 % self.ann_code_bytes:
-            raise ConfigError(f"{self.name}: parameter 'ann_code_bytes' must divide 128 (a "
-                              f"product quantiser splits the descriptor evenly), not {self.ann_code_bytes}")
+        if 64 % self.ann_code_bytes:
+            raise ConfigError(f"{self.name}: parameter 'ann_code_bytes' must divide 64 (its 2 x "
+                              f"ann_code_bytes sub-quantisers split the descriptor evenly), not "
+                              f"{self.ann_code_bytes}")
 
     def uses_ann(self, n_cases: int) -> bool:
         """Whether ``prepare`` over ``n_cases`` builds the shortlist index (faiss installed)."""
@@ -264,7 +269,8 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
         """Sorted indices of the cases to score exactly, or None for all of them: the
         ``shortlist`` cases whose descriptors are most often among the approximate
         ``ann_neighbours`` nearest of the target's descriptors (each target descriptor votes
-        once per case), both states together."""
+        once per case), both states together; with ``score: normalised`` the votes are divided
+        by sqrt(the case's feature count), as the score is (docs/scaling.md)."""
         if any(index[s].ann is None for s in STATES):
             return None
         n_cases = len(index[STATES[0]].counts)
@@ -281,6 +287,8 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
             seg = np.searchsorted(idx.starts, nearest[found], side="right") - 1
             pairs = np.unique(np.nonzero(found)[0] * n_cases + idx.owners[seg])
             votes += np.bincount(pairs % n_cases, minlength=n_cases)
+        if self.score == "normalised":       # as the score is: a busy case collects more votes
+            votes /= np.sqrt(np.maximum(index["initial"].counts + index["final"].counts, 1))
         k = min(self.shortlist, n_cases)
         top = np.argpartition(-votes, k - 1)[:k]
         return np.sort(top[votes[top] > 0])
