@@ -525,21 +525,23 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
                         1.0, sample, frequent_table, listed)
 
 
-def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32) -> np.ndarray:
+def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32,
+               cases: np.ndarray | None = None) -> np.ndarray:
     """sum over ``rows`` of min(dense[row], count) per case (column), exactly, for a uint8 or
     uint16 ``dense`` (a count above its largest value is that value: no cell holds more):
     ``step`` rows at a time, so a chunk stays in cache between its gather, minimum and sum, and
     summed in uint16 (a chunk's sum is at most the sum of its counts, checked, else in int32),
     which is faster than widening every cell. At 10,000 cases a target hits thousands of dense
-    rows."""
-    out = np.zeros(dense.shape[1], np.int64)
-    if not len(rows):
+    rows. ``cases``: only those columns (sorted), one sum each."""
+    out = np.zeros(dense.shape[1] if cases is None else len(cases), np.int64)
+    if not len(rows) or not len(out):
         return out
     top = np.iinfo(dense.dtype).max
     c = np.minimum(counts, top).astype(dense.dtype)
     acc = np.uint16 if int(c.max()) * step <= 65535 else np.int32
     for lo in range(0, len(rows), step):
-        block = dense[rows[lo:lo + step]]
+        block = dense[rows[lo:lo + step]] if cases is None else \
+            dense[np.ix_(rows[lo:lo + step], cases)]
         np.minimum(block, c[lo:lo + step, None], out=block)
         out += np.add.reduce(block, axis=0, dtype=acc)
     return out
@@ -559,50 +561,81 @@ def feature_ids(index: FractalIndex, hashes: np.ndarray) -> np.ndarray:
     return pos
 
 
-def intersections(index: FractalIndex, hashes: np.ndarray,
-                  counts: np.ndarray) -> tuple[np.ndarray, float]:
-    """f(X & Y) for every case Y (sum over features of min(count in X, count in Y), weighted by
-    salience), and f(X) of the target."""
-    n = len(index.sizes)
-    inter = np.zeros(n)
-    if len(hashes) == 0:
-        return inter, 0.0
+@dataclass
+class TargetFeatures:
+    """A target's features at one level as an index sees them: the vocabulary ids and counts
+    of those it lists (ignored ones left out), and f(X), the target's salience-weighted count
+    over the index's feature set (known features, and unknown ones in its sample)."""
+
+    ids: np.ndarray
+    counts: np.ndarray
+    fx: float
+
+
+def target_features(index: FractalIndex, hashes: np.ndarray, counts: np.ndarray) -> TargetFeatures:
     pos = feature_ids(index, hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)
     live = index.dense_row[ids] != IGNORED
     ids, tc = ids[live], tc[live]
-    # f(X) over the index's feature set: known features, and unknown ones in its sample
     unknown = ~known if index.sample >= 1.0 else ~known & sampled(hashes, index.sample)
     w = index.weights
     fx = float(tc.sum() + counts[unknown].sum()) if w is None else \
         float((tc * w[ids]).sum() + counts[unknown].sum() * index.unknown_weight)
-    rows = index.dense_row[ids]
+    return TargetFeatures(ids, tc, fx)
+
+
+def frequent_part(index: FractalIndex, t: TargetFeatures, cases: np.ndarray | None = None) -> np.ndarray:
+    """The frequent features' share of f(X & Y): per case, or per one of ``cases`` (sorted)."""
+    out = np.zeros(len(index.sizes) if cases is None else len(cases))
+    rows = index.dense_row[t.ids]
     dense = rows >= 0
-    if dense.any():
-        light = len(index.dense)
-        for matrix, sel, first in ((index.dense, dense & (rows < light), 0),
-                                   (index.heavy, rows >= light, light)):
-            if not sel.any():
-                continue
-            if w is None:
-                inter += dense_sums(matrix, rows[sel] - first, tc[sel])
-            else:
-                block = matrix[rows[sel] - first].astype(np.float32)            # (k, cases)
-                np.minimum(block, tc[sel][:, None].astype(np.float32), out=block)
-                inter += w[ids[sel]].astype(np.float32) @ block
-    ids, tc = ids[~dense], tc[~dense]
+    if not dense.any():
+        return out
+    w, light = index.weights, len(index.dense)
+    for matrix, sel, first in ((index.dense, dense & (rows < light), 0),
+                               (index.heavy, rows >= light, light)):
+        if not sel.any():
+            continue
+        if w is None:
+            out += dense_sums(matrix, rows[sel] - first, t.counts[sel], cases=cases)
+        else:
+            block = matrix[rows[sel] - first] if cases is None else \
+                matrix[np.ix_(rows[sel] - first, cases)]
+            block = block.astype(np.float32)                                   # (k, cases)
+            np.minimum(block, t.counts[sel][:, None].astype(np.float32), out=block)
+            out += w[t.ids[sel]].astype(np.float32) @ block
+    return out
+
+
+def rare_part(index: FractalIndex, t: TargetFeatures) -> np.ndarray:
+    """The rare features' share of f(X & Y), per case: the postings of the target's rare
+    features."""
+    n = len(index.sizes)
+    rare = index.dense_row[t.ids] < 0
+    ids, tc = t.ids[rare], t.counts[rare]
     lo, hi = index.starts[ids].astype(np.int64), index.starts[ids + 1].astype(np.int64)
     lengths = hi - lo
     total = int(lengths.sum())
-    if total:
-        ends = np.cumsum(lengths)
-        entries = np.repeat(lo - (ends - lengths), lengths) + np.arange(total)
-        contrib = np.minimum(index.rare_counts[entries].astype(np.int64), np.repeat(tc, lengths)).astype(np.float64)
-        if w is not None:
-            contrib *= np.repeat(w[ids], lengths)
-        inter += np.bincount(index.rare_cases[entries], weights=contrib, minlength=n)
-    return inter, fx
+    if not total:
+        return np.zeros(n)
+    ends = np.cumsum(lengths)
+    entries = np.repeat(lo - (ends - lengths), lengths) + np.arange(total)
+    contrib = np.minimum(index.rare_counts[entries].astype(np.int64),
+                         np.repeat(tc, lengths)).astype(np.float64)
+    if index.weights is not None:
+        contrib *= np.repeat(index.weights[ids], lengths)
+    return np.bincount(index.rare_cases[entries], weights=contrib, minlength=n)
+
+
+def intersections(index: FractalIndex, hashes: np.ndarray,
+                  counts: np.ndarray) -> tuple[np.ndarray, float]:
+    """f(X & Y) for every case Y (sum over features of min(count in X, count in Y), weighted by
+    salience), and f(X) of the target."""
+    if len(hashes) == 0:
+        return np.zeros(len(index.sizes)), 0.0
+    t = target_features(index, hashes, counts)
+    return frequent_part(index, t) + rare_part(index, t), t.fx
 
 
 @dataclass
@@ -612,7 +645,8 @@ class FractalStrategy(StrategyBase):
     name: ClassVar[str] = "fractal"
     version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
-                                               "salience", "sample", "dense_sample", "sample_min_cases")
+                                               "salience", "sample", "dense_sample", "sample_min_cases",
+                                               "shortlist", "shortlist_levels")
     prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
@@ -640,6 +674,10 @@ class FractalStrategy(StrategyBase):
     sample: float = ranged(0.0625, 0.001, 1.0)
     dense_sample: float = ranged(0.25, 0.001, 1.0)   # the same for the frequent features
     sample_min_cases: int = ranged(2000, 0, 10**9)
+    #: above ``sample_min_cases`` cases, the finest ``shortlist_levels`` levels count their
+    #: frequent features for the ``shortlist`` cases of highest lower bound only (0: off)
+    shortlist: int = ranged(300, 0, 10**6)
+    shortlist_levels: int = ranged(4, 0, 12)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
     #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
@@ -798,18 +836,55 @@ class FractalStrategy(StrategyBase):
             seen[lv] = []
         return out
 
+    def shortlisting(self, n_cases: int) -> bool:
+        """Whether a query against ``n_cases`` cases counts the frequent features of the
+        finest ``shortlist_levels`` levels on a shortlist only (``level_similarities``)."""
+        return n_cases > max(self.sample_min_cases, self.shortlist) and self.shortlist > 0 \
+            and self.shortlist_levels > 0
+
+    def _ratio(self, inter: np.ndarray, fx: float, fy: np.ndarray) -> np.ndarray:
+        denom = inter + self.alpha * (fx - inter) + self.beta * (fy - inter)
+        return np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
+
+    def _combine(self, per_level: np.ndarray) -> np.ndarray:
+        return per_level.sum(axis=0) if self.combine_levels == "sum" else per_level.max(axis=0)
+
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
-        """Tversky ratio-model similarity per level: (levels, n_cases)."""
-        out = np.zeros((len(index), len(index[0].sizes) if index else 0))
+        """Tversky ratio-model similarity per level: (levels, n_cases).
+
+        Above ``sample_min_cases`` cases (``shortlisting``), the finest ``shortlist_levels``
+        levels first leave out their frequent features' share of f(X & Y) (the dense tier,
+        most of a query's work at 10,000 cases), which gives every case a lower bound of its
+        similarity (the ratio grows with f(X & Y)); the ``shortlist`` cases with the highest
+        bound then get that share counted, so their similarity is exact, and every other case
+        keeps its bound, which is at most the lowest shortlisted one's. docs/scaling.md measures
+        how often the exact top case is on the shortlist."""
+        n = len(index[0].sizes) if index else 0
+        out = np.zeros((len(index), n))
+        fine = range(len(index) - self.shortlist_levels, len(index)) if self.shortlisting(n) \
+            else range(0)
+        feats: dict[int, TargetFeatures] = {}
+        inter = np.zeros((len(index), n))
         for level, idx in enumerate(index):
-            inter, fx = intersections(idx, target[f"L{level}/hash"], target[f"L{level}/count"])
-            denom = inter + self.alpha * (fx - inter) + self.beta * (idx.sizes - inter)
-            out[level] = np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
+            h, c = target[f"L{level}/hash"], target[f"L{level}/count"]
+            if len(h) == 0:
+                continue
+            t = feats[level] = target_features(idx, h, c)
+            inter[level] = rare_part(idx, t)
+            if level not in fine:
+                inter[level] += frequent_part(idx, t)
+            out[level] = self._ratio(inter[level], t.fx, idx.sizes)
+        if len(fine) and n:
+            bound = self._combine(out)
+            cases = np.sort(np.argpartition(-bound, self.shortlist - 1)[:self.shortlist])
+            for level in fine:
+                if level in feats:
+                    exact = inter[level][cases] + frequent_part(index[level], feats[level], cases)
+                    out[level][cases] = self._ratio(exact, feats[level].fx, index[level].sizes[cases])
         return out
 
     def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:
-        per_level = self.level_similarities(target_repr, prepared)
-        return per_level.sum(axis=0) if self.combine_levels == "sum" else per_level.max(axis=0)
+        return self._combine(self.level_similarities(target_repr, prepared))
 
     # -- explanation ------------------------------------------------------------------------
     def changed_codes(self, rep: Representation, demonstration: Demonstration, level: int,

@@ -199,3 +199,33 @@ def test_a_sampled_index_finds_every_listed_feature_through_its_two_tables():
     assert index.frequent is not None and len(index.frequent_ids) > 0
     probe = np.concatenate(hashes[:5] + [rng.integers(-2**62, 2**62, 500)])
     np.testing.assert_array_equal(feature_ids(index, probe), index.vocab.lookup(probe))
+
+
+@pytest.mark.parametrize("combine", ["sum", "max"])
+def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combine):
+    rng = np.random.default_rng(11)
+    levels = [_features(rng, 60) for _ in range(3)]
+    reps = [{"block_sizes": np.array([24, 12, 6], np.int32),
+             **{f"L{lv}/{k}": levels[lv][j][i] for lv in range(3) for j, k in enumerate(("hash", "count"))}}
+            for i in range(60)]
+    params = dict(block_sizes=[24, 12, 6], sample_min_cases=0, combine_levels=combine)
+    short = FractalStrategy(shortlist=10, shortlist_levels=2, **params)
+    exact = FractalStrategy(shortlist=0, **params)
+    assert short.shortlisting(60) and not exact.shortlisting(60)
+    assert not FractalStrategy(shortlist=10).shortlisting(2000)        # only above sample_min_cases
+    index = short.prepare(reps)
+    assert len(index[2].dense) and len(index[1].dense)          # the dense tier is in the test
+    ranked_same = 0
+    for t in range(0, 60, 4):
+        target = {**reps[t], **{f"L{lv}/count": reps[t][f"L{lv}/count"] + 1 for lv in range(3)}}
+        got, want = short.similarity(target, index), exact.similarity(target, index)
+        per_level = short.level_similarities(target, index)
+        np.testing.assert_allclose(per_level[0], exact.level_similarities(target, index)[0])
+        top = np.argsort(-got, kind="stable")[:10]
+        np.testing.assert_allclose(got[top], want[top])        # the shortlist is scored exactly
+        rest = np.setdiff1d(np.arange(60), top)
+        assert (got[rest] <= want[rest] + 1e-12).all()          # the others keep a lower bound
+        assert got[rest].max() <= got[top].min() + 1e-12
+        assert (got[rest] < want[rest]).any()                  # ... which is not the exact score
+        ranked_same += int(np.argmax(got) == np.argmax(want))
+    assert ranked_same == 15

@@ -3,18 +3,24 @@ leave-one-out on a library:
 
     python -m cbr.bench.approx sampling LIBRARY[:M] [N] [RATES...]   fractal feature sampling (r or r/d)
     python -m cbr.bench.approx shortlist LIBRARY [N]              SIFT shortlists vs exact search
+    python -m cbr.bench.approx fine LIBRARY[:M] [T]               fractal's fine-level shortlist
 
 ``sampling`` encodes N cases of the library once (fractal, default config parameters; the
 representations are the same at every rate) and indexes them at each rate with the sampling
 forced on (``sample_min_cases`` 0); it prints top-1 leave-one-out accuracy, index size and query
 time per rate. ``shortlist`` forces the SIFT
 shortlists on (``ann_min_cases`` / ``shortlist_min_cases`` 0) and prints, per setting, how often
-the top-1 case equals exact search's and both accuracies.
+the top-1 case equals exact search's and both accuracies. ``fine`` indexes M cases with the
+default config's fractal parameters (so above ``sample_min_cases`` the index is the sampled one
+a memory of that size has) and compares, for T targets drawn from them (seed 0, each left out
+of its own ranking), the top-1 case with the fine-level shortlist on (the default) and off
+(``shortlist: 0``), and their query times.
 """
 
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 import time
 from typing import Any, Sequence
 
@@ -54,7 +60,7 @@ def sampling(library: str, n: int | None = 400,
 
     cases, labels = _cases(library, n)
     root = library.partition(":")[0]
-    memory = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), root, "x")
+    memory = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), Path(root), "x")
     reps = memory.representations("fractal")
     params = Config.default().strategies["fractal"]
     print(f"{len(cases)} cases of {library}")
@@ -71,9 +77,10 @@ def sampling(library: str, n: int | None = 400,
 def shortlist(library: str, n: int | None = None) -> None:
     cases, labels = _cases(library, n)
     root = library.partition(":")[0]
-    lib_cases = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), root, "x")
-    settings = {"sift-matching": [dict(shortlist=100, ann_neighbours=k, ann_probe=p)
-                                  for k, p in ((4, 4), (8, 4), (8, 8), (16, 8))],
+    lib_cases = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), Path(root), "x")
+    settings = {"sift-matching": [dict(shortlist=s, ann_neighbours=k, ann_probe=p)
+                                  for s, k, p in ((100, 8, 4), (125, 8, 4), (150, 4, 4),
+                                                  (150, 8, 4), (150, 8, 8), (200, 8, 4))],
                 "sift-transformation": [dict(shortlist=s) for s in (30, 60, 100)]}
     floor = {"sift-matching": "ann_min_cases", "sift-transformation": "shortlist_min_cases"}
     for name, variants in settings.items():
@@ -87,11 +94,42 @@ def shortlist(library: str, n: int | None = None) -> None:
                   f"{ms:.1f} ms a query")
 
 
+def fine(library: str, targets: int = 100) -> None:
+    from cbr.memory import LazyRepresentations
+
+    cases, labels = _cases(library, None)
+    root = library.partition(":")[0]
+    memory = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), Path(root), "x",
+                        show_progress=False)
+    params = Config.default().strategies["fractal"]
+    on, off = make_strategy("fractal", params), make_strategy("fractal", dict(params, shortlist=0))
+    prepared = on.prepare(LazyRepresentations(memory, "fractal", range(len(cases))))
+    picks = sorted(np.random.default_rng(0).choice(len(cases), min(targets, len(cases)), replace=False))
+    same, same_label, times = 0, 0, {"on": [], "off": []}
+    for i, rep in zip(picks, LazyRepresentations(memory, "fractal", picks)):
+        best = {}
+        for key, st in (("on", on), ("off", off)):
+            t = time.perf_counter()
+            s = np.array(st.similarity(rep, prepared), dtype=float)
+            times[key].append(1000 * (time.perf_counter() - t))
+            s[i] = -np.inf
+            best[key] = int(np.argmax(s))
+        same += best["on"] == best["off"]
+        same_label += labels[best["on"]] == labels[best["off"]]
+    print(f"{len(cases)} cases of {library} (shortlisting: {on.shortlisting(len(cases))}), "
+          f"{len(picks)} targets: top-1 agreement {100 * same / len(picks):.1f} %, same label "
+          f"{100 * same_label / len(picks):.1f} %; query p50 {np.median(times['on']):.1f} ms "
+          f"(shortlist {on.shortlist} on the finest {on.shortlist_levels} levels) against "
+          f"{np.median(times['off']):.1f} ms")
+
+
 if __name__ == "__main__":
     what, lib, *rest = sys.argv[1:]
     if what == "sampling":
         sampling(lib, int(rest[0]) if rest else 400, rest[1:] or ("1", "0.25", "0.125", "0.0625"))
     elif what == "shortlist":
         shortlist(lib, int(rest[0]) if rest else None)
+    elif what == "fine":
+        fine(lib, int(rest[0]) if rest else 100)
     else:
         raise SystemExit(__doc__)
