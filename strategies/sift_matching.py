@@ -7,11 +7,11 @@ sqrt(|U| |C|) (U, C all features of target and case), since a raw count favours 
 
 Exact scoring compares the target's descriptors with every case's: linear in the library. With
 ``shortlist: S`` and a library of more than ``max(S, ann_min_cases)`` cases, ``prepare`` also
-builds an approximate nearest-neighbour index of each state's descriptors (faiss IVF-PQ, the
-``[scale]`` extra); a query's descriptors each vote for the cases owning their ``ann_neighbours``
-approximate neighbours, the S cases with most votes are scored exactly as above, and every other
-case scores 0 (below any shortlisted case with a match). docs/scaling.md measures the agreement
-with exact search.
+builds an approximate nearest-neighbour index of each state's descriptors (faiss IVF-PQ fast
+scan, the ``[scale]`` extra); a query's descriptors each vote for the cases owning their
+``ann_neighbours`` approximate neighbours, the S cases with most votes are scored exactly as
+above, and every other case scores 0 (below any shortlisted case with a match).
+docs/scaling.md measures the agreement with exact search.
 """
 
 from __future__ import annotations
