@@ -673,9 +673,10 @@ class FractalStrategy(StrategyBase):
     #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
     sample: float = ranged(0.0625, 0.001, 1.0)
     dense_sample: float = ranged(0.25, 0.001, 1.0)   # the same for the frequent features
-    sample_min_cases: int = ranged(2000, 0, 10**9)
-    #: above ``sample_min_cases`` cases, the finest ``shortlist_levels`` levels count their
-    #: frequent features for the ``shortlist`` cases of highest lower bound only (0: off)
+    sample_min_cases: int = ranged(1000, 0, 10**9)
+    #: above ``sample_min_cases`` and 10 x ``shortlist`` cases, the finest ``shortlist_levels``
+    #: levels count their frequent features for the ``shortlist`` cases of highest lower bound
+    #: only (0: off)
     shortlist: int = ranged(300, 0, 10**6)
     shortlist_levels: int = ranged(4, 0, 12)
     register: str = choice("none", ("none", "shake", "dominant"))
@@ -838,8 +839,10 @@ class FractalStrategy(StrategyBase):
 
     def shortlisting(self, n_cases: int) -> bool:
         """Whether a query against ``n_cases`` cases counts the frequent features of the
-        finest ``shortlist_levels`` levels on a shortlist only (``level_similarities``)."""
-        return n_cases > max(self.sample_min_cases, self.shortlist) and self.shortlist > 0 \
+        finest ``shortlist_levels`` levels on a shortlist only (``level_similarities``): above
+        ``sample_min_cases`` and 10 x ``shortlist`` cases (gathering the shortlist's columns
+        only pays when it is a small part of the index: at 2,500 cases it did not)."""
+        return n_cases > max(self.sample_min_cases, 10 * self.shortlist) and self.shortlist > 0 \
             and self.shortlist_levels > 0
 
     def _ratio(self, inter: np.ndarray, fx: float, fy: np.ndarray) -> np.ndarray:
@@ -852,7 +855,8 @@ class FractalStrategy(StrategyBase):
     def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
         """Tversky ratio-model similarity per level: (levels, n_cases).
 
-        Above ``sample_min_cases`` cases (``shortlisting``), the finest ``shortlist_levels``
+        Above ``sample_min_cases`` and 10 x ``shortlist`` cases (``shortlisting``), the finest
+        ``shortlist_levels``
         levels first leave out their frequent features' share of f(X & Y) (the dense tier,
         most of a query's work at 10,000 cases), which gives every case a lower bound of its
         similarity (the ratio grows with f(X & Y)); the ``shortlist`` cases with the highest

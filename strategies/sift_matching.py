@@ -199,7 +199,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
     score: str = choice("normalised", ("count", "normalised"))
     shortlist: int = ranged(150, 0, 100000)
-    ann_min_cases: int = ranged(2000, 0, 10**9)
+    ann_min_cases: int = ranged(500, 0, 10**9)
     ann_neighbours: int = ranged(8, 1, 256)
     ann_lists: int = ranged(0, 0, 1 << 20)
     ann_probe: int = ranged(4, 1, 1 << 20)

@@ -209,10 +209,11 @@ def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combi
              **{f"L{lv}/{k}": levels[lv][j][i] for lv in range(3) for j, k in enumerate(("hash", "count"))}}
             for i in range(60)]
     params = dict(block_sizes=[24, 12, 6], sample_min_cases=0, combine_levels=combine)
-    short = FractalStrategy(shortlist=10, shortlist_levels=2, **params)
+    short = FractalStrategy(shortlist=5, shortlist_levels=2, **params)
     exact = FractalStrategy(shortlist=0, **params)
     assert short.shortlisting(60) and not exact.shortlisting(60)
-    assert not FractalStrategy(shortlist=10).shortlisting(2000)        # only above sample_min_cases
+    assert not FractalStrategy(shortlist=5).shortlisting(1000)        # only above sample_min_cases
+    assert not FractalStrategy(shortlist=5, sample_min_cases=0).shortlisting(50)   # ... and 10 x 5
     index = short.prepare(reps)
     assert len(index[2].dense) and len(index[1].dense)          # the dense tier is in the test
     ranked_same = 0
@@ -221,7 +222,7 @@ def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combi
         got, want = short.similarity(target, index), exact.similarity(target, index)
         per_level = short.level_similarities(target, index)
         np.testing.assert_allclose(per_level[0], exact.level_similarities(target, index)[0])
-        top = np.argsort(-got, kind="stable")[:10]
+        top = np.argsort(-got, kind="stable")[:5]
         np.testing.assert_allclose(got[top], want[top])        # the shortlist is scored exactly
         rest = np.setdiff1d(np.arange(60), top)
         assert (got[rest] <= want[rest] + 1e-12).all()          # the others keep a lower bound
