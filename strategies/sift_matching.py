@@ -109,8 +109,9 @@ def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: i
     """A faiss IVF-PQ fast-scan index of ``n`` descriptors given in ``chunks``, serialised to
     uint8.
 
-    ``lists`` inverted lists (0: about 2 sqrt(n), at most 1024, at most n / 64), trained on up
-    to 32 evenly spaced points of ``sample`` a list; a product quantiser of ``code_bytes`` bytes
+    ``lists`` inverted lists (0: about 2 sqrt(n), at most 1024, at most n / 64 and at most the
+    sample over 39, faiss's minimum of training points a centroid), trained on up
+    to 40 evenly spaced points of ``sample`` a list; a product quantiser of ``code_bytes`` bytes
     a vector, as 2 x ``code_bytes`` sub-quantisers of 4 bits: faiss's fast scan keeps their
     distance tables in SIMD registers, which scanned a list about 3 times faster than 8-bit
     codes of the same size with as good a shortlist (docs/scaling.md). The training seed is
@@ -120,7 +121,7 @@ def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: i
 
     if lists == 0:
         lists = min(1024, int(2 ** round(math.log2(max(1.0, 2 * math.sqrt(n))))))
-    lists = max(1, min(lists, n // 64 or 1))
+    lists = max(1, min(lists, n // 64 or 1, len(sample) // 39 or 1))   # 39 points a centroid
     index = faiss.IndexIVFPQFastScan(faiss.IndexFlatL2(128), 128, lists, 2 * code_bytes, 4)
     index.cp.seed = index.pq.cp.seed = 2015
     index.cp.niter = index.pq.cp.niter = 10
