@@ -721,8 +721,11 @@ class FractalStrategy(StrategyBase):
 
     def index_variant(self, n_cases: int) -> str:
         """``sampled`` above ``sample_min_cases`` (which features count depends on the whole
-        index's frequencies, so a sampled index is prepared whole), else ``full``."""
-        return "sampled" if self.sampling(n_cases) else "full"
+        index's frequencies, so a sampled index is prepared whole), else ``full``; with
+        ``+shortlist`` where ``shortlisting``, whose shortlist is one index's, so that a memory
+        never splits a shortlisted index into segments that would each pick their own."""
+        base = "sampled" if self.sampling(n_cases) else "full"
+        return base + "+shortlist" if self.shortlisting(n_cases) else base
 
     @property
     def decomposable(self) -> bool:

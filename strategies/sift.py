@@ -98,7 +98,7 @@ def match_segments(query: np.ndarray, base: np.ndarray, starts: np.ndarray,
     qa[:, 128] = 1.0
     qa[:, 129] = np.einsum("ij,ij->i", q, q)
     ends = np.append(starts[1:], len(base))
-    per_chunk = max(1, _CHUNK // len(q))
+    per_chunk = max(1, _CHUNK // max(len(q), 130))     # the distances and the (m, 130) base
     out_q, out_b, out_s, out_r = [], [], [], []
     s0 = 0
     while s0 < len(starts):

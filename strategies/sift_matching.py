@@ -125,7 +125,7 @@ def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: i
     index = faiss.IndexIVFPQFastScan(faiss.IndexFlatL2(128), 128, lists, 2 * code_bytes, 4)
     index.cp.seed = index.pq.cp.seed = 2015
     index.cp.niter = index.pq.cp.niter = 10
-    step = max(1, len(sample) // (40 * lists))       # faiss asks for 39 points a centroid
+    step = max(1, len(sample) // max(40 * lists, 640))   # faiss asks for 39 points a centroid
     index.train(np.ascontiguousarray(sample[::step], dtype=np.float32))
     for chunk in chunks:
         index.add(np.ascontiguousarray(chunk, dtype=np.float32))

@@ -152,6 +152,8 @@ def test_dense_sums_equal_the_plain_minimum_sum(big):
     counts = rng.integers(1, 4000 if big else 30, 120)       # big: past what uint16 sums hold
     expected = np.minimum(dense[rows].astype(np.int64), counts[:, None]).sum(axis=0)
     np.testing.assert_array_equal(dense_sums(dense, rows, counts), expected)
+    cases = np.array([0, 3, 4, 17, 49])
+    np.testing.assert_array_equal(dense_sums(dense, rows, counts, cases=cases), expected[cases])
     assert dense_sums(dense, rows[:0], counts[:0]).tolist() == [0] * 50
 
 
@@ -201,14 +203,15 @@ def test_a_sampled_index_finds_every_listed_feature_through_its_two_tables():
     np.testing.assert_array_equal(feature_ids(index, probe), index.vocab.lookup(probe))
 
 
-@pytest.mark.parametrize("combine", ["sum", "max"])
-def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combine):
+@pytest.mark.parametrize("combine,salience", [("sum", "count"), ("max", "count"), ("sum", "idf")])
+def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combine, salience):
     rng = np.random.default_rng(11)
     levels = [_features(rng, 60) for _ in range(3)]
     reps = [{"block_sizes": np.array([24, 12, 6], np.int32),
              **{f"L{lv}/{k}": levels[lv][j][i] for lv in range(3) for j, k in enumerate(("hash", "count"))}}
             for i in range(60)]
-    params = dict(block_sizes=[24, 12, 6], sample_min_cases=0, combine_levels=combine)
+    params = dict(block_sizes=[24, 12, 6], sample_min_cases=0, combine_levels=combine,
+                  salience=salience)
     short = FractalStrategy(shortlist=5, shortlist_levels=2, **params)
     exact = FractalStrategy(shortlist=0, **params)
     assert short.shortlisting(60) and not exact.shortlisting(60)
@@ -216,6 +219,8 @@ def test_fine_level_shortlist_scores_its_cases_exactly_and_bounds_the_rest(combi
     assert not FractalStrategy(shortlist=5, sample_min_cases=0).shortlisting(50)   # ... and 10 x 5
     index = short.prepare(reps)
     assert len(index[2].dense) and len(index[1].dense)          # the dense tier is in the test
+    assert any(len(ix.heavy) for ix in index[1:])               # ... and its uint16 rows
+    assert short.index_variant(60) == "sampled+shortlist" and exact.index_variant(60) == "sampled"
     ranked_same = 0
     for t in range(0, 60, 4):
         target = {**reps[t], **{f"L{lv}/count": reps[t][f"L{lv}/count"] + 1 for lv in range(3)}}

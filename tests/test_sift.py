@@ -149,8 +149,13 @@ def test_retrieval_carries_the_diagnostics():
     assert memory.retrieve(_demos()[4]).diagnostics == []
 
 
-def test_segment_matches_equal_a_float64_brute_force():
-    """The one-product distances are exact for uint8 descriptors, extreme values included."""
+@pytest.mark.parametrize("chunk", [1 << 19, 2000])
+def test_segment_matches_equal_a_float64_brute_force(chunk, monkeypatch):
+    """The one-product distances are exact for uint8 descriptors, extreme values included, in
+    one chunk or in many (2000 entries: a segment or two a chunk)."""
+    import strategies.sift as sift
+
+    monkeypatch.setattr(sift, "_CHUNK", chunk)
     rng = np.random.default_rng(3)
     q = rng.integers(0, 256, (40, 128)).astype(np.uint8)
     q[0] = 255
