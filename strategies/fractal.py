@@ -859,13 +859,12 @@ class FractalStrategy(StrategyBase):
         """Tversky ratio-model similarity per level: (levels, n_cases).
 
         Above ``sample_min_cases`` and 10 x ``shortlist`` cases (``shortlisting``), the finest
-        ``shortlist_levels``
-        levels first leave out their frequent features' share of f(X & Y) (the dense tier,
-        most of a query's work at 10,000 cases), which gives every case a lower bound of its
-        similarity (the ratio grows with f(X & Y)); the ``shortlist`` cases with the highest
-        bound then get that share counted, so their similarity is exact, and every other case
-        keeps its bound, which is at most the lowest shortlisted one's. docs/scaling.md measures
-        how often the exact top case is on the shortlist."""
+        ``shortlist_levels`` levels first leave out their frequent features' share of f(X & Y)
+        (the dense tier, most of a query's work at 10,000 cases), which gives every case a lower
+        bound of its similarity (the ratio grows with f(X & Y)); the ``shortlist`` cases with
+        the highest bound then get that share counted, so their similarity is exact, and every
+        other case keeps its bound, which is at most the lowest shortlisted one's.
+        docs/scaling.md measures how often the exact top case is on the shortlist."""
         n = len(index[0].sizes) if index else 0
         out = np.zeros((len(index), n))
         fine = range(len(index) - self.shortlist_levels, len(index)) if self.shortlisting(n) \

@@ -111,7 +111,8 @@ def build_ann(sample: np.ndarray, chunks: Iterable[np.ndarray], n: int, lists: i
 
     ``lists`` inverted lists (0: about 2 sqrt(n), at most 1024, at most n / 64 and at most the
     sample over 39, faiss's minimum of training points a centroid), trained on up
-    to 40 evenly spaced points of ``sample`` a list; a product quantiser of ``code_bytes`` bytes
+    to 40 evenly spaced points of ``sample`` a list (at least 640: the 16 centroids of a
+    4-bit sub-quantiser); a product quantiser of ``code_bytes`` bytes
     a vector, as 2 x ``code_bytes`` sub-quantisers of 4 bits: faiss's fast scan keeps their
     distance tables in SIMD registers, which scanned a list about 3 times faster than 8-bit
     codes of the same size with as good a shortlist (docs/scaling.md). The training seed is

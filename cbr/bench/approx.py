@@ -20,8 +20,8 @@ of its own ranking), the top-1 case with the fine-level shortlist on (the defaul
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 import time
+from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
