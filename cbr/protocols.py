@@ -9,18 +9,29 @@
   concatenated (``decomposable``). Its prepared index is saved beside the cache
   (cbr/segments.py): by the optional hooks ``save_prepared``/``load_prepared``
   (``PersistentPrepared``), or else generically, instantiating only the dataclasses it lists in
-  ``prepared_types``.
+  ``prepared_types`` (``TypedPrepared``).
+- Optional hooks, each its own runtime-checkable Protocol: ``PersistentPrepared``,
+  ``TypedPrepared``, ``VariantIndexed`` (``index_variant``: an index that changes kind with the
+  number of cases) and ``MemoryEstimated`` (``memory_estimate``: any plugin whose parameters
+  decide its memory use). The core reads them only through ``isinstance`` on these Protocols or
+  the helpers ``index_variant``, ``prepared_types`` and ``memory_estimate`` below, which give
+  the default when a plugin lacks the hook.
 - ``Selector`` (and the ``SelectorFactory`` a config names): per-target strategy weights.
 - ``Reuser``: the reuse step, a retrieved case's action model brought into the target's frame.
 
-The core calls every hook it declares here and nothing else; ``StrategyBase`` gives the optional
-ones their defaults. See docs/architecture.md for how a plugin is registered.
+The core calls the hooks declared here and nothing else; ``StrategyBase`` gives the optional
+ones their defaults. ``cbr.testing.check_strategy`` checks a strategy against this contract.
+See docs/architecture.md for how a plugin is registered.
 
 >>> layout = {"shift": Field("float64", (1,))}
 >>> check_layout({"shift": np.zeros(1)}, layout) is None
 True
 >>> check_layout({"shift": np.zeros(2)}, layout)
 "field 'shift' has shape (2,), the layout says (1,)"
+>>> class Plain:                       # no optional hook: the helpers give the defaults
+...     pass
+>>> index_variant(Plain(), 10), prepared_types(Plain()), memory_estimate(Plain())
+('', (), None)
 """
 
 from __future__ import annotations
@@ -106,8 +117,27 @@ class Strategy(Encoder, Protocol):
 
     ``similarity`` takes the object returned by ``prepare`` (an index over many case
     representations, built once and reused for every target) and returns one finite score per
-    case, higher = more similar. ``decomposable``: the scores against a set of cases equal the
-    concatenated scores against its parts, so a memory may index retained cases separately.
+    case, higher = more similar (``prepare([])`` is an index of no case: zero scores).
+    ``decomposable``: the scores against a set of cases equal the concatenated scores against
+    its parts, so a memory may index retained cases separately.
+
+    Thread safety. The core calls one strategy instance from several threads at once: a
+    server's concurrent reads (cbr/service, under a shared lock) encode different targets,
+    ``prepare`` an index of just a shortlist (a staged pipeline, per target) and score against
+    the same prepared index; ``CaseMemory`` encodes a target for its strategies side by side on
+    threads (``_encode_target``: different strategies, one demonstration, decoded before); and a
+    Dask worker with several threads runs ``encode`` for different cases on the one instance its
+    process built (cbr/encoding.py). So a strategy must guarantee that ``encode``, ``prepare``,
+    ``similarity``, ``diagnose`` and ``explain`` may run concurrently on the same instance, on
+    the same or different arguments, and each return exactly what it returns when called alone:
+    they do not modify the instance (its parameters are fixed once built), module-level state,
+    or their arguments (the demonstration, representations, a prepared index: saved indexes are
+    memory-mapped and shared by every thread), except state a strategy guards with its own lock
+    and that does not change results (a cache, a per-process setting such as the BLAS thread
+    limit of strategies/fractal.py). The core, for its part, never modifies what a strategy
+    returned (representations, prepared indexes), and a server prepares the indexes of retained
+    cases under its exclusive lock, while no read runs. ``cbr.testing`` checks concurrent
+    ``encode`` and ``similarity`` against serial calls.
     """
 
     decomposable: bool
@@ -135,16 +165,58 @@ class PersistentPrepared(Protocol):
     def load_prepared(self, arrays: Mapping[str, np.ndarray]) -> Any: ...
 
 
+@runtime_checkable
+class TypedPrepared(Protocol):
+    """Optional strategy hook: the dataclasses a prepared index is made of, which loading a saved
+    index (cbr/segments.py ``load_tree``) may instantiate; nothing else is built from a file."""
+
+    prepared_types: tuple[type, ...]
+
+
+@runtime_checkable
+class VariantIndexed(Protocol):
+    """Optional strategy hook: how ``prepare`` indexes ``n_cases`` cases, when that depends on
+    their number (an approximation that starts at some size). Scores of indexes of different
+    variants are not comparable: a memory keeps no segments of different variants side by side
+    (cbr/segments.py) and recalibrates abstention when its variant changes. Without the hook:
+    one variant, ``""``, at every size."""
+
+    def index_variant(self, n_cases: int) -> str: ...
+
+
+@runtime_checkable
+class MemoryEstimated(Protocol):
+    """Optional hook of any plugin whose parameters decide its memory use: the bytes they need
+    at most; ``cbr.registry.build`` refuses a plugin above ``memory_budget()``."""
+
+    def memory_estimate(self) -> int: ...
+
+
+def index_variant(strategy: Any, n_cases: int) -> str:
+    """``strategy.index_variant(n_cases)`` for a ``VariantIndexed`` strategy, else ``""``."""
+    return strategy.index_variant(n_cases) if isinstance(strategy, VariantIndexed) else ""
+
+
+def prepared_types(strategy: Any) -> tuple[type, ...]:
+    """The ``TypedPrepared`` types of a strategy's prepared index (none without the hook)."""
+    return tuple(strategy.prepared_types) if isinstance(strategy, TypedPrepared) else ()
+
+
+def memory_estimate(plugin: Any) -> int | None:
+    """The bytes a ``MemoryEstimated`` plugin says it needs, or None without the hook."""
+    return int(plugin.memory_estimate()) if isinstance(plugin, MemoryEstimated) else None
+
+
 class StrategyBase:
     """Convenience base for dataclass strategies: parameters are the dataclass fields.
 
     Defaults for the optional hooks: ``prepare`` keeps the list, ``decomposable`` is true,
-    ``index_variant`` is the same at every size,
-    ``diagnose`` and ``explain`` have nothing to say, ``prepared_types`` is empty (a prepared
+    ``index_variant`` is the same at every size (``VariantIndexed``), ``diagnose`` and
+    ``explain`` have nothing to say, ``prepared_types`` is empty (``TypedPrepared``: a prepared
     index of plain arrays, lists and dicts is saved as it is). ``layout`` must be written.
     Parameters state their allowed values in field metadata (``cbr.registry.ranged``/``choice``),
-    and a plugin whose parameters decide its memory use may add ``memory_estimate() -> bytes``:
-    ``cbr.registry.build`` checks both.
+    and a plugin whose parameters decide its memory use may add ``memory_estimate() -> bytes``
+    (``MemoryEstimated``): ``cbr.registry.build`` checks both.
     """
 
     name: ClassVar[str] = ""
@@ -167,10 +239,7 @@ class StrategyBase:
         return list(case_reprs)
 
     def index_variant(self, n_cases: int) -> str:
-        """How ``prepare`` indexes ``n_cases`` cases, when that depends on their number (an
-        approximation that starts at some size): scores of indexes of different variants are not
-        comparable, so a memory does not keep segments of different variants side by side
-        (cbr/segments.py) and recalibrates abstention when its variant changes. Default: one."""
+        """See ``VariantIndexed``. Default: one variant at every size."""
         return ""
 
     def diagnose(self, rep: Representation) -> list[str]:

@@ -13,7 +13,8 @@ Groups: ``visual_cbr.strategies`` (``Strategy``), ``visual_cbr.selectors`` (``Se
 A plugin states each parameter's allowed values once, beside the parameter, as dataclass field
 metadata (``ranged`` and ``choice`` below); ``build`` checks them and ``parameter_table`` prints
 them (docs/configuration.md is generated from it). A plugin may also estimate the memory its
-parameters need (``memory_estimate()``, bytes): above ``memory_budget()`` it is refused.
+parameters need (``memory_estimate()``, bytes; ``MemoryEstimated`` in cbr/protocols.py): above
+``memory_budget()`` it is refused.
 
 >>> isinstance(available(STRATEGIES), dict)
 True
@@ -38,7 +39,7 @@ from importlib.metadata import EntryPoint, entry_points
 from typing import Any, Mapping, Sequence
 
 from cbr.errors import ConfigError
-from cbr.protocols import Encoder, Reuser, Strategy
+from cbr.protocols import Encoder, Reuser, Strategy, memory_estimate
 
 STRATEGIES = "visual_cbr.strategies"
 SELECTORS = "visual_cbr.selectors"
@@ -87,9 +88,9 @@ def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
         obj = cls(**params)
     except (TypeError, ValueError) as exc:
         raise ConfigError(f"{where}: {exc}") from None
-    estimate = getattr(obj, "memory_estimate", None)
-    if callable(estimate):
-        need, budget = int(estimate()), memory_budget()
+    need = memory_estimate(obj)           # the optional MemoryEstimated hook
+    if need is not None:
+        budget = memory_budget()
         if need > budget:
             raise ConfigError(f"{where}: these parameters need about {need / 2**30:.1f} GiB of memory, "
                               f"more than the budget of {budget / 2**30:.1f} GiB "

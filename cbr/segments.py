@@ -59,6 +59,7 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.errors import InputError
+from cbr.protocols import PersistentPrepared, index_variant, prepared_types
 
 if TYPE_CHECKING:  # pragma: no cover
     from cbr.protocols import Representation, Strategy
@@ -162,17 +163,15 @@ def prepared_key(strategy: "Strategy") -> str:
 
 
 def _save_arrays(strategy: "Strategy", prepared: Any) -> dict[str, np.ndarray]:
-    hook = getattr(strategy, "save_prepared", None)
-    if callable(hook):
-        return dict(hook(prepared))
-    return dump_tree(prepared, getattr(strategy, "prepared_types", ()))
+    if isinstance(strategy, PersistentPrepared):
+        return dict(strategy.save_prepared(prepared))
+    return dump_tree(prepared, prepared_types(strategy))
 
 
 def _load_arrays(strategy: "Strategy", arrays: Mapping[str, np.ndarray]) -> Any:
-    hook = getattr(strategy, "load_prepared", None)
-    if callable(hook):
-        return hook(arrays)
-    return load_tree(arrays, getattr(strategy, "prepared_types", ()))
+    if isinstance(strategy, PersistentPrepared):
+        return strategy.load_prepared(arrays)
+    return load_tree(arrays, prepared_types(strategy))
 
 
 # -- segments ---------------------------------------------------------------------------------
@@ -249,8 +248,8 @@ class StrategyIndex:
                 else:
                     dead.append((seg, int(r)))
         kept = p
-        variant = getattr(self.strategy, "index_variant", None)
-        mixed = callable(variant) and variant(1) != variant(n)   # a small segment would differ
+        # a small segment would be of another variant (the optional VariantIndexed hook)
+        mixed = index_variant(self.strategy, 1) != index_variant(self.strategy, n)
         if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0 or mixed:
             return self._rebuild(digests, fetch)
         for seg, r in dead:
