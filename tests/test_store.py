@@ -4,10 +4,13 @@ blobs are bounded before they are inflated, a read-only library is queried witho
 from __future__ import annotations
 
 import io
+import json
 import logging
 import os
 import sqlite3
 import stat
+import subprocess
+import sys
 import time
 import zipfile
 from pathlib import Path
@@ -19,10 +22,11 @@ from cbr import CaseMemory, Config, Demonstration
 from cbr.case import VCBRError
 from cbr.cli import main
 from cbr.store import STORE_NAME, Store, cache_files, dumps_representation, loads_representation
-from tests.conftest import TOY_CONFIG, scene
+from tests.conftest import PLUGIN_DIR, TOY_CONFIG, scene
 from tests.hostile import _lying_header, _overwrite_pages, zip_bomb
 
 TOY = Config.from_dict(TOY_CONFIG)
+REPO = Path(__file__).resolve().parent.parent
 
 
 def _target() -> Demonstration:
@@ -124,25 +128,76 @@ def test_a_library_opened_read_only_is_queried_without_writing_anything(toy_libr
     assert _listing(toy_library) == before
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root writes to a chmod-ed folder anyway")
+# Run in a process of its own, which first gives up the capabilities that let root write to
+# (or read) a file whatever its mode bits say, so that a chmod-ed folder is as unwritable to it
+# as to any other user (CI runs as root); for another user it drops nothing. Then it opens the
+# library with read_only left to the folder's permission (os.access), retrieves, and tries a
+# retain, which must be refused.
+UNPRIVILEGED = r"""
+import ctypes, json, os, sys
+CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH = 1, 2
+
+class Header(ctypes.Structure):
+    _fields_ = [("version", ctypes.c_uint32), ("pid", ctypes.c_int)]
+
+class Data(ctypes.Structure):
+    _fields_ = [("effective", ctypes.c_uint32), ("permitted", ctypes.c_uint32),
+                ("inheritable", ctypes.c_uint32)]
+
+libc = ctypes.CDLL(None, use_errno=True)
+header, data = Header(0x20080522, 0), (Data * 2)()     # _LINUX_CAPABILITY_VERSION_3
+if libc.capget(ctypes.byref(header), data) != 0:
+    sys.exit(f"capget: {os.strerror(ctypes.get_errno())}")
+keep = ~((1 << CAP_DAC_OVERRIDE) | (1 << CAP_DAC_READ_SEARCH)) & 0xFFFFFFFF
+data[0].effective &= keep; data[0].permitted &= keep; data[0].inheritable &= keep
+if libc.capset(ctypes.byref(header), data) != 0:
+    sys.exit(f"capset: {os.strerror(ctypes.get_errno())}")
+lib = sys.argv[1]
+if os.access(lib, os.W_OK):
+    sys.exit(f"{lib} is still writable to this process: the test would prove nothing")
+
+import tests.conftest as c
+from cbr import CaseMemory, Config, Demonstration
+from cbr.case import Case, VCBRError
+
+toy = Config.from_dict(c.TOY_CONFIG)
+target = Demonstration(c.scene(71, 140), c.scene(72, 60, shift=20))
+memory = CaseMemory.open(lib, config=toy, show_progress=False)
+ids = [x.case.id for x in memory.retrieve(target, k=3).candidates]
+try:
+    memory.retain(Case(target.initial, target.final, id="new/1", label="dark"))
+    refused = ""
+except VCBRError as exc:
+    refused = str(exc)
+memory.store.close()
+print(json.dumps({"read_only": memory.read_only, "ids": ids, "retain": refused}))
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="drops Linux capabilities")
 def test_a_folder_without_write_permission_is_opened_read_only(toy_library):
+    """The folder really is unwritable to the process that opens it, root or not: nothing is
+    faked, so this covers the os.access check, the read-only store and the refused retain."""
     expected, _ = _filled(toy_library)
     before = _listing(toy_library)
     mode = toy_library.stat().st_mode
     os.chmod(toy_library, stat.S_IRUSR | stat.S_IXUSR)
     try:
-        memory = CaseMemory.open(toy_library, config=TOY, show_progress=False)
-        assert memory.read_only
-        assert [c.case.id for c in memory.retrieve(_target(), k=3).candidates] == expected
-        memory.store.close()
+        out = subprocess.run([sys.executable, "-c", UNPRIVILEGED, str(toy_library)], capture_output=True,
+                             text=True, timeout=120, cwd=REPO,
+                             env={**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO), str(PLUGIN_DIR)])})
     finally:
         os.chmod(toy_library, mode)
+    assert out.returncode == 0, out.stderr[-3000:]
+    got = json.loads(out.stdout)
+    assert got["read_only"] is True
+    assert got["ids"] == expected
+    assert "read-only" in got["retain"]
     assert _listing(toy_library) == before
 
 
 def test_read_only_is_automatic_when_the_folder_is_not_writable(toy_library, monkeypatch):
-    """Root writes anywhere, so the permission check is faked here; the chmod test above
-    covers the real thing for other users."""
+    """The permission check faked, both ways: an explicit ``read_only`` wins over it."""
     _filled(toy_library)
     real = os.access
     monkeypatch.setattr(os, "access", lambda p, m: False if Path(p) == toy_library and m == os.W_OK
