@@ -129,15 +129,17 @@ class Strategy(Encoder, Protocol):
     Dask worker with several threads runs ``encode`` for different cases on the one instance its
     process built (cbr/encoding.py). So a strategy must guarantee that ``encode``, ``prepare``,
     ``similarity``, ``diagnose`` and ``explain`` may run concurrently on the same instance, on
-    the same or different arguments, and each return exactly what it returns when called alone:
-    they do not modify the instance (its parameters are fixed once built), module-level state,
-    or their arguments (the demonstration, representations, a prepared index: saved indexes are
-    memory-mapped and shared by every thread), except state a strategy guards with its own lock
-    and that does not change results (a cache, a per-process setting such as the BLAS thread
-    limit of strategies/fractal.py). The core, for its part, never modifies what a strategy
-    returned (representations, prepared indexes), and a server prepares the indexes of retained
-    cases under its exclusive lock, while no read runs. ``cbr.testing`` checks concurrent
-    ``encode`` and ``similarity`` against serial calls.
+    the same or different arguments, on any thread, and each return exactly what it returns
+    when called alone on the calling thread (``encode`` bit for bit: what a server encodes on a
+    worker thread must equal what ``vcbr encode`` stores). They do not modify the instance (its
+    parameters are fixed once built), module-level state, or their arguments (the
+    demonstration, representations, a prepared index: saved indexes are memory-mapped and shared
+    by every thread), except state a strategy guards with its own lock and that changes no
+    result (a cache; a per-process setting such as a BLAS thread limit, which must then hold on
+    every thread). The core, for its part, never modifies what a strategy returned
+    (representations, prepared indexes), and a server prepares the indexes of retained cases
+    under its exclusive lock, while no read runs. ``cbr.testing`` checks ``encode`` on another
+    thread and on two at once, and ``similarity`` on two at once, against serial calls.
     """
 
     decomposable: bool
