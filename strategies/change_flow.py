@@ -6,7 +6,7 @@ demonstrations of one skill with different objects can look alike. Per demonstra
 
 1. S_f is brought into S_i's camera (strategies/registration.py): with ``colour: match`` its
    colours are fitted onto S_i's per channel (another exposure or white balance); it is shifted
-   back by the camera shake (phase correlation, as strategies/fractal.py does), or with
+   back by the camera shake (phase correlation, as the fractal strategy does), or with
    ``register: similarity`` warped by the camera's rotation, scale and shift estimated from
    optical flow over the static scene, or with ``register: direct`` estimated from the pixels
    themselves (robust Gauss-Newton with a joint gain and offset; it holds on plain scenes with
@@ -46,9 +46,8 @@ from cbr.case import Case, Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
-from strategies.fractal import register_translation
 from strategies.registration import (apply_lines, colour_lines, match_colour, register_direct,
-                                     register_similarity)
+                                     register_similarity, register_translation)
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (

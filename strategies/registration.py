@@ -1,6 +1,10 @@
 """Bringing S_f into S_i's camera: colour and geometry. Pure OpenCV / numpy functions of two
 images (docs/camera.md, "Registration beyond translation").
 
+- ``register_translation(a, b, mode, max_shift)``: ``b`` shifted back by the camera shake
+  (``shake_shift``: the phase-correlation peak near zero, the static background's) or by the
+  dominant displacement (``dominant_shift``: whole-image phase correlation), sub-pixel; the
+  fractal and change-flow strategies and the meta-selector's change signals use it.
 - ``colour_lines(b, a)`` / ``match_colour(b, a)``: ``b``'s colours (registered to ``a``)
   mapped, per channel, by the straight line that gives its pixels ``a``'s mean and spread, over the pixels that agree with
   it (iteratively trimmed): most of a scene does not change between S_i and S_f, so the fit is
@@ -35,6 +39,55 @@ import numpy as np
 
 #: a camera bump: at most this rotation (radians) and this log-scale
 MAX_ROTATION, MAX_LOG_SCALE = math.radians(10.0), math.log(1.15)
+
+
+def shake_shift(ga: np.ndarray, gb: np.ndarray, max_shift: float = 4.0) -> tuple[float, float]:
+    """The camera shake (dx, dy) that maps ``ga`` onto ``gb``: the phase-correlation peak within
+    ``max_shift`` px of zero.
+
+    Whole-image phase correlation finds the *dominant* displacement, which on a plain table is the
+    moved object, not the camera. Searching the correlation surface only near zero picks the
+    static background's peak; a parabola through the peak and its neighbours gives sub-pixel
+    precision.
+    """
+    window = cv2.createHanningWindow(ga.shape[::-1], cv2.CV_32F)
+    fa = np.fft.rfft2((ga - ga.mean()) * window)
+    fb = np.fft.rfft2((gb - gb.mean()) * window)
+    cross = fb * np.conj(fa)
+    cross /= np.maximum(np.abs(cross), 1e-9)
+    corr = np.fft.fftshift(np.fft.irfft2(cross, s=ga.shape))
+    cy, cx = ga.shape[0] // 2, ga.shape[1] // 2
+    r = int(math.ceil(max_shift))
+    win = corr[cy - r - 1:cy + r + 2, cx - r - 1:cx + r + 2]
+    inner = win[1:-1, 1:-1]
+    py, px = np.unravel_index(int(np.argmax(inner)), inner.shape)
+    py, px = py + 1, px + 1
+
+    def vertex(m1: float, c0: float, p1: float) -> float:
+        d = m1 - 2 * c0 + p1
+        return 0.0 if d >= 0 else 0.5 * (m1 - p1) / d
+
+    dx = px - (r + 1) + vertex(win[py, px - 1], win[py, px], win[py, px + 1])
+    dy = py - (r + 1) + vertex(win[py - 1, px], win[py, px], win[py + 1, px])
+    return float(dx), float(dy)
+
+
+def dominant_shift(ga: np.ndarray, gb: np.ndarray) -> tuple[float, float]:
+    """Whole-image phase correlation: the displacement of whatever dominates the change."""
+    window = cv2.createHanningWindow(ga.shape[::-1], cv2.CV_32F)
+    (dx, dy), _ = cv2.phaseCorrelate(ga.astype(np.float32), gb.astype(np.float32), window)
+    return float(dx), float(dy)
+
+
+def register_translation(a: np.ndarray, b: np.ndarray, mode: str = "shake",
+                         max_shift: float = 2.0) -> np.ndarray:
+    """``b`` (C, H, W) shifted back by the camera shake (``shake``) or by the dominant
+    displacement (``dominant``) between the two images."""
+    ga, gb = a.mean(axis=0), b.mean(axis=0)
+    dx, dy = shake_shift(ga, gb, max_shift) if mode == "shake" else dominant_shift(ga, gb)
+    m = np.float32([[1, 0, -dx], [0, 1, -dy]])
+    return np.stack([cv2.warpAffine(ch, m, ch.shape[::-1], flags=cv2.INTER_LINEAR,
+                                    borderMode=cv2.BORDER_REPLICATE) for ch in b])
 
 
 def colour_lines(b: np.ndarray, a: np.ndarray, min_change: float = 8.0,

@@ -1,0 +1,334 @@
+"""The fractal strategy: its parameters, encoding a demonstration level by level, and the Tversky
+ratio-model similarity over the index, with the explanation figure.
+
+Encoding: the prepared (working-size, grey or BGR, normalised) S_f is registered onto S_i
+(``register``: strategies/registration.py), each level's codes found (strategies.fractal.search)
+and hashed into features (strategies.fractal.features). Similarity: per level,
+f(X & Y) / (f(X & Y) + alpha f(X - Y) + beta f(Y - X)) against every case at once
+(strategies.fractal.index and .query), summed (or max) over levels. docs/fractal.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, ClassVar, Sequence
+
+import cv2
+import numpy as np
+
+from cbr.case import Case, Demonstration, to_grey, to_working_size
+from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
+from cbr.registry import check_params, choice, ranged
+from strategies.figures import as_bgr, draw_arrows, side_by_side
+from strategies.fractal.features import code_features, feature_subsets
+from strategies.fractal.index import CANDIDATE_CASES, FractalIndex, HashTable, build_index, sampled
+from strategies.fractal.query import TargetFeatures, frequent_part, rare_part, target_features
+from strategies.fractal.search import TRANSFORM_SETS, derive_block_sizes, search_level
+from strategies.photometric import NORMALISE
+from strategies.photometric import normalise as normalise_image
+from strategies.registration import register_translation
+
+
+@dataclass
+class FractalStrategy(StrategyBase):
+    """The fractal strategy; every field is a YAML parameter (docs/fractal.md)."""
+
+    name: ClassVar[str] = "fractal"
+    version: ClassVar[str] = "2"   # 2: tie-break by squared distance, inside the one matrix product
+    score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
+                                               "salience", "sample", "dense_sample", "sample_min_cases",
+                                               "shortlist", "shortlist_levels")
+    prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
+
+    working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
+    levels: int = ranged(7, 1, 12)
+    block_sizes: list = ranged([], 2, 1024, length=(0, 12))
+    min_block: int = ranged(6, 2, 1024)
+    transforms: str = choice("dihedral", TRANSFORM_SETS)
+    search: str = choice("grid", ("grid", "dense"))
+    stride: int = ranged(0, 0, 1024)
+    colour: str = choice("grey", ("grey", "channels"))
+    shift_model: str = choice("mean", ("mean", "contraction"))
+    contraction: float = ranged(0.75, 0.0, 1.0)
+    shift_step: float = ranged(8.0, 0.01, 256.0)
+    position_step: float = ranged(1.0, 0.01, 100.0)
+    features: Any = "all"
+    mutual: bool = False
+    alpha: float = ranged(1.0, 0.0, 100.0)
+    beta: float = ranged(1.0, 0.0, 100.0)
+    combine_levels: str = choice("sum", ("sum", "max"))
+    tie_weight: float = ranged(0.5, 0.0, 100.0)
+    dense_fraction: float = ranged(0.1, 0.0, 1.0)
+    salience: str = choice("count", ("count", "idf"))
+    #: an index over more than ``sample_min_cases`` cases keeps this share of the rare features
+    #: (consistent sampling by hash, ``build_index``; docs/scaling.md); a smaller one keeps all
+    sample: float = ranged(0.0625, 0.001, 1.0)
+    dense_sample: float = ranged(0.25, 0.001, 1.0)   # the same for the frequent features
+    sample_min_cases: int = ranged(1000, 0, 10**9)
+    #: above ``sample_min_cases`` and 10 x ``shortlist`` cases, the finest ``shortlist_levels``
+    #: levels count their frequent features for the ``shortlist`` cases of highest lower bound
+    #: only (0: off)
+    shortlist: int = ranged(300, 0, 10**6)
+    shortlist_levels: int = ranged(4, 0, 12)
+    register: str = choice("none", ("none", "shake", "dominant"))
+    max_shake: float = ranged(2.0, 0.0, 32.0)
+    #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
+    #: normalised (per channel) before blocks and colour shifts are coded
+    normalise: str = choice("none", NORMALISE)
+
+    def __post_init__(self) -> None:
+        check_params(self)
+        w, h = self.working_size
+        too_big = [b for b in self.sizes() if b > min(w, h)]
+        if too_big:
+            raise ValueError(f"parameter 'block_sizes': block {too_big[0]} is larger than the "
+                             f"working size {w} x {h}")
+        if math.ceil(self.max_shake) + 2 > min(w, h) // 2:
+            raise ValueError(f"parameter 'max_shake' = {self.max_shake} does not fit the working "
+                             f"size {w} x {h} (at most {min(w, h) // 2 - 3})")
+        self._subsets = feature_subsets(self.features)
+
+    def memory_estimate(self) -> int:
+        """Bytes of the largest level's search (``search_level``): the (N, K*M) float32 cost
+        matrix and the (K*M, b*b*C) transformed candidates, for N source and M candidate blocks."""
+        w, h = (int(v) for v in self.working_size)
+        channels = 1 if self.colour == "grey" else 3
+        k = len(TRANSFORM_SETS[self.transforms])
+        worst = 0
+        for b in self.sizes():
+            n = (w // b) * (h // b)
+            if self.search == "dense":
+                step = self.stride or max(1, b // 2)
+                m = ((w - b) // step + 1) * ((h - b) // step + 1)
+            else:
+                m = n
+            worst = max(worst, 4 * (n * k * m + k * m * (b * b * channels + 4) + n * b * b * channels))
+        return worst + 16 * w * h * channels
+
+    # -- encoding ---------------------------------------------------------------------------
+    def sampling(self, n_cases: int) -> bool:
+        """Whether an index of ``n_cases`` cases samples its features."""
+        return n_cases > self.sample_min_cases and min(self.sample, self.dense_sample) < 1.0
+
+    def index_variant(self, n_cases: int) -> str:
+        """``sampled`` above ``sample_min_cases`` (which features count depends on the whole
+        index's frequencies, so a sampled index is prepared whole), else ``full``; with
+        ``+shortlist`` where ``shortlisting``, whose shortlist is one index's, so that a memory
+        never splits a shortlisted index into segments that would each pick their own."""
+        base = "sampled" if self.sampling(n_cases) else "full"
+        return base + "+shortlist" if self.shortlisting(n_cases) else base
+
+    @property
+    def decomposable(self) -> bool:
+        """Scores against a set of cases equal the scores against its parts, so a memory may
+        index retained cases separately; not so with idf salience (weights use every case)."""
+        return self.salience == "count"
+
+    def layout(self) -> Layout:
+        channels = 1 if self.colour == "grey" else 3
+        out: dict[str, Field] = {"block_sizes": Field("int32", (len(self.sizes()),))}
+        for level in range(len(self.sizes())):
+            out[f"L{level}/codes"] = Field("float32", (None, 6 + channels))
+            out[f"L{level}/hash"] = Field("int64", (None,))
+            out[f"L{level}/count"] = Field("int32", (None,))
+        return out
+
+    def sizes(self) -> list[int]:
+        if self.block_sizes:
+            return [int(b) for b in self.block_sizes]
+        w, h = self.working_size
+        return derive_block_sizes(int(w), int(h), self.levels, self.min_block)
+
+    def prepare_image(self, img: np.ndarray) -> np.ndarray:
+        """Working-size (C, H, W) float32 image: grey by luminance, or the three BGR channels."""
+        img = to_working_size(img, tuple(self.working_size))
+        if self.colour == "grey":
+            return normalise_image(to_grey(img), self.normalise).astype(np.float32)[None]
+        if img.ndim == 2:
+            img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
+        chans = [normalise_image(np.ascontiguousarray(img[:, :, c]), self.normalise) for c in range(3)]
+        return np.stack(chans).astype(np.float32)
+
+    def registered(self, initial: np.ndarray, final: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The two prepared (C, H, W) images, S_f registered (``register``) onto S_i as
+        ``encode`` codes them."""
+        a, b = self.prepare_image(initial), self.prepare_image(final)
+        if self.register != "none":
+            b = register_translation(a, b, self.register, self.max_shake)
+        return a, b
+
+    def encode_images(self, initial: np.ndarray, final: np.ndarray) -> Representation:
+        a, b = self.registered(initial, final)
+        gain = 1.0 if self.shift_model == "mean" else self.contraction
+        transforms = TRANSFORM_SETS[self.transforms]
+        rep: Representation = {"block_sizes": np.array(self.sizes(), dtype=np.int32)}
+        for level, bsize in enumerate(self.sizes()):
+            stride = (self.stride or max(1, bsize // 2)) if self.search == "dense" else 0
+            codes = search_level(a, b, bsize, transforms, stride, gain, self.tie_weight)
+            feats = [code_features(codes, bsize, self._subsets, self.shift_step, self.position_step)]
+            if self.mutual:
+                back = search_level(b, a, bsize, transforms, stride, gain, self.tie_weight)
+                feats.append(code_features(back, bsize, self._subsets, self.shift_step,
+                                           self.position_step))
+            hashes, counts = np.unique(np.concatenate(feats), return_counts=True)
+            rep[f"L{level}/codes"] = codes
+            rep[f"L{level}/hash"] = hashes
+            rep[f"L{level}/count"] = counts.astype(np.int32)
+        return rep
+
+    def encode(self, demonstration: Demonstration) -> Representation:
+        return self.encode_images(demonstration.initial.image, demonstration.final.image)
+
+    # -- similarity -------------------------------------------------------------------------
+    def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
+        """One index per level. The cases are read once (so ``case_reprs`` may load them
+        lazily) and the levels built one after the other, each level's features dropped once
+        its index is built, so only one level's postings are sorted at a time.
+
+        A sampled index (``sampling``) keeps, as each case is read, only the features the
+        index may keep: those in the rare sample and those that may be frequent (in at least
+        half ``dense_fraction`` of ``CANDIDATE_CASES`` evenly spaced cases read first), so the
+        build holds a fraction of the features, not all of them (at 10,000 cases, gigabytes).
+        ``build_index`` then decides exactly on what it got; a frequent feature missed by the
+        first look (which a binomial bound makes vanishingly rare) is simply not kept, on both
+        sides, like any feature outside the sample."""
+        levels = len(self.sizes())
+        large = self.sampling(len(case_reprs))
+        candidates = self._frequent_candidates(case_reprs, levels) if large else None
+        hashes: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        counts: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        for r in case_reprs:
+            for lv in range(levels):
+                h, c = r[f"L{lv}/hash"], r[f"L{lv}/count"]
+                if candidates is not None:
+                    keep = sampled(h, self.sample) | (candidates[lv].lookup(h) >= 0)
+                    h, c = h[keep], c[keep]
+                hashes[lv].append(h)
+                counts[lv].append(c)
+        out = []
+        for lv in range(levels):
+            out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience,
+                                   self.sample if large else 1.0,
+                                   self.dense_sample if large else 1.0))
+            hashes[lv] = counts[lv] = []
+        return out
+
+    def _frequent_candidates(self, case_reprs: Sequence[Representation], levels: int) -> list[HashTable]:
+        """Per level, the features in at least half ``dense_fraction`` of an evenly spaced
+        sample of ``CANDIDATE_CASES`` cases."""
+        n = len(case_reprs)
+        picks = range(0, n, max(1, n // CANDIDATE_CASES))
+        seen: list[list[np.ndarray]] = [[] for _ in range(levels)]
+        for i in picks:
+            r = case_reprs[i]
+            for lv in range(levels):
+                seen[lv].append(r[f"L{lv}/hash"])
+        floor = max(2, math.ceil(self.dense_fraction / 2 * len(picks)))
+        out = []
+        for lv in range(levels):
+            h, df = np.unique(np.concatenate(seen[lv]), return_counts=True)
+            out.append(HashTable.build(h[df >= floor]))
+            seen[lv] = []
+        return out
+
+    def shortlisting(self, n_cases: int) -> bool:
+        """Whether a query against ``n_cases`` cases counts the frequent features of the
+        finest ``shortlist_levels`` levels on a shortlist only (``level_similarities``): above
+        ``sample_min_cases`` and 10 x ``shortlist`` cases (gathering the shortlist's columns
+        only pays when it is a small part of the index: at 2,500 cases it did not)."""
+        return n_cases > max(self.sample_min_cases, 10 * self.shortlist) and self.shortlist > 0 \
+            and self.shortlist_levels > 0
+
+    def _ratio(self, inter: np.ndarray, fx: float, fy: np.ndarray) -> np.ndarray:
+        denom = inter + self.alpha * (fx - inter) + self.beta * (fy - inter)
+        return np.divide(inter, denom, out=np.zeros_like(inter), where=denom > 0)
+
+    def _combine(self, per_level: np.ndarray) -> np.ndarray:
+        return per_level.sum(axis=0) if self.combine_levels == "sum" else per_level.max(axis=0)
+
+    def level_similarities(self, target: Representation, index: list[FractalIndex]) -> np.ndarray:
+        """Tversky ratio-model similarity per level: (levels, n_cases).
+
+        Above ``sample_min_cases`` and 10 x ``shortlist`` cases (``shortlisting``), the finest
+        ``shortlist_levels`` levels first leave out their frequent features' share of f(X & Y)
+        (the dense tier, most of a query's work at 10,000 cases), which gives every case a lower
+        bound of its similarity (the ratio grows with f(X & Y)); the ``shortlist`` cases with
+        the highest bound then get that share counted, so their similarity is exact, and every
+        other case keeps its bound, which is at most the lowest shortlisted one's.
+        docs/scaling.md measures how often the exact top case is on the shortlist."""
+        n = len(index[0].sizes) if index else 0
+        out = np.zeros((len(index), n))
+        fine = range(len(index) - self.shortlist_levels, len(index)) if self.shortlisting(n) \
+            else range(0)
+        feats: dict[int, TargetFeatures] = {}
+        inter = np.zeros((len(index), n))
+        for level, idx in enumerate(index):
+            h, c = target[f"L{level}/hash"], target[f"L{level}/count"]
+            if len(h) == 0:
+                continue
+            t = feats[level] = target_features(idx, h, c)
+            inter[level] = rare_part(idx, t)
+            if level not in fine:
+                inter[level] += frequent_part(idx, t)
+            out[level] = self._ratio(inter[level], t.fx, idx.sizes)
+        if len(fine) and n:
+            bound = self._combine(out)
+            cases = np.sort(np.argpartition(-bound, self.shortlist - 1)[:self.shortlist])
+            for level in fine:
+                if level in feats:
+                    exact = inter[level][cases] + frequent_part(index[level], feats[level], cases)
+                    out[level][cases] = self._ratio(exact, feats[level].fx, index[level].sizes[cases])
+        return out
+
+    def similarity(self, target_repr: Representation, prepared: list[FractalIndex]) -> np.ndarray:
+        return self._combine(self.level_similarities(target_repr, prepared))
+
+    # -- explanation ------------------------------------------------------------------------
+    def changed_codes(self, rep: Representation, demonstration: Demonstration, level: int,
+                      threshold: float = 12.0) -> tuple[np.ndarray, np.ndarray]:
+        """(codes, their K+C+T feature hashes) of the changed region at ``level``: the grid blocks
+        whose mean absolute difference between S_i and S_f (prepared and registered as ``encode``
+        does) exceeds ``threshold`` grey levels."""
+        b = self.sizes()[level]
+        a, f = self.registered(demonstration.initial.image, demonstration.final.image)
+        diff = np.abs(a - f).mean(axis=0)
+        ny, nx = diff.shape[0] // b, diff.shape[1] // b
+        block_diff = diff[: ny * b, : nx * b].reshape(ny, b, nx, b).mean(axis=(1, 3)).ravel()
+        codes = rep[f"L{level}/codes"][block_diff > threshold]      # codes are in grid order
+        return codes, code_features(codes, b, [("K", "C", "T")], self.shift_step, self.position_step)
+
+    def explain(self, target_repr: Representation, case_repr: Representation,
+                target: Demonstration, case: Case, level: int | None = None) -> list[Figure]:
+        """The codes of the changed region that target and case share: per side, arrows from the
+        source block of S_i to its block of S_f for every block that changed between the states;
+        those whose transformation (transform K, colour shift C, translation T) the other side's
+        changed region also has are drawn thick in orange, the rest thin in grey (Fig. 3d)."""
+        level = min(1, len(self.sizes()) - 1) if level is None else level   # 30 px: readable
+        b = self.sizes()[level]
+        t_codes, t_feat = self.changed_codes(target_repr, target, level)
+        c_codes, c_feat = self.changed_codes(case_repr, case, level)
+        shared = {"target": np.isin(t_feat, c_feat), "case": np.isin(c_feat, t_feat)}
+        panels, counts = [], {}
+        for who, codes, demo, key in (("target", t_codes, target, "target"),
+                                      (f"case {case.id}", c_codes, case, "case")):
+            img = as_bgr(demo.initial.image, self.working_size)
+            mask = shared[key]
+            order = np.argsort(mask, kind="stable")             # shared arrows drawn last, on top
+            src, dst = codes[order, 0:2] + b / 2, codes[order, 2:4] + b / 2
+            plain = draw_arrows(img, src[~mask[order]], dst[~mask[order]],
+                                [(170, 170, 170)] * int((~mask).sum()), None)
+            panel = draw_arrows(plain, src[mask[order]], dst[mask[order]],
+                                [(0, 120, 255)] * int(mask.sum()),
+                                f"{who}: {int(mask.sum())} of {len(codes)} changing codes shared",
+                                None if len(codes) else "no block changed", thickness=2)
+            panels.append(panel)
+            counts[f"{key}_codes"] = int(len(codes))
+            counts[f"{key}_shared"] = int(mask.sum())
+        return [Figure(f"{self.name}.png", side_by_side(*panels),
+                       f"Fractal codes of the changed region at level {level} ({b} px blocks): "
+                       "arrows from a source block of S_i to its best block of S_f; thick orange: "
+                       "the other side has a code of the same transformation (transform, colour "
+                       "shift and translation), thin grey: it has not.", counts)]
+
+
