@@ -27,10 +27,9 @@ import numpy as np
 
 from cbr.case import Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Layout, Representation
-from strategies.fractal import register_translation
-from strategies.registration import camera_motion, flow_similarity
-from strategies.sift import extract, make_sift, match_pair, nearest_collapse, verify
-from strategies.sift_matching import SiftMatchingStrategy
+from strategies.registration import camera_motion, flow_similarity, register_translation
+from strategies.sift import (SiftSettings, extract, match_pair, nearest_collapse, state_features,
+                             stored_state_settings, verify)
 
 SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
            "change_area", "change_blobs", "border_change", "outside_change",
@@ -59,6 +58,10 @@ class SignalExtractor:
                 "ratio": self.ratio, "diff_threshold": self.diff_threshold,
                 "min_region": self.min_region}
 
+    def sift_settings(self) -> SiftSettings:
+        """The settings of the SIFT features the signals are computed from."""
+        return SiftSettings((int(self.working_size[0]), int(self.working_size[1])), self.nfeatures)
+
     def layout(self) -> Layout:
         return {"values": Field("float64", (len(SIGNALS),))}
 
@@ -70,7 +73,7 @@ class SignalExtractor:
         if self.feature_source is not None:
             fi, ff = self.feature_source(demonstration)
         else:
-            sift = make_sift(self.nfeatures, 3, 0.04, 10.0, 1.6)
+            sift = self.sift_settings().sift()         # OpenCV's defaults (strategies/sift.py)
             fi = extract(sift, demonstration.initial.image, size)
             ff = extract(sift, demonstration.final.image, size)
         qi, bj = match_pair(fi, ff, "ratio", self.ratio, 8.0, 4)
@@ -129,20 +132,16 @@ class SignalExtractor:
 
 
 def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor:
-    """The signal extractor, fed the SIFT features a configured SIFT-matching strategy already
-    cached when its SIFT settings are the extractor's (same features, extracted once)."""
+    """The signal extractor, fed the SIFT features a configured strategy already cached when it
+    stores them with the extractor's settings (strategies/sift.py: same features, extracted
+    once)."""
     extractor = extractor or SignalExtractor()
-    for name, sm in memory.strategies.items():
-        same = isinstance(sm, SiftMatchingStrategy) and \
-            list(sm.working_size) == list(extractor.working_size) and \
-            (sm.nfeatures, sm.n_octave_layers, sm.contrast_threshold, sm.edge_threshold, sm.sigma) == \
-            (extractor.nfeatures, 3, 0.04, 10.0, 1.6) and \
-            (getattr(sm, "normalise", "none"), getattr(sm, "prefilter", 0.0)) == ("none", 0.0)
-        if same:
+    wanted = extractor.sift_settings()
+    for name, strategy in memory.strategies.items():
+        if stored_state_settings(strategy) == wanted:
             def features(demonstration: Demonstration, name: str = name):
                 rep = memory.encode(demonstration, name)
-                return (SiftMatchingStrategy.state_features(rep, "initial"),
-                        SiftMatchingStrategy.state_features(rep, "final"))
+                return state_features(rep, "initial"), state_features(rep, "final")
 
             extractor.feature_source = features
             break

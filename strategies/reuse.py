@@ -24,7 +24,8 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Reuse
 from cbr.registry import check_params, ranged
-from strategies.sift import extract, make_sift, match_pair
+from strategies.sift import (CONTRAST_THRESHOLD, EDGE_THRESHOLD, N_OCTAVE_LAYERS, SIGMA, extract,
+                             make_sift, match_pair)
 
 IDENTITY = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 TOLERANCE = 2.0   # px a mapped point may fall outside the target image
@@ -60,7 +61,8 @@ class SiftSimilarityReuse:
         shrink = min(1.0, self.max_side / max(img.shape[:2]))
         size = None if shrink == 1.0 else (max(1, round(img.shape[1] * shrink)),
                                            max(1, round(img.shape[0] * shrink)))
-        f = extract(make_sift(self.nfeatures, 3, 0.04, 10.0, 1.6), img, size)
+        sift = make_sift(self.nfeatures, N_OCTAVE_LAYERS, CONTRAST_THRESHOLD, EDGE_THRESHOLD, SIGMA)
+        f = extract(sift, img, size)
         if shrink != 1.0:
             back = np.array([img.shape[1] / size[0], img.shape[0] / size[1]], np.float32)
             f = type(f)(f.points * back, f.descriptors)

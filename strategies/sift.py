@@ -1,5 +1,11 @@
 """The shared SIFT layer: extraction at a working size, and one matcher for every SIFT strategy.
 
+Also shared: OpenCV's SIFT defaults as named constants (``N_OCTAVE_LAYERS``,
+``CONTRAST_THRESHOLD``, ``EDGE_THRESHOLD``, ``SIGMA``), ``SiftSettings`` (what decides the features
+an image gives), ``SiftParamsMixin`` (the SIFT strategies' common parameters), and the layout of
+a representation that holds each state's features (``STATES``, ``state_features``), through
+which the meta-selector reuses features a strategy cached (``stored_state_settings``).
+
 Matcher modes (each a subset of the one before, by construction):
 
 - ``paper``: brute-force nearest neighbours with a cross-check (i and j are each other's nearest
@@ -19,16 +25,22 @@ against thousands of cached cases is a few matrix products, not a loop over pair
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Any, ClassVar, Mapping, Sequence
 
 import cv2
 import numpy as np
 
 from cbr.case import to_grey, to_working_size
+from cbr.registry import choice, ranged
+from strategies.photometric import NORMALISE
 from strategies.photometric import normalise as normalise_image
 from strategies.photometric import prefilter as prefilter_image
 
 MODES = ("paper", "ratio", "verified")
+#: OpenCV's SIFT defaults (``cv2.SIFT_create``): the SIFT strategies' parameter defaults, and the
+#: settings of the reuse step and of the meta-selector's signals
+N_OCTAVE_LAYERS, CONTRAST_THRESHOLD, EDGE_THRESHOLD, SIGMA = 3, 0.04, 10.0, 1.6
+STATES = ("initial", "final")   # a demonstration's two images, in representation keys
 _CHUNK = 1 << 19  # distance-matrix entries per chunk: 2 MB of float32 stay in cache between the
                   # product and the reductions (at 300 queries 1 << 23, 32 MB, took 1.8 x as long)
 
@@ -68,6 +80,83 @@ def extract(sift: cv2.SIFT, img: np.ndarray, working_size: Sequence[int] | None,
         return SiftFeatures(np.zeros((0, 2), np.float32), np.zeros((0, 128), np.uint8))
     pts = np.array([kp.pt for kp in kps], dtype=np.float32)
     return SiftFeatures(pts, np.clip(np.rint(desc), 0, 255).astype(np.uint8))
+
+
+@dataclass(frozen=True)
+class SiftSettings:
+    """What decides the features ``extract`` finds in an image: equal settings, equal features."""
+
+    working_size: tuple[int, int]
+    nfeatures: int
+    n_octave_layers: int = N_OCTAVE_LAYERS
+    contrast_threshold: float = CONTRAST_THRESHOLD
+    edge_threshold: float = EDGE_THRESHOLD
+    sigma: float = SIGMA
+    normalise: str = "none"
+    prefilter: float = 0.0
+
+    def sift(self) -> cv2.SIFT:
+        return make_sift(self.nfeatures, self.n_octave_layers, self.contrast_threshold,
+                         self.edge_threshold, self.sigma)
+
+    def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
+        return extract(self.sift(), img, self.working_size, blur, self.normalise, self.prefilter)
+
+
+def state_features(rep: Mapping[str, np.ndarray], state: str) -> SiftFeatures:
+    """The features of one state (``STATES``) that a representation holds under
+    ``<state>/points`` and ``<state>/descriptors``."""
+    return SiftFeatures(rep[f"{state}/points"], rep[f"{state}/descriptors"])
+
+
+@dataclass
+class SiftParamsMixin:
+    """The parameters every SIFT strategy shares (docs/sift.md): extraction, matcher, camera
+    robustness; and the extraction and matching they imply."""
+
+    #: whether ``encode`` stores each state's features extracted by ``sift_settings()`` at blur
+    #: 1 in the ``state_features`` layout, so that another encoder may read them from the cache
+    stores_state_features: ClassVar[bool] = False
+
+    working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
+    nfeatures: int = ranged(400, 0, 100000)
+    n_octave_layers: int = ranged(N_OCTAVE_LAYERS, 1, 8)
+    contrast_threshold: float = ranged(CONTRAST_THRESHOLD, 0.0, 1.0)
+    edge_threshold: float = ranged(EDGE_THRESHOLD, 1.0, 1000.0)
+    sigma: float = ranged(SIGMA, 0.1, 10.0)
+    matcher: str = choice("ratio", MODES)
+    ratio: float = ranged(0.8, 0.01, 1.0)
+    ransac_threshold: float = ranged(8.0, 0.1, 1000.0)
+    min_verify: int = ranged(4, 2, 1000)
+    #: camera robustness (strategies/photometric.py, docs/camera.md): intensity normalisation and
+    #: a Gaussian pre-filter (sigma px at the working size) before SIFT, library and target alike
+    normalise: str = choice("none", NORMALISE)
+    prefilter: float = ranged(0.0, 0.0, 8.0)
+
+    def sift_settings(self) -> SiftSettings:
+        return SiftSettings((int(self.working_size[0]), int(self.working_size[1])), self.nfeatures,
+                            self.n_octave_layers, self.contrast_threshold, self.edge_threshold,
+                            self.sigma, self.normalise, self.prefilter)
+
+    def memory_estimate(self) -> int:
+        """Bytes of OpenCV's SIFT scale space of one image: the image doubled, then per octave
+        n_octave_layers + 3 Gaussian and + 2 difference images of float32 (4/3 over octaves)."""
+        w, h = (int(v) for v in self.working_size)
+        return int(4 * (2 * w) * (2 * h) * (2 * self.n_octave_layers + 5) * 4 / 3)
+
+    def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
+        return self.sift_settings().features(img, blur)
+
+    def match(self, a: SiftFeatures, b: SiftFeatures) -> tuple[np.ndarray, np.ndarray]:
+        return match_pair(a, b, self.matcher, self.ratio, self.ransac_threshold, self.min_verify)
+
+
+def stored_state_settings(encoder: Any) -> SiftSettings | None:
+    """The settings of the state features that ``encoder``'s representations hold
+    (``state_features`` reads them), or None if they hold none."""
+    if isinstance(encoder, SiftParamsMixin) and encoder.stores_state_features:
+        return encoder.sift_settings()
+    return None
 
 
 @dataclass

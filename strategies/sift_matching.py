@@ -30,11 +30,9 @@ from cbr.errors import ConfigError
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import as_bgr, draw_matches
-from strategies.photometric import NORMALISE
-from strategies.sift import (MODES, SiftFeatures, extract, make_sift, match_pair,
-                             match_segments, verify)
+from strategies.sift import (STATES, SiftFeatures, SiftParamsMixin, match_segments, state_features,
+                             verify)
 
-STATES = ("initial", "final")
 log = logging.getLogger(__name__)
 
 
@@ -156,40 +154,6 @@ def have_faiss() -> bool:
 
 
 @dataclass
-class SiftParamsMixin:
-    working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
-    nfeatures: int = ranged(400, 0, 100000)
-    n_octave_layers: int = ranged(3, 1, 8)
-    contrast_threshold: float = ranged(0.04, 0.0, 1.0)
-    edge_threshold: float = ranged(10.0, 1.0, 1000.0)
-    sigma: float = ranged(1.6, 0.1, 10.0)
-    matcher: str = choice("ratio", MODES)
-    ratio: float = ranged(0.8, 0.01, 1.0)
-    ransac_threshold: float = ranged(8.0, 0.1, 1000.0)
-    min_verify: int = ranged(4, 2, 1000)
-    #: camera robustness (strategies/photometric.py, docs/camera.md): intensity normalisation and
-    #: a Gaussian pre-filter (sigma px at the working size) before SIFT, library and target alike
-    normalise: str = choice("none", NORMALISE)
-    prefilter: float = ranged(0.0, 0.0, 8.0)
-
-    def _sift(self):
-        return make_sift(self.nfeatures, self.n_octave_layers, self.contrast_threshold,
-                         self.edge_threshold, self.sigma)
-
-    def memory_estimate(self) -> int:
-        """Bytes of OpenCV's SIFT scale space of one image: the image doubled, then per octave
-        n_octave_layers + 3 Gaussian and + 2 difference images of float32 (4/3 over octaves)."""
-        w, h = (int(v) for v in self.working_size)
-        return int(4 * (2 * w) * (2 * h) * (2 * self.n_octave_layers + 5) * 4 / 3)
-
-    def features(self, img: np.ndarray, blur: int = 1) -> SiftFeatures:
-        return extract(self._sift(), img, self.working_size, blur, self.normalise, self.prefilter)
-
-    def match(self, a: SiftFeatures, b: SiftFeatures) -> tuple[np.ndarray, np.ndarray]:
-        return match_pair(a, b, self.matcher, self.ratio, self.ransac_threshold, self.min_verify)
-
-
-@dataclass
 class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     """SIFT feature matching; every field is a YAML parameter (docs/sift.md)."""
 
@@ -199,6 +163,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
                                                "score", "shortlist", "ann_min_cases", "ann_neighbours",
                                                "ann_lists", "ann_probe", "ann_code_bytes")
     prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
+    stores_state_features: ClassVar[bool] = True   # its representation: each state's features
     score: str = choice("normalised", ("count", "normalised"))
     shortlist: int = ranged(150, 0, 100000)
     ann_min_cases: int = ranged(500, 0, 10**9)
@@ -238,7 +203,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
 
     @staticmethod
     def state_features(rep: Representation, state: str) -> SiftFeatures:
-        return SiftFeatures(rep[f"{state}/points"], rep[f"{state}/descriptors"])
+        return state_features(rep, state)
 
     def prepare(self, case_reprs: Sequence[Representation]) -> dict[str, SiftIndex]:
         """Per state, every case's descriptors concatenated; with the shortlist in use, also the

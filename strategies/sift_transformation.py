@@ -28,8 +28,7 @@ from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
-from strategies.sift import nearest_collapse
-from strategies.sift_matching import SiftParamsMixin
+from strategies.sift import SiftParamsMixin, nearest_collapse
 
 _CHUNK = 1 << 22
 
