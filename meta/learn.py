@@ -13,7 +13,7 @@ import numpy as np
 
 from cbr.errors import ConfigError
 from meta.ranking import RankingTable
-from meta.selectors import LearnedSelector, learned_features, logit
+from meta.model import LearnedSelector, learned_features, logit
 
 
 MIN_TRAINING = 4   # outcomes a selector is fitted on, at least
