@@ -5,12 +5,13 @@ The promise checked for every one: a valid result with exit status 0 (or the API
 line with exit status 2 (a ``VCBRError`` from the API); never a traceback (an exception other than
 ``VCBRError``, or the CLI's internal-error status 70), never a hang (``TIMEOUT`` s), never NaN or
 Inf printed with status 0, never garbage accepted (status 0 where the input must be refused),
-never a wrong answer from a damaged cache, and never a changed manifest, feedback log or new file
-in the library after a refusal.
+never a wrong answer from a damaged cache, never a changed manifest, feedback log or new file in
+the library after a refusal, and never a refusal that does not say what its input calls for
+(each refused input names, as ``says``, a pattern its one line must match).
 
 ``python -m tests.hostile`` prints the counts table of docs/reliability.md (``--json``: every
-case's outcome); tests/test_hostile.py runs it under an address-space limit and asserts that no
-case fails.
+case's outcome, expectation and error line); tests/test_hostile.py runs it under an
+address-space limit and checks every input against its own expectation.
 """
 
 from __future__ import annotations
@@ -46,7 +47,8 @@ from tests.conftest import TOY_CONFIG, scene, write_library
 
 TIMEOUT = 60                       # seconds before a case counts as a hang
 PROGRESS = re.compile(r"\d+%\|.*\|")    # a tqdm progress bar, not a message
-FAILURES = ("traceback", "hang", "nan", "accepted", "wrong", "changed", "multiline", "refused-valid")
+FAILURES = ("traceback", "hang", "nan", "accepted", "wrong", "changed", "multiline", "refused-valid",
+            "unclear")
 
 
 @dataclass
@@ -67,6 +69,7 @@ class Hostile:
     ok_codes: tuple[int, ...] = (0,)
     setup: Callable[[Path, Path], Any] | None = None   # makes the input, before the snapshot
     writes: bool = False           # a valid result may add cases (never change what was there)
+    says: str | None = None        # a regex the one line of a refusal must match: the expected error
 
 
 class Hang(Exception):
@@ -133,17 +136,26 @@ def _changed(h: Hostile, ok: bool, before: dict[str, str], after: dict[str, str]
     return any(after.get(k) != v for k, v in before.items() if k != "cases.yaml")
 
 
+def error_lines(res: Result) -> list[str]:
+    """The lines of stderr that are not warnings or progress bars: a refusal's one line."""
+    return [line for line in res.err.splitlines()
+            if line.strip() and "WARNING" not in line and not PROGRESS.search(line)]
+
+
 def classify(h: Hostile, res: Result | None, error: str, changed: bool) -> str:
     if res is None:
         return error
-    err_lines = [line for line in res.err.splitlines()
-                 if line.strip() and "WARNING" not in line and not PROGRESS.search(line)]
+    err_lines = error_lines(res)
     if res.code == 2:
         if len(err_lines) != 1 or "error" not in err_lines[0]:
             return "multiline"
         if changed:
             return "changed"
-        return "refused-valid" if h.expect == "ok" else "refused"
+        if h.expect == "ok":
+            return "refused-valid"
+        if h.says is not None and not re.search(h.says, err_lines[0]):
+            return "unclear"
+        return "refused"
     if res.code in h.ok_codes:
         if _non_finite(res.out) or not _finite_value(res.value):
             return "nan"
@@ -184,12 +196,14 @@ def run_case(h: Hostile, template: Path, scratch: Path) -> dict[str, Any]:
     changed = lib.exists() and _changed(h, ok, before, _precious(lib))
     outcome = classify(h, res, error, changed)
     if res is not None and not detail:
-        detail = (res.err.strip().splitlines() or [""])[-1][:200]
+        lines = error_lines(res) if res.code == 2 else []
+        detail = (lines if len(lines) == 1 else res.err.strip().splitlines() or [""])[-1][:300]
     for child in tmp.iterdir():   # restore permissions a case took away, then clean up
         with contextlib.suppress(OSError):
             os.chmod(child, 0o755)
     shutil.rmtree(tmp, ignore_errors=True)
-    return {"kind": h.kind, "name": h.name, "outcome": outcome, "detail": detail,
+    return {"kind": h.kind, "name": h.name, "expect": h.expect, "says": h.says, "outcome": outcome,
+            "code": None if res is None else res.code, "changed": changed, "detail": detail,
             "seconds": round(seconds, 3)}
 
 
@@ -324,7 +338,9 @@ BAD_CONFIG_DOCS: dict[str, Any] = {
     "single strategy not configured": {"strategies": {"test-histogram": {}},
                                        "combine": {"method": "single", "strategy": "fractal"}},
     "selector power NaN": {"strategies": {"test-histogram": {}}, "combine": {"method": "selector"},
-                           "selector": {"kind": "rules", "power": float("nan")}},
+                           "selector": {"kind": "learned", "model": "m.json", "power": float("nan")}},
+    "selector power for rules": {"strategies": {"test-histogram": {}}, "combine": {"method": "selector"},
+                                 "selector": {"kind": "rules", "power": 2}},
     "selector power 0": {"strategies": {"test-histogram": {}},
                          "selector": {"kind": "learned", "model": "m.json", "power": 0}},
     "selector power 1e9": {"strategies": {"test-histogram": {}},
@@ -362,7 +378,47 @@ BAD_CONFIG_DOCS: dict[str, Any] = {
     "unknown top-level key": {"strategies": {"test-histogram": {}}, "combin": {}},
     "a list": [1, 2],
     "a number": 3,
-    "bins 0 (third-party, no range)": {"strategies": {"test-histogram": {"bins": float("nan")}}},
+    "bins NaN (third-party, no range)": {"strategies": {"test-histogram": {"bins": float("nan")}}},
+}
+
+# What the one line of each refusal must say (a regex): the key, the value and what is wrong.
+CONFIG_SAYS: dict[str, str] = {
+    "combine weight NaN": r"combine\.weights\.fractal must be a finite number >= 0, not nan",
+    "combine weight Inf": r"combine\.weights\.fractal must be a finite number >= 0, not inf",
+    "combine weight -1": r"combine\.weights\.test-histogram must be a finite number >= 0, not -1",
+    "combine weight text": r"combine\.weights\.test-histogram must be a finite number >= 0, not 'a'",
+    "combine weights all 0": r"combine\.weights are all 0",
+    "combine weights a list": r"combine\.weights must map strategy names to numbers",
+    "rrf_k 0": r"combine\.rrf_k must be a finite number > 0, not 0",
+    "rrf_k NaN": r"combine\.rrf_k must be a finite number > 0, not nan",
+    "combine method unknown": r"combine\.method 'vote' is unknown; valid: .*weighted",
+    "normalise unknown": r"combine\.normalise 'l2' is unknown; valid: minmax, rank, zscore",
+    "single strategy not configured": r"combine\.strategy 'fractal' is not configured",
+    "selector power NaN": r"selector\.power must be a number in \(0, 64\], not nan",
+    "selector power for rules": r"selector: unknown key\(s\) \['power'\]",
+    "selector power 0": r"selector\.power must be a number in \(0, 64\], not 0",
+    "selector power 1e9": r"selector\.power must be a number in \(0, 64\]",
+    "selector kind unknown": r"unknown selector kind 'oracle'; valid: learned, rules",
+    "rule weight NaN": r"selector\.rules\[0\]\.weights\.test-histogram must be a finite number >= 0, not nan",
+    "rule weight text": r"selector\.rules\[0\]\.weights\.test-histogram must be a finite number >= 0, not 'a'",
+    "rule bound NaN": r"selector\.rules\[0\]\.when\.collapse must be \[low, high\] of finite numbers",
+    "rule weights a list": r"selector\.default\.weights must map strategy names to numbers",
+    "model file missing": r"selector model not found: .*none\.json",
+    "reuse method unknown": r"unknown reuse method 'affine'; valid: sift-similarity",
+    "reuse min_inliers 0": r"reuse method sift-similarity: parameter 'min_inliers' = 0 is outside",
+    "reuse scale_range [2, 3]": r"parameter 'scale_range' must be \[low, high\] with low <= 1 <= high",
+    "reuse scale_range NaN": r"parameter 'scale_range' = \[nan, 2\] is outside",
+    "reuse scale_range [0, 1]": r"parameter 'scale_range' = \[0, 1\] is outside",
+    "reuse ratio 5": r"parameter 'ratio' = 5\.0 is outside",
+    "reuse max_side 0": r"parameter 'max_side' = 0 is outside",
+    "strategies empty": r"'strategies' must map at least one strategy name .*valid names: .*fractal",
+    "strategies a list": r"'strategies' must map at least one strategy name",
+    "strategy params a list": r"strategies\.fractal: parameters must be a mapping",
+    "strategy name an int": r"unknown strategy 1; valid: .*fractal",
+    "unknown top-level key": r"unknown key\(s\) \['combin'\]; valid: .*combine",
+    "a list": r"a config must be a mapping",
+    "a number": r"a config must be a mapping",
+    "bins NaN (third-party, no range)": r"strategy test-histogram: parameter 'bins' must be an integer, not nan",
 }
 
 BAD_CONFIG_TEXTS: dict[str, bytes] = {
@@ -377,6 +433,25 @@ BAD_CONFIG_TEXTS: dict[str, bytes] = {
     "billion laughs": b"a: &a [x, x, x, x, x, x, x, x, x]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
                       b"c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c]\n"
                       b"strategies: {test-histogram: {}}\n",
+}
+CONFIG_TEXT_SAYS: dict[str, str] = {
+    "not UTF-8": r"bad\.yaml: not UTF-8 text",
+    "not YAML": r"bad\.yaml: not valid YAML",
+    "nested 100000 deep": r"bad\.yaml: nested too deeply",
+    "nested mappings 5000 deep": r"bad\.yaml: not valid YAML",
+    "empty": r"bad\.yaml: a config must be a mapping",
+    "binary junk": r"bad\.yaml: (a config must be a mapping|not valid YAML|not UTF-8)",
+    "a python tag": r"bad\.yaml: not valid YAML: could not determine a constructor for the tag .*python",
+    "2 MB": r"bad\.yaml: a config file of \d+ bytes is too large",
+    "billion laughs": r"bad\.yaml: unknown key\(s\) \['a', 'b', 'c', 'd'\]",
+}
+
+# Refusals whose line does not yet say what is wrong with the input (no key, or no reason): the
+# regex is what they say now. The test fails when one of them starts to say more (then move it
+# to the patterns above), so the list only shrinks.
+UNCLEAR: dict[str, str] = {
+    # strategies/fractal.py parses `features` before the parameter checks see it
+    "fractal.features = 5": r"strategy fractal: 'int' object is not iterable$",
 }
 
 VALID_EDGE_CONFIGS: dict[str, Any] = {
@@ -395,17 +470,21 @@ def config_cases() -> list[Hostile]:
         for key, values in params.items():
             for value in values:
                 doc = {"strategies": {strategy: {key: value}}}
-                cases.append(Hostile("config", f"{strategy}.{key} = {value!r}"[:80],
-                                     lambda lib, tmp, doc=doc: retrieve(lib, tmp, config=toy_config(tmp, doc))))
+                name = f"{strategy}.{key} = {value!r}"[:80]
+                says = UNCLEAR.get(name, rf"toy\.yaml: strategy {strategy}: (parameter '{key}'|these "
+                                         r"parameters need about [\d.]+ GiB of memory, more than the budget)")
+                cases.append(Hostile("config", name, lambda lib, tmp, doc=doc: retrieve(
+                    lib, tmp, config=toy_config(tmp, doc)), says=says))
     for name, doc in BAD_CONFIG_DOCS.items():
         cases.append(Hostile("config", name, lambda lib, tmp, doc=doc: retrieve(
-            lib, tmp, config=toy_config(tmp, doc))))
+            lib, tmp, config=toy_config(tmp, doc)), says=CONFIG_SAYS[name]))
     for name, text in BAD_CONFIG_TEXTS.items():
         def run(lib: Path, tmp: Path, text: bytes = text) -> Result:
             (tmp / "bad.yaml").write_bytes(text)
             return retrieve(lib, tmp, config=tmp / "bad.yaml")
-        cases.append(Hostile("config", f"file: {name}", run))
-    cases.append(Hostile("config", "file: a directory", lambda lib, tmp: retrieve(lib, tmp, config=tmp)))
+        cases.append(Hostile("config", f"file: {name}", run, says=CONFIG_TEXT_SAYS[name]))
+    cases.append(Hostile("config", "file: a directory", lambda lib, tmp: retrieve(lib, tmp, config=tmp),
+                         says=r"config file not found"))
     for name, doc in VALID_EDGE_CONFIGS.items():
         cases.append(Hostile("config", f"valid: {name}", lambda lib, tmp, doc=doc: retrieve(
             lib, tmp, config=toy_config(tmp, doc)), expect="ok", check=top_is_dark))
@@ -440,6 +519,33 @@ def manifest_cases() -> list[Hostile]:
         "unknown top-level key": lambda d: d.update(version=2),
         "name a list": lambda d: d.update(name=[1]),
     }
+    edit_says = {
+        "id missing": r"case #1: field 'id' must be a non-empty string",
+        "id empty": r"case #1: field 'id' must be a non-empty string",
+        "id an int": r"case #1: field 'id' must be a non-empty string",
+        "id duplicate": r"case dark/000: field 'id' is a duplicate",
+        "label missing": r"case dark/000: field 'label' is missing",
+        "label a list": r"case dark/000: field 'label' must be a non-empty string",
+        "initial absolute": r"field 'initial': path '/etc/passwd' must be relative to the library folder",
+        "initial outside": r"field 'initial': path '\.\./\.\./x\.png' leaves the library folder",
+        "initial missing file": r"field 'initial': image none\.png not found",
+        "initial a number": r"field 'initial': must be a relative path string",
+        "initial the folder": r"field 'initial': image \. not found",
+        "trajectory missing file": r"field 'trajectory': file none\.csv not found",
+        "objects a string": r"field 'objects' must be a list of strings",
+        "objects of numbers": r"field 'objects' must be a list of strings",
+        "group a list": r"field 'group' must be a string",
+        "object_features a list": r"field 'object_features' must be a mapping",
+        "parameters NaN": r"field 'parameters'\.speed: nan is not a finite number",
+        "metadata NaN": r"field 'weight': nan is not a finite number",
+        "metadata Inf": r"field 'weight': inf is not a finite number",
+        "metadata 100 deep": r"field 'deep': nested too deeply",
+        "metadata int key": r"field 'extra': key 1 must be a string",
+        "case a string": r"cases\.yaml: case #1 must be a mapping, not str",
+        "cases a mapping": r"cases\.yaml: 'cases' must be a list",
+        "unknown top-level key": r"cases\.yaml: unknown key\(s\) \['version'\]; valid: cases",
+        "name a list": r"cases\.yaml: 'name' must be a string",
+    }
     texts = {
         "not UTF-8": b"name: toy\ncases: []\n# \xff\xfe\n",
         "not YAML": b"cases: [",
@@ -454,6 +560,15 @@ def manifest_cases() -> list[Hostile]:
                                        b"  d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
                                        b"  e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\n"
                                        b"  f: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n"),
+    }
+    text_says = {
+        "not UTF-8": r"cases\.yaml: not UTF-8 text",
+        "not YAML": r"cases\.yaml: not valid YAML",
+        "a list": r"cases\.yaml: must be a mapping with 'name' and 'cases'",
+        "nested 100000 deep": r"cases\.yaml: (not valid YAML|nested too deeply)",
+        "nested mappings 5000 deep": r"cases\.yaml: (not valid YAML|nested too deeply)",
+        "binary junk": r"cases\.yaml: (not valid YAML|not UTF-8)",
+        "billion laughs in metadata": r"case a: field '\w': nested too deeply or too large",
     }
     cases = []
     def command(which: str) -> Callable[[Path, Path], Result]:
@@ -474,15 +589,18 @@ def manifest_cases() -> list[Hostile]:
     for name, edit in edits.items():
         for which in ("info", "retrieve", "retain"):
             cases.append(Hostile("manifest", f"{name} ({which})", command(which),
-                                 setup=lambda lib, tmp, edit=edit: edit_manifest(lib, edit)))
+                                 setup=lambda lib, tmp, edit=edit: edit_manifest(lib, edit),
+                                 says=edit_says[name]))
     for name, text in texts.items():
         for which in ("info", "retain"):
             cases.append(Hostile("manifest", f"file {name} ({which})", command(which),
-                                 setup=lambda lib, tmp, text=text: (lib / "cases.yaml").write_bytes(text)))
+                                 setup=lambda lib, tmp, text=text: (lib / "cases.yaml").write_bytes(text),
+                                 says=text_says[name]))
     for name, data in image_bytes().items():
         if name not in VALID_IMAGES:
             cases.append(Hostile("manifest", f"case image: {name}", command("info"), setup=lambda lib, tmp, data=data:
-                                 (lib / "dark" / "000" / "initial.png").write_bytes(data)))
+                                 (lib / "dark" / "000" / "initial.png").write_bytes(data),
+                                 says=r"case dark/000: field 'initial': .*" + IMAGE_SAYS[name]))
 
     def trajectory(text: str) -> Callable[[Path, Path], Any]:
         def setup(lib: Path, tmp: Path) -> None:
@@ -490,15 +608,23 @@ def manifest_cases() -> list[Hostile]:
             edit_manifest(lib, lambda d: d["cases"][0].update(trajectory="t.csv"))
         return setup
 
-    for name, text in {"NaN": "x,y\n1,2\nnan,3\n", "text": "x,y\na,b\n", "one column": "x\n1\n2\n",
-                       "empty": "", "header only": "x,y\n", "Inf": "x,y\n1,inf\n",
-                       "ragged": "x,y\n1,2\n3\n"}.items():
-        cases.append(Hostile("manifest", f"trajectory: {name}", command("info"), setup=trajectory(text)))
+    finite = r"holds NaN or infinite values"
+    header = r"must have a header and rows of x, y"
+    for name, (text, says) in {"NaN": ("x,y\n1,2\nnan,3\n", finite),
+                               "text": ("x,y\na,b\n", r"cannot read trajectory .*could not convert string 'a'"),
+                               "one column": ("x\n1\n2\n", header), "empty": ("", header),
+                               "header only": ("x,y\n", header), "Inf": ("x,y\n1,inf\n", finite),
+                               "ragged": ("x,y\n1,2\n3\n", r"cannot read trajectory .*number of columns changed")
+                               }.items():
+        cases.append(Hostile("manifest", f"trajectory: {name}", command("info"), setup=trajectory(text),
+                             says=r"case dark/000: field 'trajectory': .*" + says))
     empty = lambda lib, tmp: (lib / "cases.yaml").write_text("")  # noqa: E731
     one = lambda lib, tmp: edit_manifest(lib, lambda d: d.update(cases=d["cases"][:1]))  # noqa: E731
-    for which in ("retrieve", "evaluate", "meta fit"):
-        cases.append(Hostile("manifest", f"an empty manifest ({which})", command(which), setup=empty))
-    cases.append(Hostile("manifest", "one case (meta fit)", command("meta fit"), setup=one))
+    for which, says in (("retrieve", r"the case memory lib is empty"), ("evaluate", r"the library lib is empty"),
+                        ("meta fit", r"the library lib has 0 case\(s\); fitting the selector needs \d+ at least")):
+        cases.append(Hostile("manifest", f"an empty manifest ({which})", command(which), setup=empty, says=says))
+    cases.append(Hostile("manifest", "one case (meta fit)", command("meta fit"), setup=one,
+                         says=r"the library toy has 1 case\(s\); fitting the selector needs \d+ at least"))
     cases.append(Hostile("manifest", "one case (evaluate)", command("evaluate"), setup=one, expect="either"))
     return cases
 
@@ -512,6 +638,20 @@ def _nested(depth: int) -> Any:
 
 VALID_IMAGES = ("16-bit PNG", "grey PNG", "RGBA PNG", "WebP", "BMP bottom-up", "TIFF", "PPM",
                 "JPEG progressive")
+UNKNOWN_FORMAT = r"cannot decode image: \S+ \(not a PNG, JPEG, .* file whose header states its size"
+UNDECODABLE = r"cannot decode image: \S+$"
+TOO_LARGE = r"image \S+ is \d+ x \d+ px, more than the limit of 40000000 pixels"
+TOO_SMALL = r"image of \dx\d px is too small \(8 px at least\)"
+IMAGE_SAYS = {   # what the refusal of each invalid image of image_bytes() says
+    "zero bytes": UNKNOWN_FORMAT, "random bytes": UNKNOWN_FORMAT, "text": UNKNOWN_FORMAT,
+    "truncated PNG": UNDECODABLE, "truncated JPEG": UNDECODABLE, "PNG signature only": UNKNOWN_FORMAT,
+    "PNG header of 16000 x 16000, no data": TOO_LARGE,
+    "PNG of 16000 x 16000 zeros (a decompression bomb)": TOO_LARGE, "PNG of 20 x 5000000": TOO_LARGE,
+    "JPEG claiming 65000 x 65000": TOO_LARGE, "JPEG claiming 0 x 0": UNKNOWN_FORMAT,
+    "PNM claiming 100000 x 100000": TOO_LARGE, "BMP claiming 2^31 wide": TOO_LARGE,
+    "1 x 1 PNG": TOO_SMALL, "4 x 4 PNG": TOO_SMALL, "GIF claiming 65535 x 65535": TOO_LARGE,
+    "JPEG 2000": UNKNOWN_FORMAT, "PNG with a flipped bit in the data": UNDECODABLE,
+}
 
 
 def image_bytes() -> dict[str, bytes]:
@@ -561,7 +701,8 @@ def image_cases() -> list[Hostile]:
             return cli("retrieve", lib, "--initial", bad, "--final", sf, "--json",
                        "--config", toy_config(tmp))
         valid = name in VALID_IMAGES
-        cases.append(Hostile("image", f"target: {name}", run, expect="ok" if valid else "refused"))
+        says = None if valid else IMAGE_SAYS[name]
+        cases.append(Hostile("image", f"target: {name}", run, expect="ok" if valid else "refused", says=says))
 
         def run_retain(lib: Path, tmp: Path, data: bytes = data) -> Result:
             si, sf = target_files(tmp)
@@ -570,12 +711,13 @@ def image_cases() -> list[Hostile]:
             return cli("retain", lib, "--initial", si, "--final", bad, "--label", "x",
                        "--config", toy_config(tmp))
         cases.append(Hostile("image", f"retain: {name}", run_retain, expect="ok" if valid else "refused",
-                             writes=True))
+                             writes=True, says=says))
     cases.append(Hostile("image", "target: a directory", lambda lib, tmp: cli(
-        "retrieve", lib, "--initial", tmp, "--final", tmp, "--config", toy_config(tmp))))
+        "retrieve", lib, "--initial", tmp, "--final", tmp, "--config", toy_config(tmp)),
+        says=r"--initial: image not found: "))
     cases.append(Hostile("image", "target: a missing file", lambda lib, tmp: cli(
         "retrieve", lib, "--initial", tmp / "none.png", "--final", tmp / "none.png",
-        "--config", toy_config(tmp))))
+        "--config", toy_config(tmp)), says=r"--initial: image not found: \S+none\.png"))
     return cases
 
 
@@ -755,6 +897,23 @@ def model_cases() -> list[Hostile]:
         "empty": lambda: b"",
         "8 MB": lambda: b" " * (8 << 20) + b"{}",
     }
+    non_finite = r"the model file holds NaN, infinite or non-positive scale values; fit it again"
+    shape = r"the model file has arrays of the wrong shape"
+    broken = r"the model file is incomplete or corrupted \("
+    corrupt_json = r"not a selector model file \(corrupt JSON: "
+    checksum = r"the model file is corrupted \(checksum mismatch\)"
+    says = {
+        "a NaN coefficient, checksum valid": non_finite, "an Inf coefficient, checksum valid": non_finite,
+        "a NaN intercept, checksum valid": non_finite, "a zero scale, checksum valid": non_finite,
+        "a NaN mean, checksum valid": non_finite, "coefficients too short": shape,
+        "coefficients as text": broken, "intercept a list": shape, "models missing": broken + "KeyError",
+        "strategies a number": broken, "other features": r"the model was trained on other signals",
+        "output unknown": r"output must be weights or pick", "format unknown": r"not a visual-cbr selector "
+        r"model \(format 'x'\)", "checksum mismatch": checksum, "payload a list": checksum,
+        "a JSON list": broken, "not JSON": corrupt_json, "not UTF-8": corrupt_json,
+        "nested 100000 deep": corrupt_json + "nested too deeply", "empty": corrupt_json,
+        "8 MB": r"not a selector model file \(larger than \d+ bytes\)",
+    }
     cases = []
     for name, make in makers.items():
         def show(lib: Path, tmp: Path, make: Callable = make) -> Result:
@@ -766,8 +925,8 @@ def model_cases() -> list[Hostile]:
             cfg = toy_config(tmp, {"strategies": {"test-histogram": {}}, "combine": {"method": "selector"},
                                    "selector": {"kind": "learned", "model": "m.json"}})
             return retrieve(lib, tmp, config=cfg)
-        cases.append(Hostile("model", f"{name} (meta show)", show))
-        cases.append(Hostile("model", f"{name} (retrieve)", use))
+        cases.append(Hostile("model", f"{name} (meta show)", show, says=r"m\.json: " + says[name]))
+        cases.append(Hostile("model", f"{name} (retrieve)", use, says=r"m\.json: " + says[name]))
     return cases
 
 
@@ -815,39 +974,65 @@ def api_cases() -> list[Hostile]:
         "case of an unknown id": lambda m: m.case("nope"),
         "strategy not configured": lambda m: m.representations("fractal"),
     }
-    retain_calls: dict[str, tuple[Callable[[], Any], str]] = {
-        "np.float64 metadata": (new_case(metadata={"weight": np.float64(0.5), "n": np.int64(3)}), "ok"),
-        "numpy array metadata": (new_case(metadata={"v": np.arange(3)}), "ok"),
-        "NaN metadata": (new_case(metadata={"weight": float("nan")}), "refused"),
-        "np.float64 NaN metadata": (new_case(metadata={"weight": np.float64("nan")}), "refused"),
-        "object metadata": (new_case(metadata={"o": object()}), "refused"),
-        "metadata with an int key": (new_case(metadata={1: "a"}), "refused"),
-        "metadata with a reserved key": (new_case(metadata={"label": "other"}), "refused"),
-        "metadata 100 deep": (new_case(metadata={"d": _nested(100)}), "refused"),
-        "objects of ints": (new_case(objects=[1, 2]), "refused"),
-        "parameters with NaN": (new_case(parameters={"v": float("nan")}), "refused"),
-        "group a list": (new_case(group=["a"]), "refused"),
-        "id with slashes and dots": (new_case(id="../../etc/x"), "ok"),
-        "id of 5000 characters": (new_case(id="x" * 5000), "ok"),
-        "id empty": (new_case(id=""), "refused"),
-        "label empty": (new_case(label=""), "refused"),
-        "label an int": (new_case(label=3), "refused"),
-        "trajectory with NaN": (new_case(trajectory=np.array([[1.0, np.nan], [2, 3]])), "refused"),
-        "trajectory of shape (5,)": (new_case(trajectory=np.arange(5.0)), "refused"),
-        "trajectory of text": (new_case(trajectory=[["a", "b"]]), "refused"),
-        "trajectory with no rows": (new_case(trajectory=np.zeros((0, 2))), "refused"),
-        "image float32": (new_case(initial=np.zeros((50, 50, 3), np.float32)), "refused"),
-        "image 2 x 2": (new_case(initial=np.zeros((2, 2, 3), np.uint8)), "refused"),
-        "image of 5 channels": (new_case(initial=np.zeros((50, 50, 5), np.uint8)), "refused"),
-        "image a number": (new_case(initial=5), "refused"),
-        "image a missing path": (new_case(initial="/nonexistent/x.png"), "refused"),
-        "a duplicate id": (new_case(id="dark/000"), "refused"),
-        "not a Case": (lambda: "case", "refused"),
+    positive_k = r"k must be a positive integer, not "
+    call_says = {
+        "candidates=[]": r"candidates is empty", "candidates a string": r"candidates must be a list of case ids",
+        "candidates twice the same": r"candidates holds a case id twice",
+        "candidates unknown id": r"no case with id 'nope'", "candidates of ints": r"candidates must be a list of case ids",
+        "k=0": positive_k + "0", "k=True": positive_k + "True", "k=1.5": positive_k + "1.5", "k=-3": positive_k + "-3",
+        "target a string": r"a target must be a Demonstration, not str",
+        "target None": r"a target must be a Demonstration, not NoneType",
+        "reuse rank 0": r"rank 0 is not in the retrieval", "reuse without a reuse step": r"no 'reuse' section",
+        "revise without label": r"revise needs the true label or correct=True/False",
+        "revise label 3": r"a label must be a non-empty string", "revise correct 'yes'": r"correct must be True or False",
+        "revise retain_as a duplicate": r"case dark/000: field 'id' is a duplicate",
+        "revise retain_as without label": r"retaining a revised target needs its label",
+        "case of an unknown id": r"no case with id 'nope'",
+        "strategy not configured": r"strategy 'fractal' is not configured; configured: test-histogram",
+    }
+    # name: (the case to retain, None if it must be kept, else what its refusal says)
+    retain_calls: dict[str, tuple[Callable[[], Any], str | None]] = {
+        "np.float64 metadata": (new_case(metadata={"weight": np.float64(0.5), "n": np.int64(3)}), None),
+        "numpy array metadata": (new_case(metadata={"v": np.arange(3)}), None),
+        "NaN metadata": (new_case(metadata={"weight": float("nan")}), r"field 'weight': nan is not a finite number"),
+        "np.float64 NaN metadata": (new_case(metadata={"weight": np.float64("nan")}),
+                                    r"field 'weight': nan is not a finite number"),
+        "object metadata": (new_case(metadata={"o": object()}), r"field 'o': a object cannot be stored"),
+        "metadata with an int key": (new_case(metadata={1: "a"}), r"metadata key 1 must be a string"),
+        "metadata with a reserved key": (new_case(metadata={"label": "other"}),
+                                         r"metadata key 'label' is a reserved field"),
+        "metadata 100 deep": (new_case(metadata={"d": _nested(100)}), r"field 'd': nested too deeply"),
+        "objects of ints": (new_case(objects=[1, 2]), r"field 'objects' must be a list of strings"),
+        "parameters with NaN": (new_case(parameters={"v": float("nan")}),
+                                r"field 'parameters'\.v: nan is not a finite number"),
+        "group a list": (new_case(group=["a"]), r"field 'group' must be a string"),
+        "id with slashes and dots": (new_case(id="../../etc/x"), None),
+        "id of 5000 characters": (new_case(id="x" * 5000), None),
+        "id empty": (new_case(id=""), r"a case needs a non-empty string id"),
+        "label empty": (new_case(label=""), r"a case needs a non-empty string label"),
+        "label an int": (new_case(label=3), r"a case needs a non-empty string label"),
+        "trajectory with NaN": (new_case(trajectory=np.array([[1.0, np.nan], [2, 3]])),
+                                r"a trajectory must hold finite numbers"),
+        "trajectory of shape (5,)": (new_case(trajectory=np.arange(5.0)),
+                                     r"a trajectory must be an N x k array .*not \(5,\)"),
+        "trajectory of text": (new_case(trajectory=[["a", "b"]]), r"a trajectory must be an N x k array of numbers"),
+        "trajectory with no rows": (new_case(trajectory=np.zeros((0, 2))),
+                                    r"a trajectory must be an N x k array .*not \(0, 2\)"),
+        "image float32": (new_case(initial=np.zeros((50, 50, 3), np.float32)), r"image arrays must be uint8"),
+        "image 2 x 2": (new_case(initial=np.zeros((2, 2, 3), np.uint8)), TOO_SMALL),
+        "image of 5 channels": (new_case(initial=np.zeros((50, 50, 5), np.uint8)),
+                                r"image arrays must be HxW or HxWx3, not shape \(50, 50, 5\)"),
+        "image a number": (new_case(initial=5), r"an image must be a path or a numpy array, not int"),
+        "image a missing path": (new_case(initial="/nonexistent/x.png"), r"image not found: /nonexistent/x\.png"),
+        "a duplicate id": (new_case(id="dark/000"), r"case dark/000: field 'id' is a duplicate"),
+        "not a Case": (lambda: "case", r"retain needs a Case, not str"),
     }
     cases = []
     for name, call in retrieve_calls.items():
-        cases.append(Hostile("api", name, lambda lib, tmp, call=call: api(lambda: call(memory(lib)))))
-    for name, (make, expect) in retain_calls.items():
+        cases.append(Hostile("api", name, lambda lib, tmp, call=call: api(lambda: call(memory(lib))),
+                             says=call_says[name]))
+    for name, (make, says) in retain_calls.items():
+        expect = "ok" if says is None else "refused"
         def run(lib: Path, tmp: Path, make: Callable = make) -> Result:
             def go() -> Any:
                 m = memory(lib)
@@ -855,7 +1040,7 @@ def api_cases() -> list[Hostile]:
                 again = memory(lib)   # and the library still opens, with the case
                 return again.retrieve(target())
             return api(go)
-        cases.append(Hostile("api", f"retain: {name}", run, expect=expect, writes=True))
+        cases.append(Hostile("api", f"retain: {name}", run, expect=expect, writes=True, says=says))
 
     def read_only(lib: Path, tmp: Path) -> Result:
         writable = memory(lib)
@@ -871,9 +1056,10 @@ def api_cases() -> list[Hostile]:
 
     cases.append(Hostile("api", "read-only: retrieve writes nothing", read_only, expect="ok"))
     cases.append(Hostile("api", "read-only: retain", lambda lib, tmp: api(lambda: CaseMemory.open(
-        lib, config=toy, read_only=True).retain(new_case()()))))
+        lib, config=toy, read_only=True).retain(new_case()())), says=r"lib is opened read-only: cannot retain"))
     cases.append(Hostile("api", "read-only: revise", lambda lib, tmp: api(lambda: (lambda m: m.revise(
-        target(), m.retrieve(target()), label="dark"))(CaseMemory.open(lib, config=toy, read_only=True)))))
+        target(), m.retrieve(target()), label="dark"))(CaseMemory.open(lib, config=toy, read_only=True))),
+        says=r"lib is opened read-only: cannot revise"))
     return cases
 
 
@@ -939,7 +1125,48 @@ def cli_cases() -> list[Hostile]:
         "cache with no subcommand": ("cache",),
         "an unknown command": ("nonsense",),
     }
-    return [Hostile("cli", name, with_target(*argv)) for name, argv in lines.items()]
+    k = r"k must be a positive integer, not "
+    generate = r"participants must be 1\.\.999 and orientations 1\.\.3"
+    bench = r"bench: --cases must be 10\.\.35000 and --repeat 1\.\.100"
+    dask = r"cannot reach a Dask scheduler"
+    says = {
+        "retrieve -k 0": k + "0", "retrieve -k -1": k + "-1", "retrieve -k abc": r"argument -k: invalid int value: 'abc'",
+        "retrieve a missing library": r"library folder not found: \S*none$",
+        "retrieve a file as library": r"library folder not found: \S+si\.png$",
+        "retrieve without --final": r"the following arguments are required: --final",
+        "retrieve --config a folder": r"config file not found: ",
+        "retain a duplicate id": r"case dark/000: field 'id' is a duplicate",
+        "retain an empty label": r"a case needs a non-empty string label",
+        "retain an empty id": r"a case needs a non-empty string id",
+        "retain a missing trajectory": r"cannot read trajectory \S*none\.csv: .*No such file",
+        "retain a trajectory that is an image": r"cannot read trajectory \S+si\.png: .*utf-8",
+        "evaluate an unknown protocol": r"protocol not found: nope \(built-in: .*loo",
+        "evaluate an unknown strategy": r"--strategy 'nope' is not in the config; configured: test-histogram",
+        "evaluate an unknown field": r"no case of toy has the field 'nope'",
+        "evaluate --protocol and --same": r"give either --protocol or --label-field/--same/--differ, not both",
+        "explain an unknown case": r"no case with id 'nope'",
+        "meta show a missing model": r"selector model not found: \S*none\.json",
+        "meta fit an unknown protocol": r"protocol not found: nope",
+        "meta fit -o into a missing folder": r"-o: the folder of \S+m\.json does not exist",
+        "generate --participants 0": generate, "generate --participants 1000000": generate,
+        "generate --seed -1": r"seed must be an integer >= 0, not -1",
+        "generate --jitter nan": r"jitter is in pixels: 0\.\.10",
+        "generate --clutter inf": r"clutter is a share of states: 0\.\.1",
+        "generate --quality 1000": r"JPEG quality must be 10\.\.100",
+        "generate --skills nope": r"unknown skill 'nope'; valid: .*pouring",
+        "generate into the library": r"already holds a case library; choose an empty folder",
+        "bench --cases 0": bench, "bench --cases -5": bench, "bench --repeat 0": bench,
+        "encode --workers 0": r"--workers must be an integer from 1 to \d+ .*not 0",
+        "encode --limit -1": r"--limit must be a positive integer, not -1",
+        "encode --workers and --scheduler": r"argument --scheduler: not allowed with argument --workers",
+        "encode --scheduler without a port": r"--scheduler nonsense: " + dask,
+        "encode --scheduler unreachable": r"--scheduler tcp://127\.0\.0\.1:9: " + dask,
+        "cache verify a missing library": r"library folder not found: \S*none$",
+        "cache clear a missing library": r"library folder not found: \S*none$",
+        "cache with no subcommand": r"the following arguments are required: cache_command",
+        "an unknown command": r"argument command: invalid choice: 'nonsense'",
+    }
+    return [Hostile("cli", name, with_target(*argv), says=says[name]) for name, argv in lines.items()]
 
 
 def all_cases() -> list[Hostile]:
@@ -977,14 +1204,14 @@ def run_all(only: str | None = None) -> list[dict[str, Any]]:
 def table(results: list[dict[str, Any]]) -> str:
     kinds = list(dict.fromkeys(r["kind"] for r in results))
     rows = ["| inputs | tried | valid result (exit 0) | refused (one line, exit 2) | traceback | hang | "
-            "NaN or garbage accepted | wrong result | changed files | not one line |",
-            "|---|---|---|---|---|---|---|---|---|---|"]
+            "NaN or garbage accepted | wrong result | changed files | not one line | not the expected error |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for kind in kinds + ["all"]:
         c = Counter(r["outcome"] for r in results if kind in ("all", r["kind"]))
         n = sum(c.values())
         rows.append(f"| {'**all**' if kind == 'all' else kind} | {n} | {c['ok']} | {c['refused']} | "
                     f"{c['traceback']} | {c['hang']} | {c['nan'] + c['accepted']} | "
-                    f"{c['wrong'] + c['refused-valid']} | {c['changed']} | {c['multiline']} |")
+                    f"{c['wrong'] + c['refused-valid']} | {c['changed']} | {c['multiline']} | {c['unclear']} |")
     return "\n".join(rows)
 
 

@@ -1,36 +1,79 @@
-"""The hostile inputs of tests/hostile.py: none may end in a traceback, a hang, NaN or garbage
-accepted, a wrong answer or a changed file; and, as real processes, every refusal is one line."""
+"""The hostile inputs of tests/hostile.py, one by one: each refused input gives exactly one line
+with exit 2 that says the error it calls for, each valid one its right result; none ends in a
+traceback, a hang, NaN or garbage accepted, or a changed file. And, as real processes, a refusal
+is one line even when a C library writes to file descriptor 2 itself."""
 
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
-from collections import Counter
 from pathlib import Path
 
 import pytest
 import yaml
 
 from tests.conftest import PLUGIN_DIR
-from tests.hostile import PNG_BOMB, png_bomb, target_files
+from tests.hostile import PNG_BOMB, UNCLEAR, all_cases, png_bomb, target_files
 
 REPO = Path(__file__).resolve().parent.parent
 ENV = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
+CASES = {(h.kind, h.name): h for h in all_cases()}
+KINDS = list(dict.fromkeys(kind for kind, _ in CASES))
 
 
-@pytest.mark.slow
-def test_every_hostile_input_is_answered_or_refused_in_one_line():
+@pytest.fixture(scope="module")
+def run() -> tuple[dict[tuple[str, str], dict], int]:
+    """Every input run once, in one process under the address-space limit."""
     out = subprocess.run([sys.executable, "-m", "tests.hostile", "--json"], capture_output=True,
                          text=True, cwd=REPO, env=ENV, timeout=900)
     assert out.stdout.strip(), out.stderr[-3000:]
     results = json.loads(out.stdout)
-    counts = Counter(r["outcome"] for r in results)
-    bad = [f"{r['outcome']}: {r['kind']}: {r['name']}: {r['detail']}" for r in results
-           if r["outcome"] not in ("ok", "refused")]
-    assert not bad, "\n".join(bad)
-    assert len(results) > 500 and counts["refused"] > 350 and counts["ok"] > 100
-    assert out.returncode == 0
+    by_input = {(r["kind"], r["name"]): r for r in results}
+    assert len(by_input) == len(results), "two inputs share a name"
+    assert set(by_input) == set(CASES), f"inputs not run: {sorted(set(CASES) - set(by_input))[:5]}"
+    return by_input, out.returncode
+
+
+def _problem(h, r: dict) -> str | None:
+    """What is wrong with one input's outcome, or None."""
+    line = r["detail"]
+    if r["outcome"] == "refused" and h.expect in ("refused", "either"):
+        if r["code"] != 2:
+            return f"refused with exit {r['code']}"
+        if r["changed"]:
+            return "refused, but files of the library changed"
+        if h.says is not None and not re.search(h.says, line):
+            return f"refused without saying /{h.says}/: {line}"
+        return None
+    if r["outcome"] == "ok" and h.expect in ("ok", "either"):
+        return None if r["code"] in h.ok_codes and not r["changed"] else f"ok, exit {r['code']}"
+    if r["outcome"] == "unclear" and h.name in UNCLEAR:
+        return (f"now says more than UNCLEAR expects: {line}; give it a pattern of what it says and "
+                "remove it from tests/hostile.py's UNCLEAR")
+    return f"expected {h.expect}, got {r['outcome']}: {line}"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_hostile_input_gives_its_expected_outcome_and_error(run, kind):
+    outcomes, _ = run
+    problems = []
+    for key, h in CASES.items():
+        if key[0] == kind:
+            problem = _problem(h, outcomes[key])
+            if problem:
+                problems.append(f"{h.name}: {problem}")
+    assert not problems, f"{len(problems)} of the {kind} inputs:\n" + "\n".join(problems)
+
+
+@pytest.mark.slow
+def test_every_refusal_names_its_error_and_the_run_exits_0(run):
+    outcomes, code = run
+    assert all(h.says for h in CASES.values() if h.expect == "refused")
+    assert {r["outcome"] for r in outcomes.values()} <= {"ok", "refused"}
+    assert code == 0
 
 
 def _vcbr(*args) -> subprocess.CompletedProcess:
