@@ -2,7 +2,11 @@
 files. The invariant everywhere: a valid result, or a VCBRError (one line, exit 2 from the CLI);
 never another exception, NaN in a result, or a changed manifest or feedback file on failure.
 
-Examples are bounded (``max_examples``) so the whole file runs in well under two minutes.
+Each run draws new examples (``derandomize=False``), bounded (``max_examples``) so the whole file
+runs in well under two minutes. A failure is reproducible: hypothesis shrinks it, prints the
+falsifying example and the ``@reproduce_failure`` blob (``print_blob``), and keeps it in its
+example database (.hypothesis/), where the next run tries it first; ``pytest
+--hypothesis-seed=N`` replays a whole run.
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ from cbr.library import MANIFEST, load_library
 from cbr.store import STORE_NAME, Store, dumps_representation, loads_representation
 from tests.conftest import TOY_CONFIG, HistogramStrategy, scene, write_library
 
-FUZZ = settings(max_examples=60, deadline=None, derandomize=True,
+FUZZ = settings(max_examples=60, deadline=None, derandomize=False, print_blob=True,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 TOY = Config.from_dict(TOY_CONFIG)
 TARGET = Demonstration(scene(71, 140), scene(72, 60, shift=20))
@@ -169,7 +173,7 @@ def test_fuzzed_configs_build_within_range_or_refuse(doc):
     assert all(math.isfinite(w) and w >= 0 for w in config.combine.weights.values())
 
 
-@settings(max_examples=40, deadline=None, derandomize=True)
+@settings(FUZZ, max_examples=40)
 @given(config_docs())
 def test_fuzzed_toy_configs_run_end_to_end(doc):
     doc["strategies"] = {"test-histogram": doc["strategies"].get("test-histogram", {})}
@@ -222,7 +226,7 @@ def test_fuzzed_blobs_decode_or_are_a_miss(edits, cut):
     assert got == {} or set(got[("c", "h")]) == {"i", "f"}
 
 
-@settings(max_examples=25, deadline=None, derandomize=True)
+@settings(FUZZ, max_examples=25)
 @given(EDITS)
 def test_fuzzed_cache_files_never_crash_a_retrieval_nor_touch_feedback(edits):
     lib = _fresh()
@@ -267,6 +271,7 @@ def test_fuzzed_model_files_load_with_finite_weights_or_refuse(edits, resign):
             node[path[-1]] = value
         elif isinstance(node, list) and isinstance(path[-1], int) and path[-1] < len(node):
             node[path[-1]] = value
+    doc = json.loads(json.dumps(doc, allow_nan=True))   # as a file holds it: every key a string
     if resign and isinstance(doc.get("payload"), (dict, list)):
         doc["sha256"] = hashlib.sha256(json.dumps(doc["payload"], sort_keys=True).encode()).hexdigest()
     path = Path(tempfile.mkdtemp(dir=WORK)) / "m.json"
