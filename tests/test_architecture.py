@@ -1,9 +1,10 @@
 """The dependency rule of docs/architecture.md, checked against the real import graph.
 
 import-linter reads the contracts in pyproject.toml (layers, the core's forbidden imports, no
-cycles between cbr's sub-packages); a copy of the tree with one violating import shows the check
-can fail. And the flat core modules name no registered plugin, no dataset generator and no label
-of the bundled library outside comments.
+cycles between cbr's sub-packages, strategy plugins independent of each other, meta importing no
+plugin, no cycles inside meta or strategies); copies of the tree with one violating import show
+the checks can fail. And the flat core modules name no registered plugin, no dataset generator
+and no label of the bundled library outside comments.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import yaml
 
 from cbr.registry import REUSERS, SELECTORS, STRATEGIES, available
@@ -34,15 +36,36 @@ def test_the_import_contracts_hold():
     assert "0 broken" in out.stdout
 
 
-def test_a_core_module_importing_a_strategy_breaks_the_contracts(tmp_path):
+def _lint_with(tmp_path: Path, module: str, line: str) -> subprocess.CompletedProcess:
+    """lint-imports on a copy of the tree whose ``module`` (a path) ends with ``line``."""
     for part in ("cbr", "strategies", "meta", "configs"):
         shutil.copytree(REPO / part, tmp_path / part, ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy(REPO / "pyproject.toml", tmp_path)
-    fusion = tmp_path / "cbr" / "fusion.py"
-    fusion.write_text(fusion.read_text() + "\nimport strategies.fractal  # noqa\n")
-    out = _lint(tmp_path)
+    path = tmp_path / module
+    path.write_text(path.read_text() + f"\n{line}  # noqa\n")
+    return _lint(tmp_path)
+
+
+def test_a_core_module_importing_a_strategy_breaks_the_contracts(tmp_path):
+    out = _lint_with(tmp_path, "cbr/fusion.py", "import strategies.fractal")
     assert out.returncode != 0 and "BROKEN" in out.stdout
     assert "cbr.fusion -> strategies.fractal" in out.stdout
+
+
+@pytest.mark.parametrize("module, line, contract, shown", [
+    ("strategies/change_flow.py", "from strategies.fractal import register_translation",
+     "The strategy plugins are independent of each other", "strategies.change_flow -> strategies.fractal"),
+    ("meta/signals.py", "from strategies.sift_matching import SiftMatchingStrategy",
+     "meta imports no strategy plugin", "meta.signals -> strategies.sift_matching"),
+    ("meta/learn.py", "from meta.selectors import LearnedSelector",
+     "No import cycles between the modules of meta, nor of strategies", "are allowed in meta."),
+], ids=["plugin-imports-plugin", "meta-imports-plugin", "meta-cycle"])
+def test_a_plugin_or_meta_import_that_couples_them_breaks_its_contract(tmp_path, module, line,
+                                                                         contract, shown):
+    """The imports this layout removed, put back one at a time: each breaks its contract."""
+    out = _lint_with(tmp_path, module, line)
+    assert out.returncode != 0 and f"{contract} BROKEN" in out.stdout, out.stdout
+    assert shown in out.stdout and "1 broken" in out.stdout
 
 
 def _code_lines(path: Path) -> list[tuple[int, str]]:
