@@ -10,13 +10,14 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
+from cbr.errors import ConfigError
 from cbr.evaluation.camera import Camera, defocus, exposure
 from meta.selectors import LearnedSelector
 from meta.signals import SIGNALS, SignalExtractor
 from strategies.fractal import FractalStrategy
 from strategies.photometric import normalise, prefilter
 from strategies.sift_matching import SiftMatchingStrategy
-from tests.test_camera import laplacian_variance, scene
+from tests.imaging import block_scene, laplacian_variance
 
 
 def test_meanstd_undoes_gain_and_offset():
@@ -33,23 +34,26 @@ def test_meanstd_undoes_gain_and_offset():
 
 
 def test_prefilter_blurs_and_zero_is_identity():
-    img = scene(3)
+    img = block_scene(3)
     assert prefilter(img, 0.0) is img
     assert laplacian_variance(prefilter(img, 1.0)) < 0.5 * laplacian_variance(img)
 
 
 def test_sift_prefilter_and_normalise_are_parameters_that_change_the_features():
-    img = scene(4)
+    img = block_scene(4)
     plain, filt = SiftMatchingStrategy(), SiftMatchingStrategy(prefilter=1.0, normalise="meanstd")
     assert plain.get_params()["prefilter"] == 0.0
     a, b = plain.features(img), filt.features(img)
     assert len(a) and len(b) and not (len(a) == len(b) and np.array_equal(a.points, b.points))
-    with pytest.raises(Exception, match="prefilter"):
+    with pytest.raises(ConfigError, match=r"^SiftMatchingStrategy: parameter 'prefilter' = -1\.0 is outside "
+                                          r"the allowed range \[0\.0, 8\.0\]$"):
         SiftMatchingStrategy(prefilter=-1.0)
+    with pytest.raises(ConfigError, match=r"parameter 'normalise' must be one of .*meanstd.*, not 'l2'"):
+        SiftMatchingStrategy(normalise="l2")
 
 
 def test_fractal_normalise_makes_codes_exposure_invariant():
-    a, b = scene(5), np.roll(scene(5), 20, axis=1)
+    a, b = block_scene(5), np.roll(block_scene(5), 20, axis=1)
     f = FractalStrategy(levels=2, min_block=30, normalise="meanstd")
     dark = [a, exposure(b, 0.7, np.ones(3), 5.0)]   # the two states exposed differently
     r1, r2 = f.encode_images(a, b), f.encode_images(*dark)
@@ -61,7 +65,7 @@ def test_fractal_normalise_makes_codes_exposure_invariant():
 
 
 def test_camera_signals_detect_blur_and_exposure():
-    img = scene(6)
+    img = block_scene(6)
     ex = SignalExtractor()
     clean = ex.camera_signals(Demonstration(img, img), (200, 120))
     blurred = ex.camera_signals(Demonstration(defocus(img, 1.3), defocus(img, 1.3)), (200, 120))
@@ -77,7 +81,7 @@ def test_camera_signals_detect_blur_and_exposure():
 def test_change_signals_see_a_bump_and_an_exposure_change_between_the_states():
     """pose_change and exposure_change compare S_i with S_f: the same image twice is 0 for both,
     a camera turned 3 degrees for S_f or S_f exposed 1.4 times brighter raises only its own."""
-    img = scene(6)
+    img = block_scene(6)
     h, w = img.shape[:2]
     turned = cv2.warpAffine(img, cv2.getRotationMatrix2D((w / 2, h / 2), 3.0, 1.0), (w, h),
                             borderMode=cv2.BORDER_REFLECT)
