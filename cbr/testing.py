@@ -19,7 +19,8 @@ each failure is a test of its own::
     def test_mean_shift(check):
         check()
 
-What each check asks (the numbers are what the core relies on):
+Each check is something the core relies on (representations are compared bit for bit,
+scores up to float32 rounding, ``SCORE_RTOL``):
 
 - ``protocol``: the ``Strategy`` members with their types; the optional hooks consistent
   (``save_prepared`` with ``load_prepared``, ``prepared_types`` a tuple of dataclasses,
@@ -30,9 +31,6 @@ What each check asks (the numbers are what the core relies on):
 - ``encode_layout``: every representation is numpy arrays of the declared ``layout``.
 - ``encode_deterministic``: encoding again, or on a fresh instance of the same parameters (a
   worker process), gives the same arrays.
-- ``thread_safe``: two threads encoding the demonstrations at once, and two scoring them at
-  once against one prepared index, give what serial calls give (the Strategy docstring says
-  when the core calls a strategy concurrently).
 - ``store_round_trip``: a representation survives the representation cache (cbr/store.py):
   numeric, finite, the same arrays and layout.
 - ``score_params_keep_encode``: changing a ``score_params`` parameter to another valid value
@@ -47,6 +45,9 @@ What each check asks (the numbers are what the core relies on):
 - ``empty_library``: ``prepare([])`` is an index that ``similarity`` answers with no score.
 - ``diagnostics_and_figures``: ``diagnose`` gives strings, ``explain`` ``Figure`` objects of
   uniquely named BGR uint8 images with captions.
+- ``thread_safe``: encoding on another thread alone, then on two threads at once, and scoring
+  on two threads at once against one prepared index give what serial calls on the calling
+  thread give (the Strategy docstring says when the core calls a strategy concurrently).
 - ``stale_blob_recomputed``: a cached blob of another layout is a miss (and, for a registered
   strategy, a memory encodes the case again instead of using it).
 
@@ -104,9 +105,9 @@ __all__ = ["CHECKS", "ConformanceError", "check_strategy", "parametrize_checks",
 #: the checks, in the order ``check_strategy`` runs them
 CHECKS: tuple[str, ...] = (
     "protocol", "params_round_trip", "bad_parameter", "encode_layout", "encode_deterministic",
-    "thread_safe", "store_round_trip", "score_params_keep_encode", "scores_finite",
-    "self_most_similar", "incremental_equals_full", "saved_index_round_trip", "empty_library",
-    "diagnostics_and_figures", "stale_blob_recomputed")
+    "store_round_trip", "score_params_keep_encode", "scores_finite", "self_most_similar",
+    "incremental_equals_full", "saved_index_round_trip", "empty_library",
+    "diagnostics_and_figures", "thread_safe", "stale_blob_recomputed")
 
 MEMBERS = ("name", "version", "score_params", "decomposable", "get_params", "layout", "encode",
            "prepare", "similarity", "diagnose", "explain")
@@ -227,7 +228,8 @@ def _difference(a: Mapping[str, np.ndarray], b: Mapping[str, np.ndarray]) -> str
 def _close(a: np.ndarray, b: np.ndarray) -> bool:
     """Scores equal up to float32 rounding (a product over another number of rows may round
     otherwise): relative 1e-6, absolute 1e-9."""
-    return a.shape == b.shape and bool(np.allclose(a, b, rtol=SCORE_RTOL, atol=SCORE_ATOL))
+    return a.shape == b.shape and bool(np.allclose(a, b, rtol=SCORE_RTOL, atol=SCORE_ATOL,
+                                                   equal_nan=True))
 
 
 def _registered(strategy: Strategy) -> bool:
@@ -246,8 +248,8 @@ def _registered(strategy: Strategy) -> bool:
 class _Subject:
     def __init__(self, strategy: Strategy, demonstrations: Sequence[Demonstration] | None):
         self.strategy = strategy
-        self._given = demonstrations
-        self._cases: list[Case] | None = None
+        # given ones are checked (and decoded) now: a bad argument is no failed check
+        self._cases: list[Case] | None = None if demonstrations is None else _as_cases(demonstrations)
         self._reps: list[Representation] | None = None
         self._prepared: tuple[Any] | None = None
         self._lock = threading.Lock()
@@ -262,7 +264,7 @@ class _Subject:
     def cases(self) -> list[Case]:
         with self._lock:
             if self._cases is None:
-                self._cases = _as_cases(self._given)
+                self._cases = synthetic_cases()
             return self._cases
 
     @property

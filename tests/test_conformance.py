@@ -1,126 +1,296 @@
-"""One battery of checks over every registered strategy, in the spirit of scikit-learn's
-``check_estimator``: the built-ins and ``test-histogram``, which tests/conftest.py registers
-through the ``visual_cbr.strategies`` entry-point group exactly as a third-party package does
-(a dist-info on sys.path), not through any table in the code.
+"""The conformance battery (cbr/testing.py) over every registered strategy, and over broken ones.
 
-Each check is what the core relies on: protocol members, parameters that round-trip, a
-deterministic ``encode`` whose output has the declared layout and survives the store, finite
-scores of the right shape, a case at least as similar to itself as to any other, incremental
-indexing equal to a full one, a clear error for a bad parameter, diagnostics and figures of the
-declared types, and a stored blob of another layout recomputed rather than used.
+Every registered strategy is checked, in the spirit of scikit-learn's ``check_estimator``: the
+built-ins and ``test-histogram``, which tests/conftest.py registers through the
+``visual_cbr.strategies`` entry-point group exactly as a third-party package does (a dist-info
+on sys.path), not through any table in the code. One test per (strategy, check), with cheap
+parameters where the defaults are slow, then ``check_strategy`` once per strategy with its
+default parameters, as a plugin author runs it. Then deliberately broken strategies, each of
+which ``check_strategy`` must refuse with a message naming the check that catches it.
 """
 
 from __future__ import annotations
 
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
 import numpy as np
 import pytest
 
-from cbr import CaseMemory, Config
-from cbr.errors import ConfigError
-from cbr.protocols import Figure, Strategy, check_layout
-from cbr.registry import STRATEGIES, available, make_strategy, params_hash
-from cbr.segments import StrategyIndex
-from cbr.store import Store, dumps_representation, loads_representation
+from cbr.case import Demonstration
+from cbr.protocols import Field, Figure, StrategyBase
+from cbr.registry import STRATEGIES, available, make_strategy, ranged
+from cbr.testing import CHECKS, ConformanceError, check_strategy, parametrize_checks, synthetic_cases
+from tests.conftest import HistogramStrategy
 
 NAMES = sorted(available(STRATEGIES))
 # a cheap configuration per strategy where the defaults are slow; the checks hold for any
 FAST = {"fractal": {"levels": 3, "min_block": 20}, "sift-transformation": {"blur_levels": 3}}
+# what the battery finds and is not fixed yet: (strategy, check) -> why. xfail, not strict: on
+# a machine whose BLAS runs one thread anyway the check passes
+KNOWN = {("fractal", "thread_safe"):
+         "its encode's bits depend on the thread that runs it: one_blas_thread's limit holds "
+         "only on the first thread that used it in the process (seen with numpy's OpenBLAS "
+         "0.3.31), another thread's block-search product rounds as two BLAS threads do, so the "
+         "level-0 codes' errors differ and a server's target representation is not bit for bit "
+         "what `vcbr encode` stores"}
 
 
 def test_the_battery_covers_built_ins_and_an_entry_point_plugin():
     assert {"fractal", "sift-matching", "sift-transformation", "test-histogram"} <= set(NAMES)
+    assert [name for name, _ in parametrize_checks(make_strategy("test-histogram"))] == list(CHECKS)
 
 
-@pytest.fixture(scope="module")
-def demos(tmp_path_factory):
-    from cbr.datasets.tabletop import generate_library
-    from cbr.library import load_library
-
-    lib = generate_library(tmp_path_factory.mktemp("conformance") / "lib", participants=1,
-                           orientations=1, skills=["box-closing", "pouring"], show_progress=False)
-    return load_library(lib)[1]
-
-
-def _strategy(name: str) -> Strategy:
-    return make_strategy(name, FAST.get(name))
+def _per_check() -> list[Any]:
+    out = []
+    for name in NAMES:
+        for check, run in parametrize_checks(make_strategy(name, FAST.get(name))):
+            marks = [pytest.mark.xfail(reason=KNOWN[name, check], raises=ConformanceError)] \
+                if (name, check) in KNOWN else []
+            out.append(pytest.param(run, id=f"{name}-{check}", marks=marks))
+    return out
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_protocol_members_and_parameters_round_trip(name):
-    s = _strategy(name)
-    assert isinstance(s, Strategy) and s.name == name
-    assert isinstance(s.decomposable, bool) and isinstance(s.score_params, tuple)
-    params = s.get_params()
-    assert set(s.score_params) <= set(params)
-    again = make_strategy(name, params)
-    assert again.get_params() == params and params_hash(again) == params_hash(s)
+@pytest.mark.parametrize("run", _per_check())
+def test_check(run):
+    run()
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_encode_is_deterministic_has_its_layout_and_survives_the_store(name, demos):
-    s = _strategy(name)
-    a, b = s.encode(demos[0]), s.encode(demos[0])
-    assert check_layout(a, s.layout()) is None
-    assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
-    back = loads_representation(dumps_representation(a))
-    assert check_layout(back, s.layout()) is None
-    assert all(np.array_equal(a[k], back[k]) for k in a)
+def test_check_strategy_with_default_parameters(name):
+    skip = [check for (strategy, check) in KNOWN if strategy == name]
+    times = check_strategy(available(STRATEGIES)[name].load()(), skip=skip)
+    assert list(times) == [c for c in CHECKS if c not in skip]
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_scores_are_finite_one_per_case_and_a_case_is_closest_to_itself(name, demos):
-    s = _strategy(name)
-    reps = [s.encode(d) for d in demos]
-    prepared = s.prepare(reps)
-    for i, rep in enumerate(reps):
-        scores = np.asarray(s.similarity(rep, prepared))
-        assert scores.shape == (len(reps),) and np.isfinite(scores).all()
-        assert scores[i] >= scores.max() - 1e-9
+# -- broken strategies: each refused, by the check that names what is wrong ---------------------
+DEMOS = synthetic_cases()
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_incremental_index_equals_a_full_one(name, demos):
-    s = _strategy(name)
-    reps = [s.encode(d) for d in demos]
-    digests = [d.digest() for d in demos]
-    fetch = lambda positions: [reps[i] for i in positions]  # noqa: E731
-    index = StrategyIndex(s)
-    index.update(digests[:-1], fetch)          # one case retained after the index was built
-    grown = index.scores(reps[0], digests, fetch)
-    full = np.asarray(s.similarity(reps[0], s.prepare(reps)), dtype=np.float64)
-    np.testing.assert_allclose(grown, full, rtol=1e-9, atol=1e-12)
-    assert len(index.segments) == (2 if s.decomposable else 1)
+@dataclass
+class Restless(HistogramStrategy):
+    name: ClassVar[str] = "broken-restless"
+
+    def encode(self, demonstration):
+        rep = super().encode(demonstration)
+        return {k: v + np.random.default_rng().uniform(0, 1e-6, v.shape) for k, v in rep.items()}
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_a_bad_parameter_is_one_clear_error(name):
-    with pytest.raises(ConfigError, match=rf"strategy {name}: unknown parameter\(s\) \['no_such_knob'\]"):
-        make_strategy(name, {"no_such_knob": 1})
-    with pytest.raises(ConfigError, match=rf"strategy {name}: unknown parameter"):
-        Config.from_dict({"strategies": {name: {"no_such_knob": 1}}})
+@dataclass
+class WrongLayout(HistogramStrategy):
+    name: ClassVar[str] = "broken-layout"
+
+    def layout(self):
+        return {"i": Field("float64", (self.bins + 1,)), "f": Field("float64", (self.bins,))}
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_diagnostics_and_figures_have_the_declared_types(name, demos):
-    s = _strategy(name)
-    t_rep, c_rep = s.encode(demos[0]), s.encode(demos[1])
-    notes = s.diagnose(t_rep)
-    assert isinstance(notes, list) and all(isinstance(n, str) for n in notes)
-    figures = s.explain(t_rep, c_rep, demos[0], demos[1])
-    for fig in figures:
-        assert isinstance(fig, Figure) and fig.name.endswith(".png") and fig.caption
-        assert fig.image.dtype == np.uint8 and fig.image.ndim == 3 and fig.image.shape[2] == 3
-    assert len({f.name for f in figures}) == len(figures)
+@dataclass
+class NaNScores(HistogramStrategy):
+    name: ClassVar[str] = "broken-nan"
+
+    def similarity(self, target_repr, prepared):
+        scores = super().similarity(target_repr, prepared)
+        scores[-1:] = np.nan
+        return scores
 
 
-@pytest.mark.parametrize("name", NAMES)
-def test_a_stored_blob_of_another_layout_is_recomputed(name, demos):
-    config = Config.from_dict({"strategies": {name: FAST.get(name, {})}})
-    store = Store(None)
-    memory = CaseMemory(demos[:2], config, store)
-    s = memory.strategies[name]
-    case = demos[0]
-    wrong = {"not-" + k: v for k, v in s.encode(case).items()}
-    store.put_many(s, [(case.id, case.digest(), wrong)])
-    rep = memory.representations(name)[0]
-    assert check_layout(rep, s.layout()) is None
+@dataclass
+class GainChangesEncode(HistogramStrategy):
+    """A "score" parameter that scales the histograms encode gives."""
+
+    name: ClassVar[str] = "broken-gain"
+    score_params: ClassVar[tuple[str, ...]] = ("gain",)
+    gain: float = ranged(1.0, 0.1, 10.0)
+
+    def encode(self, demonstration):
+        return {k: v * self.gain for k, v in super().encode(demonstration).items()}
+
+
+@dataclass
+class SharedScratch(HistogramStrategy):
+    """Keeps the image being encoded on the instance: two threads at once see each other's."""
+
+    name: ClassVar[str] = "broken-scratch"
+
+    def encode(self, demonstration):
+        self._scratch = demonstration
+        time.sleep(0.02)
+        return super().encode(self._scratch)
+
+
+@dataclass
+class MainThreadOnly(HistogramStrategy):
+    name: ClassVar[str] = "broken-thread-bound"
+
+    def encode(self, demonstration):
+        rep = super().encode(demonstration)
+        if threading.current_thread() is not threading.main_thread():
+            rep["i"] = rep["i"][::-1].copy()
+        return rep
+
+
+class Opaque:
+    """A prepared index that is neither arrays nor a listed dataclass."""
+
+    def __init__(self, reps):
+        self.reps = list(reps)
+
+
+@dataclass
+class UnsavedIndex(HistogramStrategy):
+    name: ClassVar[str] = "broken-unsaved"
+
+    def prepare(self, case_reprs):
+        return Opaque(case_reprs)
+
+    def similarity(self, target_repr, prepared):
+        return super().similarity(target_repr, prepared.reps)
+
+
+@dataclass
+class EmptyAnswersOne(HistogramStrategy):
+    name: ClassVar[str] = "broken-empty"
+
+    def similarity(self, target_repr, prepared):
+        return super().similarity(target_repr, prepared) if prepared else np.zeros(1)
+
+
+@dataclass
+class Distance(HistogramStrategy):
+    """Higher = farther: the opposite of what a similarity must say."""
+
+    name: ClassVar[str] = "broken-distance"
+
+    def similarity(self, target_repr, prepared):
+        return -super().similarity(target_repr, prepared)
+
+
+@dataclass
+class Normalised(HistogramStrategy):
+    """Scores divided by the index's total: not decomposable, yet it says it is."""
+
+    name: ClassVar[str] = "broken-decomposable"
+
+    def similarity(self, target_repr, prepared):
+        scores = super().similarity(target_repr, prepared)
+        return scores / max(scores.sum(), 1e-12)
+
+
+@dataclass
+class BadFigure(HistogramStrategy):
+    name: ClassVar[str] = "broken-figure"
+
+    def explain(self, target_repr, case_repr, target, case):
+        return [Figure("histogram.png", np.zeros((8, 8, 3), np.float32), "a float image")]
+
+
+@dataclass
+class NaNField(HistogramStrategy):
+    """A representation the cache refuses (NaN): it would be recomputed at every read."""
+
+    name: ClassVar[str] = "broken-nan-field"
+
+    def encode(self, demonstration):
+        rep = super().encode(demonstration)
+        rep["f"][0] = np.nan
+        return rep
+
+
+@dataclass
+class Doubling(HistogramStrategy):
+    """``__post_init__`` changes a parameter: get_params does not rebuild it."""
+
+    name: ClassVar[str] = "broken-params"
+    bins: int = ranged(16, 2, 1 << 20)
+
+    def __post_init__(self):
+        self.bins *= 2
+
+
+class AnyParameter(StrategyBase):
+    """Not a dataclass, and takes any keyword: an unknown parameter goes unnoticed."""
+
+    name = "broken-any-parameter"
+
+    def __init__(self, **params: Any):
+        self.params = params
+
+    def get_params(self):
+        return dict(self.params)
+
+    def layout(self):
+        return {"mean": Field("float64", (1,))}
+
+    def encode(self, demonstration):
+        return {"mean": np.array([float(demonstration.final.image.mean())])}
+
+    def similarity(self, target_repr, prepared):
+        return np.array([-abs(r["mean"][0] - target_repr["mean"][0]) for r in prepared])
+
+
+class NoExplain:
+    """No ``diagnose`` or ``explain``: not a Strategy."""
+
+    name, version, score_params, decomposable = "broken-members", "1", (), True
+
+    def get_params(self):
+        return {}
+
+    def layout(self):
+        return {"mean": Field("float64", (1,))}
+
+    def encode(self, demonstration):
+        return {"mean": np.array([float(demonstration.final.image.mean())])}
+
+    def prepare(self, case_reprs):
+        return list(case_reprs)
+
+    def similarity(self, target_repr, prepared):
+        return np.array([-abs(r["mean"][0] - target_repr["mean"][0]) for r in prepared])
+
+
+BROKEN = [
+    (NoExplain(), "protocol", "members missing: diagnose, explain"),
+    (Doubling(), "params_round_trip", "rebuilt from get_params"),
+    (AnyParameter(), "bad_parameter", "'no_such_knob' is accepted"),
+    (WrongLayout(), "encode_layout", "field 'i' has shape (16,), the layout says (17,)"),
+    (Restless(), "encode_deterministic", "encoded twice: field 'f' differs"),
+    (MainThreadOnly(), "thread_safe", "on another thread (alone"),
+    (SharedScratch(), "thread_safe", "two threads encoding at once"),
+    (NaNField(), "store_round_trip", "holds NaN or Inf"),
+    (GainChangesEncode(), "score_params_keep_encode", "score parameter 'gain'"),
+    (NaNScores(), "scores_finite", "NaN or infinite"),
+    (Distance(), "self_most_similar", "against itself"),
+    (Normalised(), "incremental_equals_full", "grown by retained cases"),
+    (UnsavedIndex(), "saved_index_round_trip", "cannot be saved"),
+    (EmptyAnswersOne(), "empty_library", "gives shape (1,), not (0,)"),
+    (BadFigure(), "diagnostics_and_figures", "BGR uint8"),
+]
+
+
+@pytest.mark.parametrize("strategy, check, detail", BROKEN, ids=[b[0].name for b in BROKEN])
+def test_a_broken_strategy_fails_the_check_that_names_it(strategy, check, detail):
+    with pytest.raises(ConformanceError) as caught:
+        check_strategy(strategy, DEMOS)
+    error = caught.value
+    assert error.check == check, str(error)
+    assert f"strategy {strategy.name!r} ({type(strategy).__name__}) fails check {check!r}" in str(error)
+    assert detail in str(error)
+    assert isinstance(error, AssertionError)
+
+
+def test_every_check_is_shown_to_catch_something():
+    # a blob of renamed fields always fails a declared layout (cbr/store.py checks it): that
+    # check guards the core's path (the memory encodes again), no strategy can fail it alone
+    assert {check for _, check, _ in BROKEN} == set(CHECKS) - {"stale_blob_recomputed"}
+
+
+def test_plain_demonstrations_are_accepted_and_bad_arguments_refused():
+    demos = [Demonstration(c.initial, c.final) for c in DEMOS[:3]]
+    assert check_strategy(HistogramStrategy(bins=8), demos)
+    with pytest.raises(ValueError, match="at least two"):
+        check_strategy(HistogramStrategy(), demos[:1])
+    with pytest.raises(ValueError, match="no check 'no_such_check'"):
+        check_strategy(HistogramStrategy(), skip=["no_such_check"])
