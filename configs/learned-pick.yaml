@@ -1,14 +1,19 @@
 # The learned meta-selector in pick mode: per target, the strategy most likely to be right
-# decides alone (docs/meta.md). Otherwise as configs/default.yaml.
+# decides alone (docs/meta.md). Otherwise as configs/default.yaml: the same four strategies and
+# parameters, z-scored scores, the same model (fitted for those four strategies), the same reuse
+# step and abstention (tests/test_shipped_configs.py checks that it stays so).
 strategies:
   fractal: {register: dominant}
-  sift-matching: {}
+  sift-matching: {sigma: 2.0, normalise: meanstd}
   sift-transformation: {}
+  change-flow: {colour: match, register: direct}
 combine:
   method: selector
-  normalise: rank
+  normalise: zscore
 selector:
   kind: learned
-  output: pick
-  model: models/tabletop-selector.json
+  output: pick          # weights (configs/default.yaml) | pick
+  power: 4              # as the default; with pick only the order of P(right) counts
+  model: models/robot-sim-dev-selector.json   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
+abstain: {alpha: 0.01}
