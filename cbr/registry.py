@@ -26,6 +26,9 @@ True
 Traceback (most recent call last):
 ...
 cbr.errors.ConfigError: strategy blur: parameter 'radius' = 0 is outside the allowed range [1, 64]
+>>> blur = Blur(radius=5)                  # an instance built in Python: checked, kept as it is
+>>> build(blur, None, "strategy blur") is blur
+True
 """
 
 from __future__ import annotations
@@ -67,8 +70,24 @@ def plugin(group: str, name: Any) -> Any:
         raise ConfigError(f"{_WHAT.get(group, group)} {name!r} cannot be loaded: {exc}") from None
 
 
-def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
-    """``cls(**params)`` for a dataclass plugin, every key and YAML value type checked first."""
+def build(cls: Any, params: Mapping[str, Any] | None, where: str) -> Any:
+    """``cls(**params)`` for a dataclass plugin, every key and YAML value type checked first.
+
+    ``cls`` may also be a plugin instance built in Python: it is checked as one built here is
+    (its dataclass fields against their allowed values, its memory estimate) and returned as it
+    is; it brings its own parameters, so ``params`` must be empty."""
+    if not isinstance(cls, type):
+        if params:
+            raise ConfigError(f"{where}: an instance brings its own parameters; "
+                              f"pass none beside it (got {sorted(params)})")
+        if dataclasses.is_dataclass(cls):
+            check_params(cls, where)
+            for f in dataclasses.fields(cls):
+                if f.init and not f.metadata and _non_finite(getattr(cls, f.name)):
+                    raise ConfigError(f"{where}: parameter {f.name!r} = {getattr(cls, f.name)!r} "
+                                      "must be finite")
+        _check_memory(cls, where)
+        return cls
     params = dict(params or {})
     if dataclasses.is_dataclass(cls):
         fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
@@ -88,6 +107,11 @@ def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
         obj = cls(**params)
     except (TypeError, ValueError) as exc:
         raise ConfigError(f"{where}: {exc}") from None
+    _check_memory(obj, where)
+    return obj
+
+
+def _check_memory(obj: Any, where: str) -> None:
     need = memory_estimate(obj)           # the optional MemoryEstimated hook
     if need is not None:
         budget = memory_budget()
@@ -95,7 +119,6 @@ def build(cls: type, params: Mapping[str, Any] | None, where: str) -> Any:
             raise ConfigError(f"{where}: these parameters need about {need / 2**30:.1f} GiB of memory, "
                               f"more than the budget of {budget / 2**30:.1f} GiB "
                               f"(set {BUDGET_ENV} to raise it)")
-    return obj
 
 
 # -- parameter metadata: allowed values stated once, beside the parameter -----------------------
@@ -204,9 +227,32 @@ def make(group: str, name: str, params: Mapping[str, Any] | None, protocol: type
     return obj
 
 
-def make_strategy(name: str, params: Mapping[str, Any] | None = None) -> Strategy:
-    """Build a strategy from its name and a parameter mapping, checking every key and type."""
-    return make(STRATEGIES, name, params, Strategy)
+def make_strategy(name: str | type | Strategy, params: Mapping[str, Any] | None = None) -> Strategy:
+    """Build a strategy from its registered name and a parameter mapping, checking every key and
+    type. ``name`` may also be a strategy class (built from ``params`` the same way, registered
+    or not) or a strategy instance built in Python (checked as ``build`` checks one, and
+    returned itself; no ``params``)."""
+    if name is None or isinstance(name, (str, int, float)):   # a name (a YAML key may be a number)
+        return make(STRATEGIES, name, params, Strategy)   # type: ignore[arg-type]
+    what = f"strategy {getattr(name, 'name', '') or getattr(name, '__name__', '?')}"
+    obj = build(name, params, what)
+    if not isinstance(obj, Strategy):
+        raise ConfigError(f"{what}: {type(obj).__name__} does not implement the Strategy "
+                          "protocol (cbr/protocols.py)")
+    return obj
+
+
+def registered(obj: Any, group: str = STRATEGIES) -> bool:
+    """Whether ``obj``'s class is the plugin registered under ``obj.name`` in ``group``: then a
+    config (and a worker process, cbr/encoding.py) can rebuild it from its name and
+    ``get_params()``; a plugin built in Python from an unregistered class can only run here."""
+    ep = available(group).get(getattr(obj, "name", None))   # type: ignore[arg-type]
+    if ep is None:
+        return False
+    try:
+        return ep.load() is type(obj)
+    except Exception:  # noqa: BLE001 - a broken entry point is not this plugin's
+        return False
 
 
 def make_reuser(name: str, params: Mapping[str, Any] | None = None) -> Reuser:

@@ -84,7 +84,6 @@ import tempfile
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
-from importlib.metadata import entry_points
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
@@ -93,10 +92,12 @@ import numpy as np
 import yaml
 
 from cbr.case import Case, Demonstration
+from cbr.config import Config
 from cbr.errors import ConfigError, StoreError
+from cbr.memory import CaseMemory
 from cbr.protocols import (Field, Figure, MemoryEstimated, Representation, Strategy, TypedPrepared,
                            VariantIndexed, check_layout)
-from cbr.registry import STRATEGIES, build, params_hash
+from cbr.registry import build, params_hash, registered
 from cbr.segments import INDEX_DIR, StrategyIndex, _load_arrays, _save_arrays, map_npz, prepared_key
 from cbr.store import Store, dumps_representation, loads_representation
 
@@ -232,18 +233,6 @@ def _close(a: np.ndarray, b: np.ndarray) -> bool:
                                                    equal_nan=True))
 
 
-def _registered(strategy: Strategy) -> bool:
-    """Whether ``strategy.name`` is registered for the strategy's own class (so a config naming
-    it builds this class)."""
-    for ep in entry_points(group=STRATEGIES):
-        if ep.name == strategy.name:
-            try:
-                return ep.load() is type(strategy)
-            except Exception:  # noqa: BLE001 - a broken entry point is not this strategy's
-                return False
-    return False
-
-
 # -- the subject of the checks: a strategy, its demonstrations, their representations ---------
 class _Subject:
     def __init__(self, strategy: Strategy, demonstrations: Sequence[Demonstration] | None):
@@ -362,9 +351,7 @@ def _check_bad_parameter(sub: _Subject) -> None:
         _require("no_such_knob" in str(exc), f"the error for an unknown parameter does not name it: {exc}")
     else:
         raise _Failed("an unknown parameter 'no_such_knob' is accepted")
-    if _registered(s):
-        from cbr.config import Config
-
+    if registered(s):
         try:
             Config.from_dict({"strategies": {s.name: {"no_such_knob": 1}}})
         except ConfigError as exc:
@@ -639,11 +626,8 @@ def _check_stale_blob_recomputed(sub: _Subject) -> None:
         store.put_many(s, [(key[0], key[1], wrong)])
         _require(key not in store.get_many(s, [key]), "a cached blob of another layout is used: "
                  "its declared layout does not tell it apart")
-        if not _registered(s):
+        if not registered(s):
             return
-        from cbr.config import Config
-        from cbr.memory import CaseMemory
-
         memory = CaseMemory.from_cases(cases[:2], Config.from_dict({"strategies": {s.name: s.get_params()}}))
         mine = memory.strategies[s.name]
         memory.store.put_many(mine, [(key[0], key[1], wrong), (cases[1].id, cases[1].digest(), reps[1])])

@@ -20,8 +20,9 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
+from cbr.errors import ConfigError
 from cbr.protocols import Field, Figure, StrategyBase
-from cbr.registry import STRATEGIES, available, make_strategy, ranged
+from cbr.registry import STRATEGIES, available, make_strategy, ranged, registered
 from cbr.testing import CHECKS, ConformanceError, check_strategy, parametrize_checks, synthetic_cases
 from tests.conftest import HistogramStrategy
 
@@ -294,3 +295,18 @@ def test_plain_demonstrations_are_accepted_and_bad_arguments_refused():
         check_strategy(HistogramStrategy(), demos[:1])
     with pytest.raises(ValueError, match="no check 'no_such_check'"):
         check_strategy(HistogramStrategy(), skip=["no_such_check"])
+
+
+def test_the_registry_takes_a_strategy_instance_or_class_from_python():
+    mine = HistogramStrategy(bins=8)
+    assert make_strategy(mine) is mine and registered(mine)          # checked, kept as it is
+    assert make_strategy(HistogramStrategy, {"bins": 4}).get_params() == {"bins": 4}
+    assert not registered(Restless())             # not an entry point: it can only run here
+    with pytest.raises(ConfigError, match="an instance brings its own parameters"):
+        make_strategy(mine, {"bins": 4})
+    with pytest.raises(ConfigError, match=r"strategy test-histogram: parameter 'bins' = 1 is outside"):
+        make_strategy(HistogramStrategy(bins=1))
+    with pytest.raises(ConfigError, match="does not implement the Strategy protocol"):
+        make_strategy(object())
+    with pytest.raises(ConfigError, match="unknown strategy 1; valid:"):   # a YAML key
+        make_strategy(1)
