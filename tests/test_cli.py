@@ -103,3 +103,21 @@ def test_evaluate_camera_flag_gives_one_protocol_per_value(toy_library, tmp_path
                                             "states": "independent"}
     out = vcbr("evaluate", toy_library, "--config", cfg, "--protocol", "loo", "--camera", "fog")
     assert out.returncode == 2 and "unknown kind" in out.stderr and len(out.stderr.strip().splitlines()) == 1
+
+
+def test_each_command_group_module_registers_its_commands_in_help_order():
+    import importlib
+
+    from cbr.cli import COMMANDS, build_parser
+
+    modules = sorted(p.stem for p in (REPO / "cbr" / "cli").glob("*.py")
+                     if p.stem not in {"__init__", "__main__", "common"})
+    for stem in modules:
+        module = importlib.import_module(f"cbr.cli.{stem}")
+        assert module.__doc__ and len(Path(module.__file__).read_text().splitlines()) < 300, stem
+        assert all(COMMANDS[name] is module for name in module.PARSERS), stem   # each command once
+    assert sorted({m.__name__ for m in COMMANDS.values()}) == [f"cbr.cli.{s}" for s in modules]
+    listed = build_parser()._subparsers._group_actions[0].choices   # the order --help lists them
+    assert list(listed) == list(COMMANDS)
+    for name, parser in listed.items():                              # each runs its module's handler
+        assert parser.get_default("handler").__module__ == COMMANDS[name].__name__

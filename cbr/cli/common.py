@@ -1,0 +1,41 @@
+"""What the command groups of the ``vcbr`` command line share: the parser class (one-line
+errors, exit status 2), the arguments several commands take, opening the library and reading
+the target demonstration of a command."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from cbr.case import Demonstration, ImageSource
+from cbr.errors import InputError
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def add_demo_args(p: argparse.ArgumentParser, required: bool = True) -> None:
+    p.add_argument("--initial", required=required, help="initial-state image S_i")
+    p.add_argument("--final", required=required, help="final-state image S_f")
+
+
+def add_config_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", help="YAML config (default: the shipped configs/default.yaml)")
+
+
+def open_memory(args: argparse.Namespace):
+    """The library ``args.library`` under ``args.config`` (progress bars unless ``-q``)."""
+    from cbr.memory import CaseMemory
+
+    return CaseMemory.open(args.library, config=args.config, show_progress=not args.quiet)
+
+
+def read_target(args: argparse.Namespace) -> Demonstration:
+    """The demonstration of ``--initial`` and ``--final``, loaded."""
+    for key in ("initial", "final"):
+        if not Path(getattr(args, key)).is_file():
+            raise InputError(f"--{key}: image not found: {getattr(args, key)}")
+    demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
+    return demo.load()

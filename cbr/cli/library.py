@@ -1,0 +1,167 @@
+"""The commands on a case library's cases: ``vcbr info`` describes it, ``retain``, ``remove``
+and ``relabel`` change its cases, ``generate`` renders a synthetic library."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from cbr.case import Case
+from cbr.cli.common import add_config_arg, add_demo_args, open_memory, read_target
+from cbr.errors import InputError
+
+
+def _add_retain(sub) -> None:
+    p = sub.add_parser("retain", help="add a labelled demonstration to a library")
+    p.add_argument("library")
+    add_demo_args(p)
+    p.add_argument("--label", required=True)
+    p.add_argument("--id", help="case id (default: retained/<first 12 hex digits of the images' "
+                   "content hash>, unique without coordination between processes)")
+    p.add_argument("--group", help="who demonstrated (participant)")
+    p.add_argument("--objects", nargs="*", default=[], help="objects involved")
+    p.add_argument("--trajectory", help="action model CSV (header line, then x,y[,...] rows)")
+    add_config_arg(p)
+    p.set_defaults(handler=cmd_retain)
+
+
+def cmd_retain(args: argparse.Namespace) -> int:
+    from cbr.library import read_trajectory
+
+    demo = read_target(args)
+    memory = open_memory(args)
+    cid = args.id if args.id is not None else f"retained/{demo.digest()[:12]}"
+    traj = read_trajectory(Path(args.trajectory)) if args.trajectory else None
+    case = memory.retain(Case(demo.initial, demo.final, objects=list(args.objects), trajectory=traj,
+                              id=cid, label=args.label, group=args.group))
+    print(f"retained {case.id} ({case.label}); the library now holds {len(memory)} cases")
+    return 0
+
+
+def _add_remove(sub) -> None:
+    p = sub.add_parser("remove", help="remove a case from a library (its retained files too)")
+    p.add_argument("library")
+    p.add_argument("id", help="case id")
+    add_config_arg(p)
+    p.set_defaults(handler=cmd_remove)
+
+
+def cmd_remove(args: argparse.Namespace) -> int:
+    memory = open_memory(args)
+    case = memory.remove(args.id)
+    print(f"removed {case.id} ({case.label}); the library now holds {len(memory)} cases")
+    return 0
+
+
+def _add_relabel(sub) -> None:
+    p = sub.add_parser("relabel", help="change a case's label or metadata")
+    p.add_argument("library")
+    p.add_argument("id", help="case id")
+    p.add_argument("--label", help="the new label")
+    p.add_argument("--metadata", help="JSON object merged into the case's metadata (null removes a key)")
+    add_config_arg(p)
+    p.set_defaults(handler=cmd_relabel)
+
+
+def cmd_relabel(args: argparse.Namespace) -> int:
+    metadata = None
+    if args.metadata is not None:
+        try:
+            metadata = json.loads(args.metadata)
+        except json.JSONDecodeError as exc:
+            raise InputError(f"--metadata is not JSON: {exc.msg}") from None
+        if not isinstance(metadata, dict):
+            raise InputError("--metadata must be a JSON object")
+    if args.label is None and metadata is None:
+        raise InputError("give --label and/or --metadata")
+    memory = open_memory(args)
+    case = memory.relabel(args.id, label=args.label, metadata=metadata)
+    print(f"relabelled {case.id}: label {case.label}")
+    return 0
+
+
+def _add_info(sub) -> None:
+    p = sub.add_parser("info", help="describe a library and its cache")
+    p.add_argument("library")
+    add_config_arg(p)
+    p.set_defaults(handler=cmd_info)
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    from collections import Counter
+
+    memory = open_memory(args)
+    print(f"library  {memory.name} ({memory.root})")
+    print(f"cases    {len(memory)}")
+    for label, n in sorted(Counter(c.label for c in memory.cases).items()):
+        print(f"  {label:<20} {n}")
+    groups = sorted({c.group for c in memory.cases if c.group})
+    if groups:
+        print(f"groups   {len(groups)}: {', '.join(groups)}")
+    print(f"config   {memory.config.source} (combine: {memory.config.combine.method})")
+    for name, strategy in memory.strategies.items():
+        keys = [(c.id, c.digest()) for c in memory.cases]
+        cached = len(memory.store.get_many(strategy, keys))
+        print(f"  {name:<20} cached {cached}/{len(memory)}")
+    print(f"feedback {len(memory.feedback())} revise() records")
+    return 0
+
+
+def _add_generate(sub) -> None:
+    p = sub.add_parser("generate", help="render a synthetic demonstration library")
+    p.add_argument("kind", choices=["tabletop", "robot-sim"],
+                   help="tabletop: procedural renderer; robot-sim: a PyBullet robot arm (the sim "
+                   "extra, docs/robot-sim.md)")
+    p.add_argument("out")
+    p.add_argument("--seed", type=int, help="default 2015 (tabletop), 2026 (robot-sim)")
+    p.add_argument("--participants", type=int, help="default 9 (tabletop), 6 (robot-sim)")
+    p.add_argument("--orientations", type=int, default=3, help="tabletop")
+    p.add_argument("--repetitions", type=int, default=3, help="robot-sim: start poses per participant, "
+                   "skill and object kind")
+    p.add_argument("--arm-in-view", type=float, default=0.35, help="robot-sim: share of final states "
+                   "with the arm left over the table")
+    p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
+    p.add_argument("--clutter", type=float, default=0.15, help="tabletop: share of states with a hand "
+                   "in view")
+    p.add_argument("--quality", type=int, help="JPEG quality (default 75 tabletop, 80 robot-sim)")
+    p.add_argument("--jitter", type=float, default=1.0,
+                   help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
+    p.add_argument("--sheet", help="also write a contact sheet (PNG/JPEG) of the library here")
+    p.set_defaults(handler=cmd_generate)
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    import cv2
+
+    given = {k: v for k, v in (("seed", args.seed), ("participants", args.participants),
+                               ("quality", args.quality)) if v is not None}
+    if args.kind == "robot-sim":
+        from cbr.datasets import robot_sim
+
+        root = robot_sim.generate_library(args.out, repetitions=args.repetitions, skills=args.skills,
+                                          arm_in_view=args.arm_in_view,
+                                          show_progress=not args.quiet, **given)
+        sheet = (lambda: robot_sim.contact_sheet(root, group="r1", repetition=1))
+    else:
+        from cbr.datasets.tabletop import contact_sheet, generate_library
+
+        root = generate_library(args.out, orientations=args.orientations, skills=args.skills,
+                                clutter=args.clutter, jitter=args.jitter,
+                                show_progress=not args.quiet, **given)
+        sheet = (lambda: contact_sheet(root, group="p1", orientation=1))
+    print(f"wrote {root / 'cases.yaml'}")
+    if args.sheet:
+        cv2.imwrite(args.sheet, sheet())
+        print(f"wrote {args.sheet}")
+    return 0
+
+
+PARSERS = {"retain": _add_retain, "remove": _add_remove, "relabel": _add_relabel,
+           "info": _add_info, "generate": _add_generate}
+
+
+def register(subparsers, *names: str) -> None:
+    """Add the commands ``names`` of this module (default: all of them) to ``subparsers``."""
+    for name in names or PARSERS:
+        PARSERS[name](subparsers)

@@ -1,0 +1,73 @@
+"""``vcbr retrieve`` and ``vcbr explain``: the cases most similar to a demonstration, as a table
+or JSON, and figures of why a case was retrieved."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from cbr.cli.common import add_config_arg, add_demo_args, open_memory, read_target
+
+
+def _add_retrieve(sub) -> None:
+    p = sub.add_parser("retrieve", help="retrieve the cases most similar to a demonstration")
+    p.add_argument("library")
+    add_demo_args(p)
+    p.add_argument("-k", type=int, default=1, help="how many cases (default 1)")
+    p.add_argument("--strategy", help="rank by this configured strategy alone")
+    add_config_arg(p)
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.set_defaults(handler=cmd_retrieve)
+
+
+def cmd_retrieve(args: argparse.Namespace) -> int:
+    target = read_target(args)
+    memory = open_memory(args)
+    retrieval = memory.retrieve(target, k=args.k, strategy=args.strategy)
+    for note in retrieval.diagnostics:
+        print(f"note: {note}", file=sys.stderr)
+    if args.json:
+        print(json.dumps(retrieval.to_dict(), indent=2))
+        return 0
+    if retrieval.abstained:
+        print(f"abstained: {retrieval.abstain_reason}")
+        print("nearest cases (not an answer):")
+    names = [args.strategy] if args.strategy else list(memory.strategies)
+    print(f"{'rank':>4}  {'case':<24} {'label':<16} {'score':>8}  " +
+          "  ".join(f"{n:>19}" for n in names))
+    for c in retrieval.candidates:
+        print(f"{c.rank:>4}  {c.case.id:<24} {c.case.label:<16} {c.score:8.3f}  " +
+              "  ".join(f"{c.scores[n]:19.3f}" for n in names))
+    return 0
+
+
+def _add_explain(sub) -> None:
+    p = sub.add_parser("explain", help="draw why a case was retrieved")
+    p.add_argument("library")
+    add_demo_args(p)
+    p.add_argument("--case", help="explain this case instead of the retrieved one")
+    add_config_arg(p)
+    p.add_argument("--out", required=True, help="output folder")
+    p.set_defaults(handler=cmd_explain)
+
+
+def cmd_explain(args: argparse.Namespace) -> int:
+    from cbr.visualisation.explain import explain
+
+    target = read_target(args)
+    memory = open_memory(args)
+    retrieval = memory.retrieve(target, k=5)
+    figures = explain(memory, target, retrieval, Path(args.out), args.case)
+    print(f"wrote {len(figures)} figures and {Path(args.out) / 'index.html'}")
+    return 0
+
+
+PARSERS = {"retrieve": _add_retrieve, "explain": _add_explain}
+
+
+def register(subparsers, *names: str) -> None:
+    """Add the commands ``names`` of this module (default: all of them) to ``subparsers``."""
+    for name in names or PARSERS:
+        PARSERS[name](subparsers)
