@@ -190,9 +190,7 @@ def synthetic_cases(per_skill: int = 2, seed: int = 0, size: tuple[int, int] = (
     return cases
 
 
-def _as_cases(demonstrations: Sequence[Demonstration] | None) -> list[Case]:
-    if demonstrations is None:
-        return synthetic_cases()
+def _as_cases(demonstrations: Sequence[Demonstration]) -> list[Case]:
     demos = list(demonstrations)
     if len(demos) < 2:
         raise ValueError("check_strategy needs at least two demonstrations")
