@@ -757,7 +757,7 @@ def zip_bomb(declared: int = 8 << 30) -> bytes:
     return local + data + central + end
 
 
-def _overwrite_pages(path: Path, every: int = 4096, width: int = 64) -> None:
+def overwrite_pages(path: Path, every: int = 4096, width: int = 64) -> None:
     data = bytearray(path.read_bytes())
     rng = random.Random(4)
     for start in range(every, len(data), every):
@@ -772,7 +772,7 @@ CACHE_DAMAGE: dict[str, Callable[[Path], Any]] = {
         bytes(random.Random(5).randrange(256) for _ in range(20000))),
     "truncated to half": lambda lib: (lib / ".vcbr-cache.sqlite").write_bytes(
         (lib / ".vcbr-cache.sqlite").read_bytes()[: (lib / ".vcbr-cache.sqlite").stat().st_size // 2]),
-    "garbage in every page header": lambda lib: _overwrite_pages(lib / ".vcbr-cache.sqlite"),
+    "garbage in every page header": lambda lib: overwrite_pages(lib / ".vcbr-cache.sqlite"),
     "garbage in the file header": lambda lib: (lib / ".vcbr-cache.sqlite").write_bytes(
         b"\x13" * 100 + (lib / ".vcbr-cache.sqlite").read_bytes()[100:]),
     "a folder in its place": lambda lib: ((lib / ".vcbr-cache.sqlite").unlink(),
@@ -785,7 +785,7 @@ CACHE_DAMAGE: dict[str, Callable[[Path], Any]] = {
     "blobs of the right fields, wrong shape": lambda lib: _blob_update(lib, _npz(i=np.zeros(3), f=np.zeros(3))),
     "blobs with NaN": lambda lib: _blob_update(lib, _npz(i=np.full(16, np.nan), f=np.zeros(16))),
     "blobs declaring 8 GB (a zip bomb)": lambda lib: _blob_update(lib, ZIP_BOMB),
-    "blobs whose header declares 10^12 values": lambda lib: _blob_update(lib, _lying_header()),
+    "blobs whose header declares 10^12 values": lambda lib: _blob_update(lib, lying_header()),
     "blobs of pickled objects": lambda lib: _blob_update(lib, _npz(i=np.array([{"a": 1}], dtype=object))),
     "blobs as text": lambda lib: _blob_update(lib, "text"),
     "blobs empty": lambda lib: _blob_update(lib, b""),
@@ -804,7 +804,7 @@ def _sql(lib: Path, statement: str) -> None:
     db.close()
 
 
-def _lying_header() -> bytes:
+def lying_header() -> bytes:
     """A valid-looking .npz whose array header declares 10^12 float64 values over 128 bytes."""
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w") as zf:

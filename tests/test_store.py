@@ -23,7 +23,7 @@ from cbr.case import VCBRError
 from cbr.cli import main
 from cbr.store import STORE_NAME, Store, cache_files, dumps_representation, loads_representation
 from tests.conftest import PLUGIN_DIR, TOY_CONFIG, scene
-from tests.hostile import _lying_header, _overwrite_pages, zip_bomb
+from tests.hostile import lying_header, overwrite_pages, zip_bomb
 
 TOY = Config.from_dict(TOY_CONFIG)
 REPO = Path(__file__).resolve().parent.parent
@@ -47,7 +47,7 @@ def test_a_damaged_cache_is_set_aside_with_one_warning_and_rebuilt(toy_library, 
     expected, feedback = _filled(toy_library)
     cache = toy_library / STORE_NAME
     if damage == "pages":
-        _overwrite_pages(cache)
+        overwrite_pages(cache)
     elif damage == "header":
         cache.write_bytes(b"\x13" * 100 + cache.read_bytes()[100:])
     else:
@@ -71,7 +71,7 @@ def test_a_damaged_cache_is_set_aside_with_one_warning_and_rebuilt(toy_library, 
 
 
 def test_blobs_are_bounded_before_they_are_inflated():
-    for blob in (zip_bomb(), _lying_header()):
+    for blob in (zip_bomb(), lying_header()):
         start = time.perf_counter()
         with pytest.raises(VCBRError, match="declares"):
             loads_representation(blob)
