@@ -114,6 +114,7 @@ def one_blas_thread() -> Iterator[None]:
 
             _blas_controller = ThreadpoolController()
         if _blas_users == 0:
+            _take_blas_control()
             _blas_limiter = _blas_controller.limit(limits=1, user_api="blas")
         _blas_users += 1
     try:
@@ -122,8 +123,21 @@ def one_blas_thread() -> Iterator[None]:
         with _blas:
             _blas_users -= 1
             if _blas_users == 0:
+                _take_blas_control()
                 _blas_limiter.restore_original_limits()
                 _blas_limiter = None
+
+
+def _take_blas_control() -> None:
+    """Let this thread set OpenBLAS's (process-wide) thread count: threadpoolctl lets only the
+    first thread that set it do so while that thread lives, and silently ignores the others,
+    so a search on a worker thread after one on the main thread would run on every core and
+    round differently. ``_blas`` is held: no other search sets or restores the limit now."""
+    import threadpoolctl
+
+    clear = getattr(getattr(threadpoolctl, "OpenBLASController", None), "clear_controlling_thread", None)
+    if clear is not None:     # older threadpoolctl releases: any thread may set the limit
+        clear(force=True)
 
 
 def search_level(src: np.ndarray, dst: np.ndarray, b: int, transforms: Sequence[int],
