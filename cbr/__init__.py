@@ -21,7 +21,8 @@ from importlib.metadata import PackageNotFoundError, version
 from cbr.case import Case, Demonstration, ImageSource
 from cbr.config import Config
 from cbr.errors import ConfigError, InputError, StoreError, VCBRError
-from cbr.memory import CaseMemory, Candidate, Retrieval
+from cbr.memory import CaseMemory
+from cbr.retrieval import Candidate, Retrieval
 from cbr.protocols import Reuse
 
 try:

@@ -189,30 +189,6 @@ class Config:
             return None
         return make_reuser(self.reuse["method"], {k: v for k, v in self.reuse.items() if k != "method"})
 
-    def with_strategies(self, names: list[str]) -> "Config":
-        """A copy restricted to ``names`` (each must be configured; not with a pipeline, whose
-        stages name their strategies)."""
-        if self.pipeline is not None and list(names) != list(self.strategies):
-            raise ConfigError(f"{self.source or 'the config'} runs a pipeline of stages: its "
-                              "strategies cannot be chosen apart from it")
-        missing = [n for n in names if n not in self.strategies]
-        if missing:
-            raise ConfigError(f"strategy {missing[0]!r} is not in {self.source or 'the config'}; "
-                              f"configured: {', '.join(self.strategies)}")
-        combine = self.combine
-        if combine.method == "single" and combine.strategy not in names:
-            combine = CombineSpec(method="single", strategy=names[0])
-        weights = {k: v for k, v in combine.weights.items() if k in names}
-        combine = CombineSpec(combine.method, combine.strategy, weights, combine.normalise,
-                              combine.rrf_k)
-        abstain = self.abstain
-        if abstain is not None:
-            abstain = AbstainSpec(abstain.alpha, tuple(n for n in abstain.strategies if n in names),
-                                  {k: v for k, v in abstain.min_similarity.items() if k in names},
-                                  abstain.calibration_cases)
-        return Config({n: self.strategies[n] for n in names}, combine, self.selector, self.reuse,
-                      self.source, abstain, self.pipeline)
-
 
 def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | None:
     """``abstain: {alpha: 0.01, strategies: [...], min_similarity: {name: floor}}``; absent or

@@ -35,6 +35,7 @@ import numpy as np
 from cbr.config import CombineSpec
 from cbr.fusion import fuse, weights_used
 from cbr.pipeline import LIBRARY, CombineStage, Pipeline, RerankStage, ShortlistStage
+from cbr.ranking import order as rank_order
 
 
 class Scorer(Protocol):
@@ -100,8 +101,8 @@ class StagedRanking:
 
 
 def _ranked(positions: np.ndarray, score: np.ndarray) -> np.ndarray:
-    """Indices into ``positions``, best score first, ties in library order."""
-    return np.lexsort((positions, -score))
+    """Indices into ``positions``, best score first, ties in library order (cbr/ranking.py)."""
+    return rank_order(score, positions)
 
 
 def run(pipeline: Pipeline, candidates: np.ndarray, scorer: Scorer) -> StagedRanking:
@@ -173,11 +174,3 @@ def run(pipeline: Pipeline, candidates: np.ndarray, scorer: Scorer) -> StagedRan
     weights = out.weights or {n: 1.0 for n in pipeline.held[pipeline.output][:1]}
     return StagedRanking(np.concatenate(order), np.concatenate(final).astype(np.float64),
                          len(first), seen, weights, cost)
-
-
-def rank_key(ranking: StagedRanking, positions: np.ndarray) -> np.ndarray:
-    """A score per candidate in ``positions`` whose descending order (ties by position) is the
-    staged order: what a caller that sorts by score (the evaluation) can use."""
-    where = {p: i for i, p in enumerate(ranking.order.tolist())}
-    n = len(ranking.order)
-    return np.array([float(n - where[p]) for p in np.asarray(positions).tolist()])

@@ -5,7 +5,9 @@ One job: turn a demonstration's two images into a representation and score repre
 against each other. Each strategy is a dataclass whose fields are its parameters and which
 implements ``cbr.protocols.Strategy`` (``encode``, ``layout``, ``prepare``, ``similarity``,
 ``diagnose``, ``explain``); each is registered in pyproject.toml under the entry-point group
-``visual_cbr.strategies``, where the built-in ones are listed (docs/ describes each). The reuse
+``visual_cbr.strategies``, where the built-in ones are listed: ``fractal`` (fractal/),
+``sift-matching`` (sift_matching.py), ``sift-transformation`` (sift_transformation.py) and
+``change-flow`` (change_flow.py); tests/test_docs.py keeps this list whole. The reuse
 step (reuse.py) is registered the same way under ``visual_cbr.reusers``.
 
 The plugins never import each other (an import-linter contract, pyproject.toml); what they share

@@ -39,7 +39,7 @@ def main(library: str = "cases/tabletop", config: str = "configs/staged.yaml",
             memory.similarity(s, reps[s][t])
             unstaged[s].append(time.perf_counter() - t0)
         scorer = FunctionScorer(lambda s, t=t: (memory.similarity(s, reps[s][t]), n),
-                                lambda s, pos, t=t: memory.similarity_at(s, reps[s][t], pos))
+                                lambda s, pos, t=t: memory.retriever.similarity_at(s, reps[s][t], pos))
         t0 = time.perf_counter()
         ranking = run(pipeline, cand, scorer)
         staged.append(time.perf_counter() - t0)

@@ -40,7 +40,7 @@ def test_figures_match_the_representations_and_scores_do_not_change(small, tmp_p
     case = before.best.case
     i = memory.index_of(case.id)
     sm = memory.strategies["sift-matching"]
-    counts = sm.match_counts(before.target_representations["sift-matching"], memory.prepared("sift-matching"))
+    counts = sm.match_counts(before.target_representations["sift-matching"], memory.retriever.prepared("sift-matching"))
     assert figures["sift-matching-initial.png"].counts["matches"] == counts["initial"][i]
     assert figures["sift-matching-final.png"].counts["matches"] == counts["final"][i]
     st_case = memory.representations("sift-transformation")[i]

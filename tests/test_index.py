@@ -102,9 +102,9 @@ def test_saved_index_gives_identical_scores_without_loading_representations(libs
     warm = CaseMemory.open(lib, config=SMALL)
     got = warm.scores(target)
     for name in SMALL.strategies:
-        assert warm._indexes[name].loaded_from_disk
+        assert warm.retriever.indexes[name].loaded_from_disk
         np.testing.assert_array_equal(got[name], want[name])
-        assert all(r is None for r in warm._reprs[name])     # no case representation was read
+        assert all(r is None for r in warm.cache.held[name])     # no case representation was read
     # another parameter set gets its own index; the first one stays
     other = Config.from_dict({"strategies": {"sift-matching": {"ratio": 0.7}}})
     CaseMemory.open(lib, config=other).scores(target)
@@ -117,7 +117,7 @@ def test_retain_and_remove_update_the_index_and_scores_stay_exact(libs):
     target = _target(extra)
     memory = CaseMemory.open(lib, config=SMALL)
     memory.scores(target)
-    base = memory._indexes["fractal"].segments[0]
+    base = memory.retriever.indexes["fractal"].segments[0]
     new = load_library(extra)[1][:2]
     for case in new:
         memory.retain(Case(case.initial, case.final, id=f"new/{case.id}", label=case.label))
@@ -128,7 +128,7 @@ def test_retain_and_remove_update_the_index_and_scores_stay_exact(libs):
     assert not (lib / "retained" / "new%2Fbox-closing%2Fp1%2Fa-1").exists()
     memory.remove(memory.cases[1].id)                 # a case of the first segment: a tombstone
     got = memory.scores(target)
-    segs = memory._indexes["fractal"].segments
+    segs = memory.retriever.indexes["fractal"].segments
     assert segs[0] is base and [(s.rows, s.n_alive) for s in segs] == [(6, 5), (2, 1)]
     fresh = CaseMemory.from_cases(memory.cases, config=SMALL).scores(target)
     for name in got:
@@ -137,7 +137,7 @@ def test_retain_and_remove_update_the_index_and_scores_stay_exact(libs):
     again = CaseMemory.open(lib, config=SMALL)
     assert [c.id for c in again.cases] == [c.id for c in memory.cases]
     reloaded = again.scores(target)
-    assert again._indexes["fractal"].loaded_from_disk
+    assert again.retriever.indexes["fractal"].loaded_from_disk
     for name in got:
         np.testing.assert_allclose(reloaded[name], fresh[name], rtol=1e-12)
     with pytest.raises(VCBRError, match="no case with id"):
@@ -161,7 +161,7 @@ def test_damaged_index_files_are_rebuilt(libs):
     got = memory.scores(target)
     for name in want:
         np.testing.assert_array_equal(got[name], want[name])
-    assert not any(memory._indexes[n].loaded_from_disk for n in ("fractal", "sift-matching"))
+    assert not any(memory.retriever.indexes[n].loaded_from_disk for n in ("fractal", "sift-matching"))
     np.testing.assert_array_equal(CaseMemory.open(lib, config=SMALL).scores(target)["fractal"], want["fractal"])
 
 
@@ -216,7 +216,7 @@ def test_retains_one_at_a_time_keep_few_segments_and_the_first_until_the_library
     memory = CaseMemory.open(toy_library, config=TOY)
     target = Demonstration(scene(77, 140), scene(78, 60, shift=20))
     memory.scores(target)
-    index = memory._indexes["test-histogram"]
+    index = memory.retriever.indexes["test-histogram"]
     base = index.segments[0]
     prepared_rows = []
     original = index.strategy.prepare

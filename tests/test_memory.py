@@ -212,17 +212,17 @@ def test_retained_cases_are_indexed_incrementally_with_identical_scores(tmp_path
     memory = CaseMemory.open(lib, config=config)
     target = Demonstration.from_paths(extra / "pouring/p1/a-1-initial.jpg", extra / "pouring/p1/a-1-final.jpg")
     memory.retrieve(target)                                   # builds the index over 6 cases
-    base = memory._indexes["fractal"].segments[0]
+    base = memory.retriever.indexes["fractal"].segments[0]
     for case in load_library(extra)[1][:2]:
         memory.retain(Case(case.initial, case.final, id=f"new/{case.id}", label=case.label))
         got = memory.scores(target)
         fresh = CaseMemory.from_cases(memory.cases, config=config).scores(target)
         for name in got:
             np.testing.assert_allclose(got[name], fresh[name], rtol=1e-9)
-    assert memory._indexes["fractal"].segments[0] is base and len(memory._indexes["fractal"].segments) == 2
+    assert memory.retriever.indexes["fractal"].segments[0] is base and len(memory.retriever.indexes["fractal"].segments) == 2
     idf = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"fractal": {"levels": 2, "min_block": 30,
                                                                                    "salience": "idf"}}}))
     idf.retrieve(target)
     idf.retain(Case(target.initial, target.final, id="t", label="pouring"))
     idf.retrieve(target)
-    assert len(idf._indexes["fractal"].segments) == 1                 # idf weights need every case: rebuilt
+    assert len(idf.retriever.indexes["fractal"].segments) == 1                 # idf weights need every case: rebuilt

@@ -218,12 +218,12 @@ def test_subset_scores_are_the_full_scores_at_those_cases(small_library):
         rep = memory.encode(target, name)
         full = memory.similarity(name, rep)
         pos = np.array([6, 1, 3])
-        sub, scored = memory.similarity_at(name, rep, pos)
+        sub, scored = memory.retriever.similarity_at(name, rep, pos)
         assert np.allclose(sub, full[pos]) and scored == 3
     idf = CaseMemory.open(small_library, Config.from_dict(
         {"strategies": {"fractal": {"salience": "idf"}}}))
     rep = idf.encode(target, "fractal")
-    sub, scored = idf.similarity_at("fractal", rep, np.array([2, 5]))
+    sub, scored = idf.retriever.similarity_at("fractal", rep, np.array([2, 5]))
     assert scored == len(idf.cases)        # not decomposable: scored against every case, said so
     assert np.allclose(sub, idf.similarity("fractal", rep)[[2, 5]])
 

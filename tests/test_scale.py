@@ -9,7 +9,6 @@ import pytest
 
 from cbr import CaseMemory, Config
 from cbr.errors import ConfigError
-from cbr.memory import LazyRepresentations
 from cbr.segments import StrategyIndex
 from cbr.datasets.tabletop import generate_library
 from strategies.fractal import (FractalStrategy, build_index, dense_sums, feature_ids, intersections,
@@ -137,7 +136,7 @@ def test_shortlisted_cases_score_exactly_and_the_rest_zero(sift_memory):
 
 def test_lazy_representations_read_what_the_memory_holds(sift_memory):
     memory, reps = sift_memory
-    lazy = LazyRepresentations(memory, "sift-matching", range(len(memory.cases)))
+    lazy = memory.cache.lazy("sift-matching", range(len(memory.cases)))
     assert len(lazy) == len(reps)
     for a, b in zip(lazy, reps):
         assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
@@ -161,8 +160,8 @@ def test_preparing_an_index_keeps_no_representation(sift_memory):
     memory, reps = sift_memory
     fresh = CaseMemory.open(memory.root, config=memory.config, show_progress=False)
     scores = fresh.similarity("sift-matching", reps[0])
-    assert not fresh._indexes["sift-matching"].loaded_from_disk        # it was prepared here
-    assert all(r is None for r in fresh._reprs["sift-matching"])     # read a chunk at a time
+    assert not fresh.retriever.indexes["sift-matching"].loaded_from_disk        # it was prepared here
+    assert all(r is None for r in fresh.cache.held["sift-matching"])     # read a chunk at a time
     np.testing.assert_allclose(scores, memory.similarity("sift-matching", reps[0]))
 
 

@@ -97,7 +97,7 @@ def test_a_memory_follows_what_other_writers_did(toy_library):
     LibraryWriter(toy_library, "toy").relabel("dark/000", "renamed")
     memory.retrieve(memory.cases[0])
     assert memory.case("dark/000").label == "renamed"
-    assert memory._indexes["test-histogram"].segments   # a relabel keeps the index
+    assert memory.retriever.indexes["test-histogram"].segments   # a relabel keeps the index
     LibraryWriter(toy_library, "toy").remove("dark/001")
     r = memory.retrieve(memory.cases[0], k=7)
     assert len(memory) == 6 and "dark/001" not in {c.case.id for c in r.candidates}

@@ -95,7 +95,6 @@ def shortlist(library: str, n: int | None = None) -> None:
 
 
 def fine(library: str, targets: int = 100) -> None:
-    from cbr.memory import LazyRepresentations
 
     cases, labels = _cases(library, None)
     root = library.partition(":")[0]
@@ -103,10 +102,10 @@ def fine(library: str, targets: int = 100) -> None:
                         show_progress=False)
     params = Config.default().strategies["fractal"]
     on, off = make_strategy("fractal", params), make_strategy("fractal", dict(params, shortlist=0))
-    prepared = on.prepare(LazyRepresentations(memory, "fractal", range(len(cases))))
+    prepared = on.prepare(memory.cache.lazy("fractal", range(len(cases))))
     picks = sorted(np.random.default_rng(0).choice(len(cases), min(targets, len(cases)), replace=False))
     same, same_label, times = 0, 0, {"on": [], "off": []}
-    for i, rep in zip(picks, LazyRepresentations(memory, "fractal", picks)):
+    for i, rep in zip(picks, memory.cache.lazy("fractal", picks)):
         best = {}
         for key, st in (("on", on), ("off", off)):
             t = time.perf_counter()

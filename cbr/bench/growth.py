@@ -4,7 +4,7 @@ A library of N distinct synthetic demonstrations is rendered once into ~/.cache/
 $VCBR_BENCH_DIR) and encoded through the normal representation cache (only what is missing,
 on every core, in a child process). Then, strategy after strategy of the config, a child process
 prepares the index from representations read lazily from the cache (never all of them at once,
-``cbr.memory.LazyRepresentations``) and saves it as a memory saves its index
+``RepresentationCache.lazy``) and saves it as a memory saves its index
 (cbr/segments.py); the measuring process loads each saved index memory-mapped, as a memory
 opened later or a server does, and compares one target at a time with all N cases. Every index
 stays loaded until the end, so the resident figure is that of all of them together, without the
@@ -39,7 +39,7 @@ import numpy as np
 from cbr.config import Config
 from cbr.datasets.tabletop import KINDS, ORIENTATIONS, SKILLS, generate_library
 from cbr.library import load_library
-from cbr.memory import CaseMemory, LazyRepresentations
+from cbr.memory import CaseMemory
 from cbr.segments import Segment, StrategyIndex
 from cbr.store import STORE_NAME, Store
 
@@ -124,7 +124,7 @@ def build_saved(n_cases: int, config_path: str | None, name: str, folder: str) -
     ``measure``. Returns the seconds ``prepare`` took and this process's peak resident MB."""
     _, memory = _memory(n_cases, _config(config_path))
     strategy = memory.strategies[name]
-    reps = LazyRepresentations(memory, name, range(len(memory.cases)))
+    reps = memory.cache.lazy(name, range(len(memory.cases)))
     t = time.perf_counter()
     prepared = strategy.prepare(reps)
     build = time.perf_counter() - t
@@ -181,7 +181,7 @@ def measure(n_cases: int, targets: int = 20, config_path: str | None = None) -> 
             if built is None or not index.load():
                 raise RuntimeError(f"bench: {name}: the index was not built and saved")
             prepared = kept[name] = index.segments[0].prepared
-            target_reps = LazyRepresentations(memory, name, picks)[:]
+            target_reps = memory.cache.lazy(name, picks)[:]
             strategy.similarity(target_reps[0], prepared)       # warm-up: first-touch costs
             times = []
             for rep in target_reps[1:]:

@@ -17,6 +17,7 @@ import numpy as np
 from scipy.stats import binomtest
 
 from cbr.evaluation.protocol import Protocol
+from cbr.ranking import order
 
 
 def wilson(correct: int, n: int, confidence: float = 0.95) -> tuple[float, float] | None:
@@ -98,11 +99,16 @@ class ProtocolResult:
 
 def rank_outcome(scores: np.ndarray, candidates: np.ndarray, labels: np.ndarray, target: int,
                  ids: Sequence[str]) -> Outcome:
-    """Rank candidates by score (ties: library order) and describe the result."""
-    pos = np.lexsort((candidates, -scores))
-    order = candidates[pos]
+    """Rank candidates by score (the one rule of cbr/ranking.py) and describe the result."""
+    at = order(scores, candidates)
+    return ordered_outcome(np.asarray(candidates)[at], np.asarray(scores)[at], labels, target, ids)
+
+
+def ordered_outcome(order: np.ndarray, score: np.ndarray, labels: np.ndarray, target: int,
+                    ids: Sequence[str]) -> Outcome:
+    """The outcome of a ranking given as case positions best first (``order``) and their scores."""
     hits = np.nonzero(labels[order] == labels[target])[0]
     best = int(order[0])
     return Outcome(ids[target], ids[best], bool(labels[best] == labels[target]),
                    int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]),
-                   float(scores[pos[0]]))
+                   float(score[0]))

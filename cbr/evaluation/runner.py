@@ -20,11 +20,12 @@ import numpy as np
 from tqdm import tqdm
 
 from cbr.errors import ConfigError, InputError
-from cbr.evaluation.metrics import Outcome, ProtocolResult, StrategyResult, rank_outcome
+from cbr.evaluation.metrics import (Outcome, ProtocolResult, StrategyResult, ordered_outcome,
+                                    rank_outcome)
 from cbr.evaluation.camera import Camera
 from cbr.evaluation.protocol import Protocol, value
-from cbr.fusion import fuse, weights_used
 from cbr.pipeline import LIBRARY
+from cbr.ranking import rank
 from cbr.staged import FunctionScorer, run
 
 ENSEMBLE = "ensemble"
@@ -153,9 +154,9 @@ def _evaluate_one(memory, protocol: Protocol, names: Sequence[str], ensemble: bo
             per[n].append(rank_outcome(sub[n], cand, labels, t, ids))
         if ENSEMBLE in per:
             weights = weights_fn(protocol, t, cand) if weights_fn else None
-            fused = fuse(sub, memory.config.combine, weights)
-            outcome = rank_outcome(fused, cand, labels, t, ids)
-            outcome.weights = weights_used(names, memory.config.combine, weights)
+            ranked = rank(sub, cand, memory.config.combine, weights)   # as ``retrieve`` ranks
+            outcome = ordered_outcome(ranked.positions, ranked.score, labels, t, ids)
+            outcome.weights = ranked.weights
             per[ENSEMBLE].append(outcome)
         if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection
             singles = [per[n][-1] for n in names]
@@ -204,7 +205,7 @@ def evaluate_staged(memory, protocols: Sequence[Protocol]) -> list[ProtocolResul
     Per protocol and target the pipeline ranks that target's own candidates (the protocol's
     library, the target never among them): its shortlist is computed for that target over
     those candidates, and the stages after it score the shortlisted cases only
-    (``CaseMemory.similarity_at``). A strategy scored against every case (a stage over the
+    (``Retriever.similarity_at``). A strategy scored against every case (a stage over the
     ``library``) is computed once per target and reused across protocols, its time counted in
     each; it is also reported alone, as a column. The ``ensemble`` column is the pipeline,
     with its cost: wall time of the scoring per target and the cases each strategy scored.
@@ -256,13 +257,13 @@ def evaluate_staged(memory, protocols: Sequence[Protocol]) -> list[ProtocolResul
                 return row_, n
 
             scorer = FunctionScorer(full_fn, lambda name, pos, t=t:
-                                    memory.similarity_at(name, reps[name][t], pos))
+                                    memory.retriever.similarity_at(name, reps[name][t], pos))
             t0 = time.perf_counter()
             ranking = run(pipeline, cand, scorer)
             spent.append(time.perf_counter() - t0 - reused[0] + reused[1])
             for s in names:
                 scored[s].append(ranking.cost.get(s, 0))
-            per[ENSEMBLE].append(_ordered_outcome(ranking.order, ranking.score, labels, t, ids))
+            per[ENSEMBLE].append(ordered_outcome(ranking.order, ranking.score, labels, t, ids))
             for s in singles:
                 per[s].append(rank_outcome(full_row(t, s)[0][cand], cand, labels, t, ids))
         done = [int(t) for t in targets if ids[t] not in skipped]
@@ -282,16 +283,6 @@ def _scored_whole(pipeline, strategy: str) -> bool:
     """Whether some stage over the whole candidate set scores by ``strategy``."""
     return any(strategy in stage.strategies and LIBRARY in stage.inputs
                for stage in pipeline.stages.values())
-
-
-def _ordered_outcome(order: np.ndarray, score: np.ndarray, labels: np.ndarray, target: int,
-                     ids: Sequence[str]) -> Outcome:
-    """The outcome of a ranking given as an order (best first) and its scores."""
-    hits = np.nonzero(labels[order] == labels[target])[0]
-    best = int(order[0])
-    return Outcome(ids[target], ids[best], bool(labels[best] == labels[target]),
-                   int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]),
-                   float(score[0]))
 
 
 def compare_combinations(memory, results: list[ProtocolResult], others: Mapping[str, object],

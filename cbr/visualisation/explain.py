@@ -164,7 +164,7 @@ def protocol_retrieval(memory, target: int, candidates: np.ndarray, weights: dic
     sub = {n: memory.similarity(n, reps[n])[candidates] for n in names}
     signals: dict[str, float] = {}
     if weights is None:
-        weights, signals = memory.weights_for(case, sub, candidates)
+        weights, signals = memory.retriever.weights_for(case, sub, candidates)
     fused = fuse(sub, memory.config.combine, weights)
     order = np.lexsort((candidates, -fused))[:k]
     cands = [Candidate(memory.cases[int(candidates[j])], float(fused[j]),

@@ -70,7 +70,7 @@ def _retain(state, target, label, case_id, group, meta) -> Case:
 
 def _next_id(memory, attempt: int) -> str:
     n = len(memory) + 1 + attempt
-    while f"retained/{n:05d}" in memory._index:
+    while f"retained/{n:05d}" in memory:
         n += 1
     return f"retained/{n:05d}"
 

@@ -28,7 +28,7 @@ def info(request: Request) -> InfoOut:
     with state.reading() as memory:
         strategies = []
         for name, strategy in memory.strategies.items():
-            index = memory._indexes[name]
+            index = memory.retriever.indexes[name]
             strategies.append(StrategyInfo(
                 name=name, version=str(getattr(strategy, "version", "1")),
                 params=_plain(strategy.get_params()),

@@ -149,7 +149,7 @@ def explain(request: Request, retrieval_id: str) -> ExplainOut:
         manifest = out / "figures.json"
         if not manifest.is_file():
             with state.reading() as memory:
-                if case.id not in memory._index:
+                if case.id not in memory:
                     raise ServiceError(404, f"case {case.id} was removed since the retrieval")
                 drawn = draw(memory, kept.target, kept.retrieval, out)
             manifest.write_text(json.dumps([{"name": f.name, "caption": f.caption, "counts": f.counts}

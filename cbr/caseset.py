@@ -1,0 +1,183 @@
+"""CaseSet: a memory's cases in library order, kept in step with the library's manifest.
+
+One job: which cases there are and where each one sits. A persistent set follows its manifest
+(``refresh`` re-reads it when another process replaced it, one ``stat`` otherwise) and changes
+it only through the library's writer (``write``), under its lock. Every change returns a
+*mapping*: for each new position, the old position whose cached representations still hold
+(the same image files), or None. Whoever keeps per-case data (cbr/representations.py) remaps it
+with that list; the case set calls nobody back.
+
+>>> import numpy as np
+>>> from cbr.case import Case
+>>> a = Case(np.zeros((8, 8, 3), np.uint8), np.zeros((8, 8, 3), np.uint8), id="a", label="x")
+>>> cases = CaseSet([a])
+>>> len(cases), "a" in cases, cases.index_of("a")
+(1, True, 0)
+>>> cases.add(Case(a.initial, a.final, id="b", label="y"))
+1
+>>> cases.retain(Case(a.initial, a.final, id="c", label="y"))
+[0, 1, None]
+>>> cases.replace([cases.case("b")])
+[1]
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Callable, Iterator, Sequence
+
+from cbr.case import Case
+from cbr.errors import InputError
+from cbr.library import MANIFEST, load_library, parse_cases
+from cbr.retained import LibraryWriter, relabelled
+
+#: for each position of the new cases, the old position whose representations still hold
+Mapping = list
+
+
+class CaseSet:
+    """The cases of a memory, their positions and content digests, and (with ``root``) the
+    manifest they were read from."""
+
+    def __init__(self, cases: Sequence[Case] = (), root: Path | None = None, name: str = "memory"):
+        self.root = root
+        self.name = name
+        self.writer = LibraryWriter(root, name) if root is not None else None
+        self.cases: list[Case] = []
+        self._pos: dict[str, int] = {}
+        self.version = 0                       # bumped whenever the cases change
+        self._digests: tuple[int, list[str]] | None = None
+        self._signature = _signature(root / MANIFEST) if root is not None else None
+        for case in cases:
+            self.add(case)
+
+    # -- reading ----------------------------------------------------------------------------
+    def __len__(self) -> int:
+        return len(self.cases)
+
+    def __iter__(self) -> Iterator[Case]:
+        return iter(self.cases)
+
+    def __contains__(self, case_id: object) -> bool:
+        return case_id in self._pos
+
+    def case(self, case_id: str) -> Case:
+        if case_id not in self._pos:
+            raise InputError(f"no case with id {case_id!r} in {self.name}")
+        return self.cases[self._pos[case_id]]
+
+    def index_of(self, case_id: str) -> int:
+        self.case(case_id)
+        return self._pos[case_id]
+
+    def holds(self, demonstration: object) -> bool:
+        """Whether ``demonstration`` is this set's own case object (not a copy of it)."""
+        i = self._pos.get(getattr(demonstration, "id", None))  # type: ignore[arg-type]
+        return i is not None and self.cases[i] is demonstration
+
+    def digests(self) -> list[str]:
+        """Every case's content digest, in case order (what the indexes are keyed by)."""
+        cached = self._digests
+        if cached is None or cached[0] != self.version:
+            cached = (self.version, [c.digest() for c in self.cases])
+            self._digests = cached
+        return cached[1]
+
+    # -- changing ---------------------------------------------------------------------------
+    def add(self, case: Case) -> int:
+        """Append a case (in memory only); returns its position."""
+        if case.id in self._pos:
+            raise InputError(f"case {case.id}: field 'id' is a duplicate")
+        self._pos[case.id] = len(self.cases)
+        self.cases.append(case)
+        self.version += 1
+        return len(self.cases) - 1
+
+    def replace(self, fresh: Sequence[Case]) -> Mapping:
+        """Make the cases ``fresh`` (in their order): an unchanged case keeps its object, a case
+        whose files are the same keeps its representations (the returned mapping)."""
+        old = self._pos
+        cases, mapping = [], []
+        for case in fresh:
+            i = old.get(case.id)
+            mine = self.cases[i] if i is not None else None
+            same = mine is not None and _same_files(mine, case)
+            if same and _same_entry(mine, case):   # type: ignore[arg-type]
+                case = mine                        # type: ignore[assignment]
+            cases.append(case)
+            mapping.append(i if same else None)
+        self.cases = cases
+        self._pos = {c.id: i for i, c in enumerate(cases)}
+        self.version += 1
+        return mapping
+
+    def stale(self) -> bool:
+        """Whether the manifest on disk changed since this set last read or wrote it."""
+        return self.root is not None and _signature(self.root / MANIFEST) != self._signature
+
+    def refresh(self) -> Mapping | None:
+        """Take in what other processes wrote: when the manifest changed on disk, re-read it and
+        ``replace``; None (after one ``stat``) when nothing changed."""
+        if self.root is None:
+            return None
+        sig = _signature(self.root / MANIFEST)
+        if sig == self._signature:
+            return None
+        _, cases = load_library(self.root, check_images=False)
+        mapping = self.replace(cases)
+        self._signature = sig
+        return mapping
+
+    def retain(self, case: Case) -> Mapping:
+        """Add ``case``: through the writer (its files copied under ``retained/``), or in memory."""
+        if self.writer is None:
+            self.add(case)
+            return [*range(len(self.cases) - 1), None]
+        return self.write(lambda writer: writer.retain(case))
+
+    def remove(self, case_id: str) -> Mapping:
+        self.case(case_id)
+        if self.writer is None:
+            return self.replace([c for c in self.cases if c.id != case_id])
+        return self.write(lambda writer: writer.remove(case_id))
+
+    def relabel(self, case_id: str, label: str | None, metadata: dict | None) -> Mapping:
+        """A case's label and/or metadata changed (``metadata`` merged; a key set to None goes)."""
+        if self.writer is None:
+            new = relabelled(self.case(case_id), label, metadata)
+            return self.replace([new if c.id == case_id else c for c in self.cases])
+        return self.write(lambda writer: writer.relabel(case_id, label, metadata))
+
+    def write(self, change: Callable[[LibraryWriter], object]) -> Mapping:
+        """Run ``change`` on the library's writer under its lock and take in the manifest it
+        wrote (with whatever other processes wrote before)."""
+        assert self.writer is not None and self.root is not None
+        with self.writer.lock:          # reentrant: the manifest as written, before anyone else
+            change(self.writer)
+            st, entries = self.writer.written            # type: ignore[misc]
+        mapping = self.replace(parse_cases(self.root, entries, check_images=False))
+        self._signature = (st.st_ino, st.st_size, st.st_mtime_ns)
+        return mapping
+
+
+def _signature(path: Path) -> tuple[int, int, int] | None:
+    """What changes when a file is replaced or written: inode, size, modification time."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_ino, st.st_size, st.st_mtime_ns)
+
+
+def _same_files(a: Case, b: Case) -> bool:
+    def same(x, y) -> bool:
+        if x.path is None or y.path is None:
+            return x is y
+        return x.path == y.path or x.path.resolve() == y.path.resolve()
+    return same(a.initial, b.initial) and same(a.final, b.final)
+
+
+def _same_entry(a: Case, b: Case) -> bool:
+    return (a.label, a.group, list(a.objects), a.object_features, a.parameters, a.metadata) == \
+        (b.label, b.group, list(b.objects), b.object_features, b.parameters, b.metadata)
