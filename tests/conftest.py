@@ -101,28 +101,23 @@ def serve_template(tmp_path_factory):
 REPO = Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="session")
-def encoded_tabletop(pytestconfig) -> Path:
-    """cases/tabletop seen through a folder in pytest's cache: its manifest copied, its image
-    folders linked, so nothing is written into the source tree. Every representation of the
-    default config is encoded there once per session on two worker processes (`vcbr encode
-    --workers 2`), and the selector's signals of every case after them: the tests over the
-    whole bundled library share one encoding, which survives between local runs."""
-    import shutil
-
-    from cbr import CaseMemory
-    from cbr.encoding import encode_missing
-    from meta.signals import signal_matrix
-
+def bundled_subset(out: Path, groups: tuple[str, ...]) -> Path:
+    """cases/tabletop restricted to the participants ``groups``, in ``out``: its manifest
+    filtered, its image folders linked (nothing is written into the source tree)."""
     bundled = REPO / "cases" / "tabletop"
-    shadow = pytestconfig.cache.mkdir("vcbr-tabletop")
+    out.mkdir(parents=True, exist_ok=True)
     for item in bundled.iterdir():
-        link = shadow / item.name
-        if item.is_dir() and not link.exists():
-            link.symlink_to(item, target_is_directory=True)
-    shutil.copyfile(bundled / "cases.yaml", shadow / "cases.yaml")
-    memory = CaseMemory.open(shadow, show_progress=False)
-    encode_missing(memory, workers=2)
-    signal_matrix(memory)
-    memory.store.close()
-    return shadow
+        if item.is_dir() and not (out / item.name).exists():
+            (out / item.name).symlink_to(item, target_is_directory=True)
+    doc = yaml.safe_load((bundled / "cases.yaml").read_text())
+    doc["cases"] = [e for e in doc["cases"] if e.get("group") in groups]
+    (out / "cases.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    return out
+
+
+@pytest.fixture(scope="session")
+def tabletop_p1_p2(tmp_path_factory) -> Path:
+    """The bundled library's first two participants (72 real cases of every skill), per test
+    session (and per xdist worker): the tests over bundled cases use it, so that no run encodes
+    all 324 (`make demo` does, and its benchmark)."""
+    return bundled_subset(tmp_path_factory.mktemp("tabletop") / "tabletop", ("p1", "p2"))

@@ -1,18 +1,20 @@
 """The README's examples run as written: every command of its command-line block and its
-Python block, in a scratch copy of the repository's case libraries (they retain and revise).
-The copy's representation cache is warm, as after the quick start's `make demo`: the encoding
-itself is tested on its own (tests/test_encode_parallel.py, tests/test_memory.py)."""
+Python block, in a scratch folder whose cases/tabletop is a small part of the bundled library
+(its first participant's 36 cases: the commands and their outputs are what is tested here, not
+the numbers, which `make demo` and docs/results.md give on all 324), so that the examples'
+retains and revisions never touch the checkout."""
 
 from __future__ import annotations
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+from tests.conftest import bundled_subset
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -28,11 +30,9 @@ def test_the_quick_start_is_two_commands():
 
 
 @pytest.mark.slow
-def test_the_readme_examples_run_as_written(tmp_path, encoded_tabletop):
-    shutil.copytree(REPO / "cases", tmp_path / "cases",
-                    ignore=shutil.ignore_patterns("feedback.jsonl", ".vcbr.lock"))
-    for store in encoded_tabletop.glob(".vcbr-cache.sqlite*"):   # the store and its WAL files
-        shutil.copyfile(store, tmp_path / "cases" / "tabletop" / store.name)
+def test_the_readme_examples_run_as_written(tmp_path):
+    before = _checkout_state()
+    bundled_subset(tmp_path / "cases" / "tabletop", ("p1",))
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin",
            "VCBR_BENCH_DIR": str(tmp_path / "bench")}
     # after the quick start: the generate line and the command line (not the service's block:
@@ -55,3 +55,11 @@ def test_the_readme_examples_run_as_written(tmp_path, encoded_tabletop):
     assert (tmp_path / "out.json").is_file() and (tmp_path / "why" / "index.html").is_file()
     assert "new/box-1" not in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()   # retained, relabelled, removed
     assert not (REPO / "new-demos").exists()
+    assert _checkout_state() == before                           # the checkout is as it was
+
+
+def _checkout_state() -> str:
+    """What git sees of the checkout's cases and docs (changed, added or removed files)."""
+    out = subprocess.run(["git", "status", "--porcelain", "--ignored", "--", "cases", "docs"],
+                         cwd=REPO, capture_output=True, text=True)
+    return out.stdout if out.returncode == 0 else ""

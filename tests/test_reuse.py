@@ -77,12 +77,12 @@ def test_reuse_falls_back_to_the_next_candidate_then_to_the_identity():
 
 
 @pytest.mark.slow
-def test_reusing_the_top_1_of_bundled_cases_stays_in_the_image_at_a_sane_scale(encoded_tabletop):
-    """Leave-one-out over cases/tabletop with the default config. Every ``VCBR_REUSE_STEP``-th
-    case (default 6) is a target against all the others: one target costs about half a second
-    (sift-matching against 323 cases), so all 324 take minutes. VCBR_REUSE_STEP=1 -s runs them
-    all and prints the counts (docs/reliability.md)."""
-    memory = CaseMemory.open(encoded_tabletop, show_progress=False)
+def test_reusing_the_top_1_of_bundled_cases_stays_in_the_image_at_a_sane_scale(tabletop_p1_p2):
+    """Leave-one-out over the bundled library's first two participants (72 cases), retrieved by
+    sift-matching (the config's reuse step is SIFT-based too). Every ``VCBR_REUSE_STEP``-th case
+    (default 6) is a target against all the others; VCBR_REUSE_STEP=1 -s runs them all and
+    prints the counts (docs/reliability.md)."""
+    memory = CaseMemory.open(tabletop_p1_p2, show_progress=False)
     reuser = memory.reuser
     lo, hi = reuser.scale_range
     ids = [c.id for c in memory.cases]
@@ -90,7 +90,8 @@ def test_reusing_the_top_1_of_bundled_cases_stays_in_the_image_at_a_sane_scale(e
     targets = memory.cases[::int(os.environ.get("VCBR_REUSE_STEP", "6"))]
     reasons: Counter = Counter()
     for case in targets:
-        retrieval = memory.retrieve(case, k=3, candidates=[i for i in ids if i != case.id])
+        retrieval = memory.retrieve(case, k=3, candidates=[i for i in ids if i != case.id],
+                                    strategy="sift-matching")
         out = memory.reuse(retrieval, case)
         source = memory.case(out.case_id)
         h, w = case.initial.image.shape[:2]
