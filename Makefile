@@ -15,7 +15,7 @@ demo: $(BIN)/vcbr
 	$(BIN)/vcbr evaluate cases/tabletop
 
 test: $(BIN)/vcbr
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 bench: $(BIN)/vcbr
 	$(BIN)/vcbr bench
