@@ -92,6 +92,8 @@ class Config:
     source: str | None = None      # the file it was read from; relative paths start there
     abstain: AbstainSpec | None = None   # when to answer "abstained" (cbr/novelty.py); None: never
     pipeline: Pipeline | None = None     # staged retrieval (cbr/pipeline.py); None: one stage
+    #: strategies handed over as instances built in Python (``build`` returns them themselves)
+    instances: dict[str, Strategy] = field(default_factory=dict, compare=False, repr=False)
 
     @classmethod
     def default(cls) -> "Config":
@@ -113,7 +115,7 @@ class Config:
         if not isinstance(doc, dict):
             raise ConfigError(f"{where}: a config must be a mapping")
         _check_keys(where, doc, {"strategies", "combine", "selector", "reuse", "abstain", "pipeline"})
-        strategies = doc.get("strategies")
+        strategies, instances = _instances(doc.get("strategies"), where)
         if not isinstance(strategies, dict) or not strategies:
             raise ConfigError(f"{where}: 'strategies' must map at least one strategy name to its "
                               f"parameters; valid names: {', '.join(sorted(available(STRATEGIES)))}")
@@ -122,8 +124,8 @@ class Config:
             params = {} if params is None else params
             if not isinstance(params, dict):
                 raise ConfigError(f"{where}: strategies.{name}: parameters must be a mapping")
-            try:
-                make_strategy(name, params)  # validates the name and every parameter
+            try:   # validates the name (or the instance) and every parameter
+                make_strategy(instances[name]) if name in instances else make_strategy(name, params)
             except ConfigError as exc:
                 raise ConfigError(f"{where}: {exc}") from None
             parsed[name] = dict(params)
@@ -149,7 +151,7 @@ class Config:
             make_reuser(reuse.get("method"), {k: v for k, v in reuse.items() if k != "method"})
         abstain = _parse_abstain(where, doc.get("abstain"), list(parsed))
         return cls(strategies=parsed, combine=combine, selector=dict(selector), reuse=dict(reuse),
-                   source=source, abstain=abstain, pipeline=pipeline)
+                   source=source, abstain=abstain, pipeline=pipeline, instances=instances)
 
     def to_dict(self) -> dict[str, Any]:
         """A mapping ``from_dict`` reads back into an equal config (every default spelled out)."""
@@ -173,8 +175,10 @@ class Config:
         return doc
 
     def build(self) -> dict[str, Strategy]:
-        """Fresh strategy objects, in config order."""
-        return {name: make_strategy(name, params) for name, params in self.strategies.items()}
+        """The strategy objects, in config order: fresh ones built from their names and
+        parameters, and those handed over as instances themselves."""
+        return {name: self.instances[name] if name in self.instances else make_strategy(name, params)
+                for name, params in self.strategies.items()}
 
     def build_selector(self) -> Any:
         """The configured selector (``SelectorFactory.build``), or None."""
@@ -188,6 +192,33 @@ class Config:
         if not self.reuse:
             return None
         return make_reuser(self.reuse["method"], {k: v for k, v in self.reuse.items() if k != "method"})
+
+
+def _instances(strategies: Any, where: str) -> tuple[Any, dict[str, Strategy]]:
+    """``strategies`` as names and parameters, and the instances among them: a config built in
+    Python may list strategy instances (``[FractalStrategy(levels=3), Mine()]``) or map names
+    to them; each is named by its ``name`` and described by its ``get_params()`` (tests:
+    tests/test_memory.py)."""
+    if isinstance(strategies, (list, tuple)):
+        named = {}
+        for obj in strategies:
+            if isinstance(obj, (str, dict)) or not hasattr(obj, "get_params"):
+                raise ConfigError(f"{where}: a list of strategies holds strategy instances, not "
+                                  f"{type(obj).__name__}; map names to parameters instead")
+            if getattr(obj, "name", None) in named:
+                raise ConfigError(f"{where}: two strategies are named {obj.name!r}")
+            named[getattr(obj, "name", None)] = obj
+        strategies = named
+    if not isinstance(strategies, dict):
+        return strategies, {}
+    instances = {n: s for n, s in strategies.items() if not isinstance(s, dict) and s is not None}
+    for name, obj in instances.items():
+        if not hasattr(obj, "get_params"):
+            raise ConfigError(f"{where}: strategies.{name}: parameters must be a mapping")
+        if getattr(obj, "name", None) != name:
+            raise ConfigError(f"{where}: strategies.{name}: the instance is named "
+                              f"{getattr(obj, 'name', None)!r}; the cache keys it by that name")
+    return {n: (s.get_params() if n in instances else s) for n, s in strategies.items()}, instances
 
 
 def _parse_abstain(source: str, doc: Any, names: list[str]) -> AbstainSpec | None:

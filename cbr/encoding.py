@@ -51,7 +51,7 @@ from tqdm import tqdm
 from cbr.case import Case, Demonstration, ImageSource, decode_image
 from cbr.errors import ConfigError, InputError, StoreError, VCBRError
 from cbr.protocols import Representation, Strategy, check_layout
-from cbr.registry import make_strategy, params_hash
+from cbr.registry import make_strategy, params_hash, registered
 
 if TYPE_CHECKING:
     from cbr.memory import CaseMemory
@@ -376,6 +376,11 @@ def encode_missing(memory: "CaseMemory", workers: int | None = None, scheduler: 
             for n in missing:
                 encoded[n] += 1
     elif work:
+        local = [n for n in names if not registered(memory.strategies[n])]
+        if local:
+            raise ConfigError(f"strategy {local[0]!r} was handed over as an instance of a class "
+                              "no entry point registers, so a worker process cannot build it; "
+                              "encode it in this process (no workers, no scheduler)")
         backend: _Backend = _Processes(workers) if workers is not None else \
             _Dask(scheduler, float(connect_timeout))          # type: ignore[arg-type]
         where = backend.where

@@ -72,7 +72,7 @@ class CaseMemory:
         self._selector, self._reuser = selector, reuser   # as handed over (``save`` hands them on)
 
     @classmethod
-    def open(cls, library_dir: str | Path, config: Config | str | Path | None = None,
+    def open(cls, library_dir: str | Path, config: Config | Mapping[str, Any] | str | Path | None = None,
              show_progress: bool = True, read_only: bool | None = None) -> "CaseMemory":
         """A library folder's memory. ``read_only`` None: read-only when the folder is not
         writable by this process."""
@@ -87,7 +87,7 @@ class CaseMemory:
                    show_progress, read_only=read_only)
 
     @classmethod
-    def from_cases(cls, cases: Iterable[Case], config: Config | str | Path | None = None,
+    def from_cases(cls, cases: Iterable[Case], config: Config | Mapping[str, Any] | str | Path | None = None,
                    show_progress: bool = False) -> "CaseMemory":
         return cls(list(cases), _config(config), Store(None), None, "memory", show_progress)
 
@@ -321,9 +321,13 @@ class CaseMemory:
         return self.feedback_log.records()
 
 
-def _config(config: Config | str | Path | None) -> Config:
+def _config(config: Config | Mapping[str, Any] | str | Path | None) -> Config:
+    """A config: the shipped default, a parsed one, a mapping as a YAML file holds (which may
+    list strategy instances built in Python: ``{"strategies": [Mine()]}``), or a file's path."""
     if config is None:
         return Config.default()
     if isinstance(config, Config):
         return config
+    if isinstance(config, Mapping):
+        return Config.from_dict(dict(config))
     return Config.load(config)

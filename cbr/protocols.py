@@ -252,20 +252,36 @@ class StrategyBase:
         return []
 
 
+@runtime_checkable
+class SignalSource(Protocol):
+    """What a selector may read of a memory for one target, and nothing more: the configured
+    strategies and the representation of a demonstration under one of them (``encode``) or
+    under any other ``Encoder`` (``cached_encode``: a signal extractor's, cached by image
+    content). ``cbr.representations.RepresentationCache`` is one."""
+
+    strategies: Mapping[str, Strategy]
+
+    def encode(self, demonstration: Demonstration, name: str) -> Representation: ...
+
+    def cached_encode(self, encoder: Encoder,
+                      demonstrations: Sequence[Demonstration]) -> list[Representation]: ...
+
+
 class Selector(Protocol):
     """Per-target strategy weights for ``combine.method: selector``.
 
     ``scores[strategy]`` are every strategy's scores over the candidates whose labels are
-    ``candidate_labels``; ``weights`` returns (weights, the signals it read). ``signals`` is what
-    a feedback record keeps for training. ``evaluation_weights`` gives the evaluation a
-    ``weights_fn(protocol, target index, candidate indices)`` that never sees the target's own
-    outcome (nested, for a learned selector).
+    ``candidate_labels``; ``weights`` returns (weights, the signals it read), reading the
+    target's image signals through ``source`` only. ``signals`` is what a feedback record keeps
+    for training. ``evaluation_weights`` gives the evaluation a ``weights_fn(protocol, target
+    index, candidate indices)`` that never sees the target's own outcome (nested, for a learned
+    selector); it is handed the evaluated memory (its cases and their labels).
     """
 
-    def weights(self, memory: Any, target: Demonstration, scores: Mapping[str, np.ndarray],
+    def weights(self, source: SignalSource, target: Demonstration, scores: Mapping[str, np.ndarray],
                 candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]: ...
 
-    def signals(self, memory: Any, target: Demonstration, scores: Mapping[str, np.ndarray],
+    def signals(self, source: SignalSource, target: Demonstration, scores: Mapping[str, np.ndarray],
                 candidate_labels: np.ndarray) -> dict[str, float]: ...
 
     def evaluation_weights(self, memory: Any, matrices: Mapping[str, np.ndarray],

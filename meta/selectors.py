@@ -25,6 +25,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from cbr.protocols import SignalSource
 from meta.model import LearnedSelector, learned_features, load_learned, logit
 from meta.ranking import ranking_signals
 from meta.rules import Rule, RulesSelector, output_weights, validate_selector_spec
@@ -36,23 +37,24 @@ __all__ = ["BoundSelector", "Factory", "LEARNED", "LearnedSelector", "RULES", "R
 
 class BoundSelector:
     """A rules or learned selector as the memory uses it (``cbr.protocols.Selector``): signals
-    of the target come through the memory's cache, ranking signals from the candidates' scores."""
+    of the target come through the ``SignalSource`` it is handed (a memory's representation
+    cache), ranking signals from the candidates' scores."""
 
     def __init__(self, inner: "RulesSelector | LearnedSelector", spec: Mapping[str, Any]):
         self.inner = inner
         self.spec = dict(spec)
 
-    def signals(self, memory, target, scores: Mapping[str, np.ndarray],
+    def signals(self, source: SignalSource, target, scores: Mapping[str, np.ndarray],
                 candidate_labels: np.ndarray) -> dict[str, float]:
-        signals = signals_of(memory, target)
+        signals = signals_of(source, target)
         signals.update(ranking_signals(scores, candidate_labels))
         return signals
 
-    def weights(self, memory, target, scores: Mapping[str, np.ndarray],
+    def weights(self, source: SignalSource, target, scores: Mapping[str, np.ndarray],
                 candidate_labels: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
         """Weights for a target from its image signals and the strategies' rankings of the
         candidates (``scores`` over the candidates whose labels are ``candidate_labels``)."""
-        signals = self.signals(memory, target, scores, candidate_labels)
+        signals = self.signals(source, target, scores, candidate_labels)
         return self.inner.weights_from_signals(signals), signals
 
     def evaluation_weights(self, memory, matrices: Mapping[str, np.ndarray], names: Sequence[str]):

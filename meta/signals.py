@@ -26,7 +26,7 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration, to_grey, to_working_size
-from cbr.protocols import Field, Layout, Representation
+from cbr.protocols import Field, Layout, Representation, SignalSource
 from strategies.registration import camera_motion, flow_similarity, register_translation
 from strategies.sift import (SiftSettings, extract, match_pair, nearest_collapse, state_features,
                              stored_state_settings, verify)
@@ -131,16 +131,16 @@ class SignalExtractor:
                 "border_change": float(kept[edge].sum()) / total, "outside_change": float(total - top2) / total}
 
 
-def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor:
+def _extractor_for(source: SignalSource, extractor: SignalExtractor | None) -> SignalExtractor:
     """The signal extractor, fed the SIFT features a configured strategy already cached when it
     stores them with the extractor's settings (strategies/sift.py: same features, extracted
     once)."""
     extractor = extractor or SignalExtractor()
     wanted = extractor.sift_settings()
-    for name, strategy in memory.strategies.items():
+    for name, strategy in source.strategies.items():
         if stored_state_settings(strategy) == wanted:
             def features(demonstration: Demonstration, name: str = name):
-                rep = memory.encode(demonstration, name)
+                rep = source.encode(demonstration, name)
                 return state_features(rep, "initial"), state_features(rep, "final")
 
             extractor.feature_source = features
@@ -148,9 +148,10 @@ def _extractor_for(memory, extractor: SignalExtractor | None) -> SignalExtractor
     return extractor
 
 
-def signals_of(memory, demonstration: Demonstration, extractor: SignalExtractor | None = None) -> dict[str, float]:
-    """A demonstration's signals through the memory's cache (by image content)."""
-    rep = memory.cached_encode(_extractor_for(memory, extractor), [demonstration])[0]
+def signals_of(source: SignalSource, demonstration: Demonstration,
+               extractor: SignalExtractor | None = None) -> dict[str, float]:
+    """A demonstration's signals through a ``SignalSource`` (cached by image content)."""
+    rep = source.cached_encode(_extractor_for(source, extractor), [demonstration])[0]
     return dict(zip(SIGNALS, rep["values"].tolist()))
 
 

@@ -68,6 +68,12 @@ def scene(seed: int, brightness: int, shift: int = 0, size=(180, 300)) -> np.nda
     return img
 
 
+def toy_target(label: str, seed: int = 77) -> Demonstration:
+    """A new target of ``write_library``'s kind: a 'dark' or a 'bright' demonstration."""
+    b0, b1 = {"dark": (140, 60), "bright": (60, 160)}[label]
+    return Demonstration(scene(seed, b0), scene(seed + 1, b1, shift=20))
+
+
 def write_library(root: Path, n_per_label: int = 3, name: str = "toy") -> Path:
     """A library of two labels: 'dark' demos get darker, 'bright' demos get brighter."""
     entries = []

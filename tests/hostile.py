@@ -449,10 +449,7 @@ CONFIG_TEXT_SAYS: dict[str, str] = {
 # Refusals whose line does not yet say what is wrong with the input (no key, or no reason): the
 # regex is what they say now. The test fails when one of them starts to say more (then move it
 # to the patterns above), so the list only shrinks.
-UNCLEAR: dict[str, str] = {
-    # strategies/fractal.py parses `features` before the parameter checks see it
-    "fractal.features = 5": r"strategy fractal: 'int' object is not iterable$",
-}
+UNCLEAR: dict[str, str] = {}   # input name -> the vague line it gives (none at present)
 
 VALID_EDGE_CONFIGS: dict[str, Any] = {
     "fractal, one level of 60 px": {"strategies": {"fractal": {"block_sizes": [60]}}},

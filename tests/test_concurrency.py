@@ -128,7 +128,7 @@ FEEDBACK = textwrap.dedent("""
     import sys, time
     from pathlib import Path
     import tests.conftest as c
-    from tests.test_memory import _target
+    from tests.conftest import toy_target as _target
     from cbr import CaseMemory, Config
     lib, go = sys.argv[1], Path(sys.argv[2])
     memory = CaseMemory.open(lib, config=Config.from_dict(c.TOY_CONFIG), show_progress=False)

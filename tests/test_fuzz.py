@@ -31,6 +31,7 @@ from cbr import CaseMemory, Config, Demonstration
 from cbr.case import Case, read_image
 from cbr.errors import VCBRError
 from cbr.library import MANIFEST, load_library
+from cbr.protocols import memory_estimate
 from cbr.store import STORE_NAME, Store, dumps_representation, loads_representation
 from tests.conftest import TOY_CONFIG, HistogramStrategy, scene, write_library
 
@@ -169,7 +170,7 @@ def test_fuzzed_configs_build_within_range_or_refuse(doc):
         for value in s.get_params().values():
             for v in value if isinstance(value, list) else [value]:
                 assert not (isinstance(v, float) and not math.isfinite(v))
-        assert getattr(s, "memory_estimate", lambda: 0)() <= 2 << 30
+        assert (memory_estimate(s) or 0) <= 2 << 30
     assert all(math.isfinite(w) and w >= 0 for w in config.combine.weights.values())
 
 

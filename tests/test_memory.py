@@ -15,17 +15,14 @@ import pytest
 
 from cbr import CaseMemory, Config, Demonstration
 from cbr.case import Case, VCBRError
+from cbr.errors import ConfigError
 from cbr.library import load_library
 from cbr.store import STORE_NAME
-from tests.conftest import TOY_CONFIG, scene
+from tests.conftest import TOY_CONFIG, HistogramStrategy, scene, write_library
+from tests.conftest import toy_target as _target
 
 REPO = Path(__file__).resolve().parent.parent
 TOY = Config.from_dict(TOY_CONFIG)
-
-
-def _target(label: str, seed: int = 77) -> Demonstration:
-    b0, b1 = {"dark": (140, 60), "bright": (60, 160)}[label]
-    return Demonstration(scene(seed, b0), scene(seed + 1, b1, shift=20))
 
 
 def test_retrieve_ranks_same_skill_first(toy_library):
@@ -226,3 +223,25 @@ def test_retained_cases_are_indexed_incrementally_with_identical_scores(tmp_path
     idf.retain(Case(target.initial, target.final, id="t", label="pouring"))
     idf.retrieve(target)
     assert len(idf.retriever.indexes["fractal"].segments) == 1                 # idf weights need every case: rebuilt
+
+
+def test_strategy_instances_built_in_python_are_used_as_they_are(tmp_path):
+    from cbr.encoding import encode_missing
+
+    mine = HistogramStrategy(bins=8)
+    memory = CaseMemory.open(write_library(tmp_path / "lib"), config={"strategies": [mine]})
+    assert memory.strategies["test-histogram"] is mine
+    assert memory.retrieve(_target("dark"), k=1).best.case.label == "dark"
+    assert memory.config.strategies == {"test-histogram": {"bins": 8}}      # described by its params
+    with pytest.raises(ConfigError, match="the instance is named 'test-histogram'"):
+        Config.from_dict({"strategies": {"other": mine}})
+    with pytest.raises(ConfigError, match="parameter 'bins'"):
+        Config.from_dict({"strategies": [HistogramStrategy(bins=1)]})   # checked as a YAML one is
+
+    class Unregistered(HistogramStrategy):
+        pass
+
+    local = CaseMemory.open(tmp_path / "lib", config={"strategies": [Unregistered()]})
+    with pytest.raises(ConfigError, match="a worker process cannot build it"):
+        encode_missing(local, workers=2)
+    assert encode_missing(local).summary()                           # in this process it encodes

@@ -192,7 +192,7 @@ def small_library(tmp_path_factory):
                                                ("weighted", "minmax")])
 def test_staged_retrieval_equals_unstaged_when_k_covers_the_library(small_library, method,
                                                                     normalise):
-    from tests.test_memory import _target
+    from tests.conftest import toy_target as _target
 
     staged = CaseMemory.open(small_library, Config.from_dict(staged_doc(8, method, normalise)))
     plain = CaseMemory.open(small_library, Config.from_dict(
@@ -229,7 +229,7 @@ def test_subset_scores_are_the_full_scores_at_those_cases(small_library):
 
 
 def test_a_staged_retrieval_keeps_the_shortlist_and_reports_what_it_scored(small_library):
-    from tests.test_memory import _target
+    from tests.conftest import toy_target as _target
 
     memory = CaseMemory.open(small_library, Config.from_dict(staged_doc(3)))
     r = memory.retrieve(_target("bright"), k=8)

@@ -41,7 +41,7 @@ def feature_subsets(spec: str | Sequence[str]) -> list[tuple[str, ...]]:
                     continue
                 subsets.append(combo)
         return subsets
-    if isinstance(spec, str):
+    if isinstance(spec, str) or not isinstance(spec, (list, tuple)) or not spec:
         raise ValueError(f"parameter 'features' must be 'all' or a list like ['K', 'K+C+T'], not {spec!r}")
     out = []
     for item in spec:
