@@ -29,15 +29,10 @@ from tests.conftest import HistogramStrategy
 NAMES = sorted(available(STRATEGIES))
 # a cheap configuration per strategy where the defaults are slow; the checks hold for any
 FAST = {"fractal": {"levels": 3, "min_block": 20}, "sift-transformation": {"blur_levels": 3}}
-# what the battery finds and is not fixed yet: (strategy, check) -> why. xfail, not strict: on
-# a machine whose BLAS runs one thread anyway the check passes
-KNOWN = {("fractal", "thread_safe"):
-         "its encode's bits depend on the thread that runs it: one_blas_thread's limit holds "
-         "only on the first thread that used it in the process (seen with numpy's OpenBLAS "
-         "0.3.31), another thread's block-search product rounds as two BLAS threads do, so the "
-         "level-0 codes' errors differ and a server's target representation is not bit for bit "
-         "what `vcbr encode` stores"}
-
+# what the battery finds and is not fixed yet: (strategy, check) -> why (an xfail, not strict).
+# Empty: fractal's thread_safe failure (its block search rounded as two BLAS threads do on any
+# thread but the first, strategies/fractal/search.py) is fixed.
+KNOWN: dict[tuple[str, str], str] = {}
 
 def test_the_battery_covers_built_ins_and_an_entry_point_plugin():
     assert {"fractal", "sift-matching", "sift-transformation", "test-histogram"} <= set(NAMES)
