@@ -15,19 +15,8 @@ from cbr.evaluation import Protocol, evaluate, evaluate_memory, score_matrices
 from cbr.evaluation.camera import DEFAULT_KINDS, KINDS, SUFFIX, Camera, jpeg
 from cbr.evaluation.runner import CameraView
 from tests.conftest import TOY_CONFIG
-
-
-def scene(seed: int = 0) -> np.ndarray:
-    rng = np.random.default_rng(seed)
-    img = np.full((120, 200, 3), 120, np.uint8)
-    for _ in range(12):
-        x, y = rng.integers(10, 180), rng.integers(10, 100)
-        cv2.rectangle(img, (int(x), int(y)), (int(x) + 15, int(y) + 12), rng.integers(0, 255, 3).tolist(), -1)
-    return img
-
-
-def laplacian_variance(img: np.ndarray) -> float:
-    return float(cv2.Laplacian(cv2.cvtColor(img, cv2.COLOR_BGR2GRAY), cv2.CV_64F).var())
+from tests.imaging import block_scene as scene
+from tests.imaging import laplacian_variance
 
 
 def test_deterministic_per_seed_and_different_across_seeds_keys_and_states():
