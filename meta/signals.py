@@ -66,7 +66,8 @@ class SignalExtractor:
         return {"values": Field("float64", (len(SIGNALS),))}
 
     def encode(self, demonstration: Demonstration) -> Representation:
-        return {"values": np.array([self.compute(demonstration)[s] for s in SIGNALS], dtype=np.float64)}
+        signals = self.compute(demonstration)          # once: not once per signal
+        return {"values": np.array([signals[s] for s in SIGNALS], dtype=np.float64)}
 
     def compute(self, demonstration: Demonstration) -> dict[str, float]:
         size = (int(self.working_size[0]), int(self.working_size[1]))
