@@ -70,10 +70,12 @@ class ImageSource:
         return self._array
 
     def digest(self) -> str:
-        """Hash of the image content (file bytes, or array bytes and shape)."""
+        """Hash of the image content: the file's bytes when there is a file (whether or not it
+        was decoded first: the cache key must not depend on the order of calls), else the
+        array's bytes and shape."""
         if self._digest is None:
             h = hashlib.sha1()
-            if self.path is not None and self._array is None:
+            if self.path is not None:
                 h.update(_read_bytes(self.path))
             else:
                 arr = self.image

@@ -24,7 +24,8 @@ from cbr.errors import ConfigError
 from cbr.novelty import AbstainSpec
 from cbr.pipeline import Pipeline
 from cbr.protocols import Reuser, Strategy
-from cbr.registry import SELECTORS, STRATEGIES, available, make_reuser, make_strategy, plugin
+from cbr.registry import (SELECTORS, STRATEGIES, available, make_reuser, make_strategy, plugin,
+                          registered)
 
 COMBINE_METHODS = ("single", "weighted", "rrf", "selector")
 NORMALISATIONS = ("minmax", "rank", "zscore")
@@ -202,9 +203,10 @@ def _instances(strategies: Any, where: str) -> tuple[Any, dict[str, Strategy]]:
     if isinstance(strategies, (list, tuple)):
         named = {}
         for obj in strategies:
-            if isinstance(obj, (str, dict)) or not hasattr(obj, "get_params"):
+            if isinstance(obj, (str, dict, type)) or not hasattr(obj, "get_params"):
+                what = f"the class {obj.__name__}" if isinstance(obj, type) else type(obj).__name__
                 raise ConfigError(f"{where}: a list of strategies holds strategy instances, not "
-                                  f"{type(obj).__name__}; map names to parameters instead")
+                                  f"{what}; map names to parameters instead")
             if getattr(obj, "name", None) in named:
                 raise ConfigError(f"{where}: two strategies are named {obj.name!r}")
             named[getattr(obj, "name", None)] = obj
@@ -213,11 +215,18 @@ def _instances(strategies: Any, where: str) -> tuple[Any, dict[str, Strategy]]:
         return strategies, {}
     instances = {n: s for n, s in strategies.items() if not isinstance(s, dict) and s is not None}
     for name, obj in instances.items():
+        if isinstance(obj, type):
+            raise ConfigError(f"{where}: strategies.{name}: {obj.__name__} is a class; pass an "
+                              f"instance, {obj.__name__}(...)")
         if not hasattr(obj, "get_params"):
             raise ConfigError(f"{where}: strategies.{name}: parameters must be a mapping")
         if getattr(obj, "name", None) != name:
             raise ConfigError(f"{where}: strategies.{name}: the instance is named "
                               f"{getattr(obj, 'name', None)!r}; the cache keys it by that name")
+        if name in available(STRATEGIES) and not registered(obj):
+            raise ConfigError(f"{where}: strategies.{name}: {type(obj).__name__} is not the "
+                              f"strategy registered as {name!r} but has its name, so it would "
+                              "share (and spoil) that strategy's cache; give it a name of its own")
     return {n: (s.get_params() if n in instances else s) for n, s in strategies.items()}, instances
 
 

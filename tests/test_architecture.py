@@ -14,6 +14,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -23,6 +24,12 @@ from cbr.registry import REUSERS, SELECTORS, STRATEGIES, available
 
 REPO = Path(__file__).resolve().parent.parent
 LINT = Path(sys.executable).with_name("lint-imports")
+# the sub-packages of cbr above the core (the layers contract orders them) and the strategy
+# modules that the plugins share (the only ones a plugin or meta may import)
+ABOVE_CORE = {"cbr.cli", "cbr.service", "cbr.bench", "cbr.visualisation", "cbr.evaluation",
+              "cbr.datasets"}
+SHARED_STRATEGY_MODULES = {"strategies.sift", "strategies.registration", "strategies.photometric",
+                           "strategies.figures"}
 
 
 def _lint(root: Path) -> subprocess.CompletedProcess:
@@ -93,3 +100,25 @@ def test_the_core_imports_no_plugin_package():
             mods = [a.name for a in node.names] if isinstance(node, ast.Import) else \
                 [node.module] if isinstance(node, ast.ImportFrom) and node.module else []
             assert not [m for m in mods if m.split(".")[0] in ("strategies", "meta")], f
+
+
+def _contract(name_start: str) -> dict:
+    doc = tomllib.loads((REPO / "pyproject.toml").read_text())
+    return next(c for c in doc["tool"]["importlinter"]["contracts"] if c["name"].startswith(name_start))
+
+
+def test_the_contracts_name_every_module_they_should():
+    """A contract lists modules by name, so a new one would escape it: every flat core module is
+    in the core's contract, every strategies/ module is a plugin (what an entry point names) or
+    one of the shared modules, and the plugins are exactly those the two plugin contracts hold."""
+    core = {f"cbr.{p.stem}" for p in (REPO / "cbr").glob("*.py") if p.stem != "__init__"}
+    core |= {f"cbr.{p.parent.name}" for p in (REPO / "cbr").glob("*/__init__.py")} - ABOVE_CORE
+    assert set(_contract("The core imports no plugin")["source_modules"]) == core
+    doc = tomllib.loads((REPO / "pyproject.toml").read_text())
+    targets = [v.split(":")[0] for group in doc["project"]["entry-points"].values() for v in group.values()]
+    plugins = {t for t in targets if t.startswith("strategies.")}
+    assert set(_contract("The strategy plugins are independent")["modules"]) == plugins
+    assert set(_contract("meta imports no strategy plugin")["forbidden_modules"]) == plugins
+    modules = {f"strategies.{p.stem}" for p in (REPO / "strategies").glob("*.py") if p.stem != "__init__"}
+    modules |= {f"strategies.{p.parent.name}" for p in (REPO / "strategies").glob("*/__init__.py")}
+    assert modules - plugins == SHARED_STRATEGY_MODULES

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 import urllib.parse
 
+import cv2
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -59,3 +60,13 @@ def test_library_writer_refuses_a_duplicate_on_disk_and_leaves_no_orphan(tmp_pat
     other.retain(Case(scene(3, 80), scene(4, 160), id="a/2", label="up"))
     assert [c.id for c in load_library(tmp_path)[1]] == ["a/1", "a/2"]
     assert sorted(p.name for p in (tmp_path / "retained").iterdir()) == ["a%2F1", "a%2F2"]
+
+
+def test_an_image_files_digest_does_not_depend_on_whether_it_was_decoded_first(tmp_path):
+    from cbr.case import ImageSource
+
+    path = tmp_path / "x.png"
+    cv2.imwrite(str(path), np.arange(64 * 48 * 3, dtype=np.uint8).reshape(48, 64, 3))
+    decoded_first = ImageSource(path)
+    decoded_first.image                                  # decoded before the digest is asked
+    assert decoded_first.digest() == ImageSource(path).digest()

@@ -7,7 +7,9 @@ import signal
 import subprocess
 import sys
 import textwrap
+from dataclasses import dataclass
 from pathlib import Path
+from typing import ClassVar
 
 import cv2
 import numpy as np
@@ -238,8 +240,18 @@ def test_strategy_instances_built_in_python_are_used_as_they_are(tmp_path):
     with pytest.raises(ConfigError, match="parameter 'bins'"):
         Config.from_dict({"strategies": [HistogramStrategy(bins=1)]})   # checked as a YAML one is
 
-    class Unregistered(HistogramStrategy):
+    with pytest.raises(ConfigError, match="HistogramStrategy is a class; pass an instance"):
+        Config.from_dict({"strategies": {"test-histogram": HistogramStrategy}})
+
+    class Impostor(HistogramStrategy):        # a registered strategy's name: it would spoil its cache
         pass
+
+    with pytest.raises(ConfigError, match="is not the strategy registered as 'test-histogram'"):
+        Config.from_dict({"strategies": [Impostor()]})
+
+    @dataclass
+    class Unregistered(HistogramStrategy):
+        name: ClassVar[str] = "mine"
 
     local = CaseMemory.open(tmp_path / "lib", config={"strategies": [Unregistered()]})
     with pytest.raises(ConfigError, match="a worker process cannot build it"):
