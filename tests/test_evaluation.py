@@ -226,3 +226,20 @@ def test_chance_is_the_mean_share_of_candidates_with_the_targets_label(tmp_path)
     assert result.to_dict()["chance"] == result.chance
     text = format_table([result], markdown=True, tables=["chance"])
     assert f"| loo | {len(targets)} | {100 * np.mean(shares):.1f}% |" in text
+
+
+def test_compare_with_a_one_strategy_config_adds_that_strategys_ranking(tmp_path):
+    from cbr import CaseMemory
+    from cbr.evaluation import evaluate_memory
+    from cbr.evaluation.runner import compare_combinations
+
+    lib = generate_library(tmp_path / "lib", participants=1, orientations=1, skills=["box-closing", "pouring"],
+                           show_progress=False)
+    one = {"strategies": {"sift-matching": {}}}
+    memory = CaseMemory.open(lib, config=one)
+    other = CaseMemory.open(lib, config={**one, "combine": {"method": "rrf"}})
+    results = evaluate_memory(memory, [Protocol.load("loo")])
+    compare_combinations(memory, results, {"rrf": other})
+    columns = {r.strategy: r for r in results[0].results}
+    assert list(columns) == ["sift-matching", "rrf"]          # it was an internal error (StopIteration)
+    assert [o.retrieved for o in columns["rrf"].outcomes] == [o.retrieved for o in columns["sift-matching"].outcomes]

@@ -306,7 +306,8 @@ def compare_combinations(memory, results: list[ProtocolResult], others: Mapping[
                                 matrices=matrices if shared else None,
                                 timings=timings if shared else None)
         for pr, ex in zip(results, extra):
-            column = next(r for r in ex.results if r.strategy == ENSEMBLE)
+            # over one strategy a combination is that strategy's ranking: no ensemble column
+            column = next((r for r in ex.results if r.strategy == ENSEMBLE), ex.results[0])
             at = next((i for i, r in enumerate(pr.results) if r.kind == "oracle"), len(pr.results))
             pr.results.insert(at, StrategyResult(label, column.outcomes, "ensemble", column.cost))
     return results
