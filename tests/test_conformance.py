@@ -1,4 +1,4 @@
-"""The conformance battery (cbr/testing.py) over every registered strategy, and over broken ones.
+"""The conformance battery (cbr/testing/) over every registered strategy, and over broken ones.
 
 Every registered strategy is checked, in the spirit of scikit-learn's ``check_estimator``: the
 built-ins and ``test-histogram``, which tests/conftest.py registers through the
@@ -127,6 +127,33 @@ class MainThreadOnly(HistogramStrategy):
         return rep
 
 
+@dataclass
+class SelfTuning(HistogramStrategy):
+    """Tunes its own parameter while encoding: its encodings agree with each other and with its
+    get_params() after, not with the parameters it was built with (its cache key)."""
+
+    name: ClassVar[str] = "broken-self-tuning"
+    floor: float = ranged(0.0, 0.0, 1.0)
+
+    def encode(self, demonstration):
+        object.__setattr__(self, "floor", 0.01)
+        return {k: v + self.floor for k, v in super().encode(demonstration).items()}
+
+
+@dataclass
+class SharedBuild(HistogramStrategy):
+    """Builds its index in a list kept on the instance: two threads preparing at once fill one."""
+
+    name: ClassVar[str] = "broken-shared-prepare"
+
+    def prepare(self, case_reprs):
+        self._building = []
+        for rep in case_reprs:
+            self._building.append(rep)
+            time.sleep(0.005)
+        return list(self._building)
+
+
 class Opaque:
     """A prepared index that is neither arrays nor a listed dataclass."""
 
@@ -253,8 +280,10 @@ BROKEN = [
     (AnyParameter(), "bad_parameter", "'no_such_knob' is accepted"),
     (WrongLayout(), "encode_layout", "field 'i' has shape (16,), the layout says (17,)"),
     (Restless(), "encode_deterministic", "encoded twice: field 'f' differs"),
+    (SelfTuning(), "instance_unchanged", "encode modified the instance: parameter 'floor' 0.0 -> 0.01"),
     (MainThreadOnly(), "thread_safe", "on another thread (alone"),
     (SharedScratch(), "thread_safe", "two threads encoding at once"),
+    (SharedBuild(), "thread_safe", "two threads preparing at once"),
     (NaNField(), "store_round_trip", "holds NaN or Inf"),
     (GainChangesEncode(), "score_params_keep_encode", "score parameter 'gain'"),
     (NaNScores(), "scores_finite", "NaN or infinite"),
@@ -284,6 +313,10 @@ def test_every_check_is_shown_to_catch_something():
 
 
 def test_plain_demonstrations_are_accepted_and_bad_arguments_refused():
+    for run in (check_strategy, parametrize_checks):             # a class, not an instance
+        with pytest.raises(TypeError, match=rf"^{run.__name__} takes a strategy instance, not the "
+                           rf"class HistogramStrategy; call {run.__name__}\(HistogramStrategy\(\)\)$"):
+            run(HistogramStrategy)
     demos = [Demonstration(c.initial, c.final) for c in DEMOS[:3]]
     assert check_strategy(HistogramStrategy(bins=8), demos)
     with pytest.raises(ValueError, match="at least two"):
