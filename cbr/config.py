@@ -200,7 +200,8 @@ def _instances(strategies: Any, where: str) -> tuple[Any, dict[str, Strategy]]:
     Python may list strategy instances (``[FractalStrategy(levels=3), Mine()]``) or map names
     to them; each is named by its ``name`` and described by its ``get_params()`` (tests:
     tests/test_memory.py)."""
-    if isinstance(strategies, (list, tuple)):
+    if isinstance(strategies, (list, tuple)) and strategies and \
+            not any(isinstance(obj, (str, dict, int, float)) or obj is None for obj in strategies):
         named = {}
         for obj in strategies:
             if isinstance(obj, (str, dict, type)) or not hasattr(obj, "get_params"):

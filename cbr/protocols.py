@@ -139,7 +139,8 @@ class Strategy(Encoder, Protocol):
     every thread). The core, for its part, never modifies what a strategy returned
     (representations, prepared indexes), and a server prepares the indexes of retained cases
     under its exclusive lock, while no read runs. ``cbr.testing`` checks ``encode`` on another
-    thread and on two at once, and ``similarity`` on two at once, against serial calls.
+    thread and on two at once, ``prepare`` and ``similarity`` on two at once, against serial
+    calls, and that no call changes the instance.
     """
 
     decomposable: bool
