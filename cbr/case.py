@@ -306,6 +306,31 @@ class Demonstration:
         return hashlib.sha1((self.initial.digest() + self.final.digest()).encode()).hexdigest()
 
 
+#: the longest case id and label (or group) a library holds: they name folders, lines of output
+#: and JSON fields, so they are bounded, printable text
+MAX_ID = 256
+MAX_LABEL = 128
+
+
+def check_text(value: str, what: str, limit: int) -> None:
+    r"""Refuse text that is longer than ``limit`` or holds a character that is not printable
+    (a newline, NUL, an escape sequence: what would corrupt a terminal, a log line or a file
+    name); the error shows the value escaped, never raw.
+
+    >>> check_text("pouring/p1/a-1", "field 'id'", MAX_ID)
+    >>> check_text("a\x1b[31mb", "field 'id'", MAX_ID)
+    Traceback (most recent call last):
+    ...
+    cbr.errors.InputError: field 'id' must be printable text: 'a\x1b[31mb' holds '\x1b'
+    """
+    if len(value) > limit:
+        raise InputError(f"{what} is {len(value)} characters long, {limit} at most: "
+                         f"{ascii(value[:40])}...")
+    if not value.isprintable():
+        bad = next(c for c in value if not c.isprintable())
+        raise InputError(f"{what} must be printable text: {ascii(value[:60])} holds {ascii(bad)}")
+
+
 @dataclass
 class Case(Demonstration):
     """A retained demonstration: an id, an action label, and free metadata (group, skill, ...)."""
@@ -319,8 +344,14 @@ class Case(Demonstration):
         super().__post_init__()
         if not isinstance(self.id, str) or not self.id:
             raise InputError("a case needs a non-empty string id")
+        check_text(self.id, "field 'id'", MAX_ID)
         if not isinstance(self.label, str) or not self.label:
             raise InputError(f"case {self.id}: a case needs a non-empty string label")
+        check_text(self.label, f"case {self.id}: field 'label'", MAX_LABEL)
+        if self.group is not None:
+            if not isinstance(self.group, str):
+                raise InputError(f"case {self.id}: field 'group' must be a string")
+            check_text(self.group, f"case {self.id}: field 'group'", MAX_LABEL)
 
     def attribute(self, name: str) -> Any:
         """A field by name, for protocols: id, label, group, objects, or any metadata key."""

@@ -70,3 +70,20 @@ def test_an_image_files_digest_does_not_depend_on_whether_it_was_decoded_first(t
     decoded_first = ImageSource(path)
     decoded_first.image                                  # decoded before the digest is asked
     assert decoded_first.digest() == ImageSource(path).digest()
+
+
+@pytest.mark.parametrize("field, value, says", [
+    ("id", "a\nb", r"field 'id' must be printable text: 'a\\nb' holds '\\n'"),
+    ("id", "a\x00b", r"holds '\\x00'"),
+    ("id", "retained/a\x1b[31mb", r"holds '\\x1b'"),
+    ("id", "x" * 257, r"field 'id' is 257 characters long, 256 at most"),
+    ("label", "pour\r", r"field 'label' must be printable text"),
+    ("label", "y" * 129, r"field 'label' is 129 characters long, 128 at most"),
+    ("group", "p1\t", r"field 'group' must be printable text"),
+])
+def test_ids_labels_and_groups_are_bounded_printable_text(field, value, says):
+    img = np.zeros((8, 8, 3), np.uint8)
+    fields = {"id": "ok/1", "label": "pouring", "group": "p1", field: value}
+    with pytest.raises(InputError, match=says):
+        Case(img, img, **fields)
+    Case(img, img, id="é/ü 1", label="pour water", group="p 1")     # printable non-ASCII is fine

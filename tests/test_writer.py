@@ -108,7 +108,7 @@ def test_a_memory_follows_what_other_writers_did(toy_library):
 
 def test_ids_that_differ_never_share_a_folder(toy_library):
     memory = CaseMemory.open(toy_library, config=TOY)
-    ids = ["a/b", "a%2Fb", "a_b", "a-b", "a b", "..", ".", "é/1", "x" * 300, "x" * 301]
+    ids = ["a/b", "a%2Fb", "a_b", "a-b", "a b", "..", ".", "é/1", "x" * 255, "x" * 256]
     for k, cid in enumerate(ids):
         memory.retain(Case(scene(k, 30 + 20 * k), scene(k + 50, 40), id=cid, label="x"))
     folders = {escape_id(cid) for cid in ids}
