@@ -49,6 +49,10 @@ class CaseSet:
         self.version = 0                       # bumped whenever the cases change
         self._digests: tuple[int, list[str]] | None = None
         self._signature = _signature(root / MANIFEST) if root is not None else None
+        #: cases set aside because they cannot be encoded: id -> (the case, why); they stay out
+        #: while their entry names the same files
+        self.skipped: dict[str, tuple[Case, str]] = {}
+        self._skipped_digest: dict[str, str] = {}
         for case in cases:
             self.add(case)
 
@@ -99,6 +103,7 @@ class CaseSet:
         whose files are the same keeps its representations (the returned mapping)."""
         old = self._pos
         cases, mapping = [], []
+        fresh = [c for c in fresh if not self._still_skipped(c)]
         for case in fresh:
             i = old.get(case.id)
             mine = self.cases[i] if i is not None else None
@@ -111,6 +116,28 @@ class CaseSet:
         self._pos = {c.id: i for i, c in enumerate(cases)}
         self.version += 1
         return mapping
+
+    def skip(self, case_id: str, reason: str) -> Mapping:
+        """Set a case aside (in this set only, not in the manifest): it cannot be encoded."""
+        self.set_aside({case_id: (self.case(case_id), reason)})
+        return self.replace(self.cases)
+
+    def set_aside(self, cases: dict[str, tuple[Case, str]]) -> None:
+        """Keep these cases (id -> (case, why)) out while their files' bytes stay the same."""
+        for case_id, (case, why) in cases.items():
+            self.skipped[case_id] = (case, why)
+            self._skipped_digest[case_id] = case.digest()
+
+    def _still_skipped(self, case: Case) -> bool:
+        held = self.skipped.get(case.id)
+        if held is None:
+            return False
+        before = self._skipped_digest[case.id]
+        if not _same_files(held[0], case) or case.digest() != before:
+            del self.skipped[case.id]               # other files or bytes: another chance
+            self._skipped_digest.pop(case.id, None)
+            return False
+        return True
 
     def stale(self) -> bool:
         """Whether the manifest on disk changed since this set last read or wrote it."""

@@ -24,3 +24,12 @@ class ConfigError(VCBRError):
 
 class StoreError(VCBRError):
     """The representation cache or another file beside a library cannot be used."""
+
+
+class UnreadableCase(InputError):
+    """A case of a memory that cannot be encoded (its image undecodable, gone, refused): the
+    memory sets it aside (``CaseMemory.skipped``) and goes on without it."""
+
+    def __init__(self, case_id: str, message: str):
+        super().__init__(message)
+        self.case_id = case_id

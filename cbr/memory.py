@@ -15,27 +15,29 @@ through the library's writer (cbr/retained.py) and the feedback log (cbr/feedbac
 
 from __future__ import annotations
 
+import logging
 import os
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from cbr.case import Case, Demonstration
+from cbr.case import Case, Demonstration, read_image
 from cbr.caseset import CaseSet
 from cbr.config import Config
-from cbr.errors import ConfigError, InputError, StoreError
+from cbr.errors import ConfigError, InputError, StoreError, UnreadableCase
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
 from cbr.library import MANIFEST, load_library, write_manifest
 from cbr.protocols import Encoder, Representation, Reuse, Reuser, Selector, Strategy
 from cbr.representations import TARGET_KEY, LazyRepresentations, RepresentationCache
-from cbr.retrieval import Candidate, Retrieval
+from cbr.retrieval import Candidate, Retrieval, check_request
 from cbr.retriever import Retriever
 from cbr.reuse import reuse as reuse_candidates
-from cbr.revise import correctness, record
+from cbr.revise import as_case, correctness, record
 from cbr.segments import INDEX_DIR
 from cbr.store import STORE_NAME, Store
 
+log = logging.getLogger(__name__)
 __all__ = ["CaseMemory", "Candidate", "Retrieval", "LazyRepresentations", "TARGET_KEY"]
 
 
@@ -78,13 +80,20 @@ class CaseMemory:
         writable by this process."""
         root = Path(library_dir)
         config = _config(config)
-        # every image is checked at open (its header and a decode), so a damaged one is one clear
-        # error at once, not a failure at the first encode
-        name, cases = load_library(root)
+        # every image is checked at open (its header and a decode): a case whose image does not
+        # decode is set aside at once (``skipped``, one warning), not a failure at the first encode
+        try:
+            name, cases = load_library(root)
+            bad: dict[str, tuple[Case, str]] = {}
+        except InputError:
+            name, cases = load_library(root, check_images=False)
+            cases, bad = _decodable(cases)
         if read_only is None:
             read_only = not os.access(root, os.W_OK)
-        return cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
-                   show_progress, read_only=read_only)
+        memory = cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
+                     show_progress, read_only=read_only)
+        memory.caseset.set_aside(bad)
+        return memory
 
     @classmethod
     def from_cases(cls, cases: Iterable[Case], config: Config | Mapping[str, Any] | str | Path | None = None,
@@ -117,6 +126,23 @@ class CaseMemory:
         """Whether the manifest on disk changed since this memory last read or wrote it."""
         return self.caseset.stale()
 
+    @property
+    def skipped(self) -> dict[str, str]:
+        """The cases set aside because they cannot be encoded: id -> why (they stay in the
+        manifest; a case whose entry is changed to name other files is tried again)."""
+        return {cid: why for cid, (_, why) in self.caseset.skipped.items()}
+
+    def _skipping(self, run):
+        """``run()``, setting aside each case it finds that cannot be encoded, and again."""
+        while True:
+            try:
+                return run()
+            except UnreadableCase as exc:
+                if exc.case_id not in self.caseset:
+                    raise
+                log.warning("%s: case %s is set aside: %s", self.name, exc.case_id, exc)
+                self.cache.remap(self.caseset.skip(exc.case_id, str(exc)))
+
     def refresh(self) -> bool:
         """Pick up what other processes wrote (new cases join, removed ones leave, relabelled
         ones change); one ``stat`` when nothing changed. Returns whether anything was re-read."""
@@ -139,7 +165,7 @@ class CaseMemory:
     def encode_all(self, strategies: Iterable[str] | None = None) -> None:
         """Make sure every case has every representation, from the store or freshly encoded."""
         for name in strategies or self.strategies:
-            self.cache.all(name)
+            self._skipping(lambda: self.cache.all(name))
 
     def representations(self, name: str) -> list[Representation]:
         """All cases' representations for one strategy, aligned with ``self.cases``."""
@@ -157,7 +183,7 @@ class CaseMemory:
     def prepare_all(self, strategies: Iterable[str] | None = None) -> None:
         """Bring every strategy's index (loaded from ``.vcbr-index/`` or prepared, then saved) and
         its abstention calibration up to the current cases, so that retrievals change nothing."""
-        self.retriever.prepare_all(strategies)
+        self._skipping(lambda: self.retriever.prepare_all(strategies))
 
     def similarity(self, name: str, representation: Representation) -> np.ndarray:
         """One strategy's scores of a representation against every case, in case order."""
@@ -189,35 +215,24 @@ class CaseMemory:
         With an ``abstain`` section in the config, a target too far from every case comes back
         with ``abstained`` set and the reason (cbr/novelty.py); the candidates are still listed.
         """
-        if not isinstance(target, Demonstration):
-            raise InputError(f"a target must be a Demonstration, not {type(target).__name__}")
-        if isinstance(k, bool) or not isinstance(k, int) or k < 1:
-            raise InputError(f"k must be a positive integer, not {k!r}")
-        if candidates is not None:
-            if isinstance(candidates, str) or not all(isinstance(c, str) for c in candidates):
-                raise InputError("candidates must be a list of case ids")
-            if len(candidates) == 0:
-                raise InputError("candidates is empty: give at least one case id (or None for all)")
-            if len(set(candidates)) != len(candidates):
-                raise InputError("candidates holds a case id twice")
+        check_request(target, k, candidates)
         if strategy is not None:
             self.cache.strategy(strategy)
         self.refresh()
-        if not len(self.caseset):
-            raise InputError(f"the case memory {self.name} is empty: retain a case first")
-        idx = np.arange(len(self.caseset)) if candidates is None else \
-            np.array([self.index_of(c) for c in candidates], dtype=np.int64)
-        return self.retriever.retrieve(target, k, idx, strategy)
+
+        def run() -> Retrieval:
+            if not len(self.caseset):
+                raise InputError(f"the case memory {self.name} is empty: retain a case first")
+            idx = np.arange(len(self.caseset)) if candidates is None else \
+                np.array([self.index_of(c) for c in candidates], dtype=np.int64)
+            return self.retriever.retrieve(target, k, idx, strategy)
+        return self._skipping(run)
 
     # -- retain and the other writes --------------------------------------------------------
     def retain(self, case: Case) -> Case:
-        """Add a case, persist it and cache its representations.
-
-        On disk the images (and action model) are written under ``retained/<id>/`` and the
-        manifest is replaced atomically, under the library's lock (cbr/retained.py), so a crash
-        at any point leaves a library that opens with every case retained before, and cases
-        other processes retained meanwhile join this memory too. Returns the case as stored.
-        """
+        """Add a case, persist it and cache its representations: its files are written under
+        ``retained/<id>/`` and the manifest replaced atomically under the library's lock
+        (cbr/retained.py; a crash leaves every case retained before). Returns it as stored."""
         if not isinstance(case, Case):
             raise InputError(f"retain needs a Case, not {type(case).__name__}")
         self._writable("retain")
@@ -239,9 +254,8 @@ class CaseMemory:
             raise StoreError(f"{self.root} is opened read-only: cannot {what}")
 
     def remove(self, case_id: str) -> Case:
-        """Remove a case: from the manifest under the library's lock (re-read, changed, replaced
-        atomically), its files under ``retained/`` deleted; its index rows become tombstones
-        (cbr/segments.py). Returns the removed case."""
+        """Remove a case from the manifest under the library's lock, its files under
+        ``retained/`` deleted; its index rows become tombstones. Returns the removed case."""
         self._writable("remove")
         self.refresh()
         case = self.case(case_id)
@@ -299,10 +313,7 @@ class CaseMemory:
         ok = correctness(retrieval, label, correct, retain_as)
         new_case = None
         if retain_as is not None:   # every check before the feedback record is written
-            new_case = Case(target.initial, target.final, objects=list(target.objects),
-                            object_features=dict(target.object_features),
-                            parameters=dict(target.parameters), trajectory=target.trajectory,
-                            id=retain_as, label=label)
+            new_case = as_case(target, retain_as, label)   # type: ignore[arg-type]
             self.refresh()
             if retain_as in self.caseset:
                 raise InputError(f"case {retain_as}: field 'id' is a duplicate")
@@ -319,6 +330,23 @@ class CaseMemory:
 
     def feedback(self) -> list[dict[str, Any]]:
         return self.feedback_log.records()
+
+
+def _decodable(cases: list[Case]) -> tuple[list[Case], dict[str, tuple[Case, str]]]:
+    """The cases whose two images decode, and the others with why."""
+    good, bad = [], {}
+    for case in cases:
+        try:
+            for key, src in (("initial", case.initial), ("final", case.final)):
+                try:
+                    read_image(src.path)
+                except InputError as exc:
+                    raise InputError(f"case {case.id}: field '{key}': {exc}") from None
+            good.append(case)
+        except InputError as exc:
+            log.warning("case %s is set aside: %s", case.id, exc)
+            bad[case.id] = (case, str(exc))
+    return good, bad
 
 
 def _config(config: Config | Mapping[str, Any] | str | Path | None) -> Config:

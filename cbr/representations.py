@@ -35,7 +35,7 @@ from tqdm import tqdm
 
 from cbr.case import Case, Demonstration
 from cbr.caseset import CaseSet
-from cbr.errors import ConfigError, InputError
+from cbr.errors import ConfigError, InputError, UnreadableCase
 from cbr.protocols import Encoder, Representation, Strategy
 from cbr.store import Store
 
@@ -149,9 +149,15 @@ class RepresentationCache:
             try:
                 out[i] = encoder.encode(demonstrations[i])
             except InputError as exc:
+                if batch:                   # what was encoded before it is kept
+                    self.store.put_many(encoder, batch)
                 d = demonstrations[i]
-                if isinstance(d, Case) and not str(exc).startswith(f"case {d.id}:"):
-                    raise InputError(f"case {d.id}: {exc}") from None
+                message = str(exc) if not isinstance(d, Case) or str(exc).startswith(f"case {d.id}:") \
+                    else f"case {d.id}: {exc}"
+                if keys[i][0] != TARGET_KEY:  # one of this set's cases: the memory sets it aside
+                    raise UnreadableCase(d.id, message) from None  # type: ignore[attr-defined]
+                if message != str(exc):
+                    raise InputError(message) from None
                 raise
             batch.append((keys[i][0], keys[i][1], out[i]))
             if len(batch) >= 50 or i == todo[-1]:

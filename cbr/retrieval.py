@@ -5,7 +5,7 @@ explain, judge and revise the answer (``Retrieval``). Plain data; cbr/retriever.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
 
 from cbr.case import Case, Demonstration
 from cbr.errors import InputError
@@ -55,3 +55,19 @@ class Retrieval:
                                 "score": c.score, "scores": c.scores} for c in self.candidates],
                 "strategy_best": self.strategy_best, "weights": self.weights,
                 "signals": self.signals, "diagnostics": self.diagnostics}
+
+
+def check_request(target: Any, k: Any, candidates: Sequence[str] | None) -> None:
+    """Refuse a retrieval request that is not a Demonstration, a positive ``k`` and a list of
+    distinct case ids (or None), each with one clear line."""
+    if not isinstance(target, Demonstration):
+        raise InputError(f"a target must be a Demonstration, not {type(target).__name__}")
+    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+        raise InputError(f"k must be a positive integer, not {k!r}")
+    if candidates is not None:
+        if isinstance(candidates, str) or not all(isinstance(c, str) for c in candidates):
+            raise InputError("candidates must be a list of case ids")
+        if len(candidates) == 0:
+            raise InputError("candidates is empty: give at least one case id (or None for all)")
+        if len(set(candidates)) != len(candidates):
+            raise InputError("candidates holds a case id twice")

@@ -11,6 +11,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from cbr.case import Case, Demonstration
 from cbr.errors import InputError
 from cbr.retrieval import Retrieval
 
@@ -42,3 +43,10 @@ def record(retrieval: Retrieval, label: str | None, label_of: Callable[[str], st
         {n: label_of(cid) == label for n, cid in retrieval.strategy_best.items()}
     return {"strategy_best": retrieval.strategy_best, "strategy_correct": per_strategy,
             "signals": signals, "retrieved_label": retrieval.best.case.label}
+
+
+def as_case(target: Demonstration, case_id: str, label: str) -> Case:
+    """A revised target as the case it becomes (``revise(..., retain_as=...)``)."""
+    return Case(target.initial, target.final, objects=list(target.objects),
+                object_features=dict(target.object_features), parameters=dict(target.parameters),
+                trajectory=target.trajectory, id=case_id, label=label)

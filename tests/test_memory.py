@@ -257,3 +257,20 @@ def test_strategy_instances_built_in_python_are_used_as_they_are(tmp_path):
     with pytest.raises(ConfigError, match="a worker process cannot build it"):
         encode_missing(local, workers=2)
     assert encode_missing(local).summary()                           # in this process it encodes
+
+
+def test_a_case_that_cannot_be_decoded_is_set_aside_not_a_wedge(tmp_path):
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    bad = lib / "dark" / "001" / "final.png"
+    bad.write_bytes(b"\x89PNG\r\n\x1a\n" + b"not an image" * 10)      # damaged after the open
+    assert memory.retrieve(_target("dark"), k=1).best.case.label == "dark"
+    assert list(memory.skipped) == ["dark/001"] and "dark/001" not in memory
+    assert len(memory) == 5 and memory.retrieve(_target("bright")).best.case.label == "bright"
+    reopened = CaseMemory.open(lib, config=TOY)                        # and at open
+    assert list(reopened.skipped) == ["dark/001"] and len(reopened) == 5
+    assert reopened.retrieve(_target("dark")).best.case.label == "dark"
+    cv2.imwrite(str(bad), scene(7, 60))                                # mended: it comes back
+    memory.retain(Case(scene(1, 90), scene(2, 90), id="new/1", label="dark"))  # when the manifest
+    assert reopened.retrieve(_target("dark")).best.case.label == "dark"       # is read again
+    assert reopened.skipped == {} and len(reopened) == 7 and "dark/001" in reopened

@@ -94,6 +94,8 @@ def cmd_info(args: argparse.Namespace) -> int:
     memory = open_memory(args)
     print(f"library  {memory.name} ({memory.root})")
     print(f"cases    {len(memory)}")
+    for cid, why in memory.skipped.items():
+        print(f"  set aside {cid}: {why}")
     for label, n in sorted(Counter(c.label for c in memory.cases).items()):
         print(f"  {label:<20} {n}")
     groups = sorted({c.group for c in memory.cases if c.group})
