@@ -30,6 +30,7 @@ import cv2  # noqa: E402  (after the environment variable above)
 import numpy as np  # noqa: E402
 
 from cbr.errors import InputError, VCBRError
+from cbr.files import read_file
 
 __all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "decode_image", "read_image",
            "to_grey", "to_working_size"]
@@ -43,9 +44,11 @@ class ImageSource:
     (8, 8, 3)
     """
 
-    __slots__ = ("path", "_array", "_digest")
+    __slots__ = ("path", "root", "_array", "_digest")
 
-    def __init__(self, image: str | Path | np.ndarray):
+    def __init__(self, image: str | Path | np.ndarray, root: str | None = None):
+        #: the library folder a file named by a manifest must stay in when it is read (resolved)
+        self.root = root
         if isinstance(image, np.ndarray):
             self.path: Path | None = None
             self._array: np.ndarray | None = _check_array(image)
@@ -66,7 +69,7 @@ class ImageSource:
     def image(self) -> np.ndarray:
         if self._array is None:
             assert self.path is not None
-            self._array = read_image(self.path)
+            self._array = read_image(self.path, self.root)
         return self._array
 
     def digest(self) -> str:
@@ -76,7 +79,7 @@ class ImageSource:
         if self._digest is None:
             h = hashlib.sha1()
             if self.path is not None:
-                h.update(_read_bytes(self.path))
+                h.update(_read_bytes(self.path, self.root))
             else:
                 arr = self.image
                 h.update(str(arr.shape).encode())
@@ -119,22 +122,19 @@ def _quiet_stderr() -> Iterator[None]:
         os.close(null)
 
 
-def _read_bytes(path: Path) -> bytes:
-    """An image file's bytes, refused beyond ``MAX_IMAGE_BYTES``."""
-    try:
-        if not path.is_file():
-            raise InputError(f"image not found: {path}")
-        size = path.stat().st_size
-        if size > MAX_IMAGE_BYTES:
-            raise InputError(f"image {path} is {size} bytes, more than {MAX_IMAGE_BYTES}")
-        return path.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read image {path}: {exc.strerror or exc}") from None
+def _read_bytes(path: Path, root: str | None = None) -> bytes:
+    """An image file's bytes, refused beyond ``MAX_IMAGE_BYTES``, when it is not a regular file
+    (a FIFO, a device, a folder) and, with ``root``, when it resolves outside that folder
+    (cbr/files.py)."""
+    if not os.path.lexists(path) or os.path.isdir(path):
+        raise InputError(f"image not found: {path}")
+    return read_file(path, MAX_IMAGE_BYTES, "image", InputError, inside=root)
 
 
-def read_image(path: Path) -> np.ndarray:
-    """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot."""
-    return decode_image(_read_bytes(path), str(path))
+def read_image(path: Path, root: str | None = None) -> np.ndarray:
+    """Decode an image file to a uint8 BGR or grey array; a clear error if it cannot. With
+    ``root`` (a library folder), a file resolving outside it is refused before it is opened."""
+    return decode_image(_read_bytes(path, root), str(path))
 
 
 def decode_image(data: bytes, what: str = "image") -> np.ndarray:

@@ -13,6 +13,7 @@ True
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from importlib.resources import files
 from pathlib import Path
@@ -21,6 +22,7 @@ from typing import Any, Mapping
 import yaml
 
 from cbr.errors import ConfigError
+from cbr.files import read_file
 from cbr.novelty import AbstainSpec
 from cbr.pipeline import Pipeline
 from cbr.protocols import Reuser, Strategy
@@ -39,13 +41,13 @@ def shipped(*parts: str) -> Path:
 
 def read_yaml(path: Path, what: str) -> Any:
     """``yaml.safe_load`` of a file, with one-line errors naming it."""
-    if not path.is_file():
+    if not os.path.exists(path) or os.path.isdir(path):
         raise ConfigError(f"{what} not found: {path}")
-    if path.stat().st_size > MAX_CONFIG_BYTES:
+    if path.is_file() and path.stat().st_size > MAX_CONFIG_BYTES:
         raise ConfigError(f"{path}: a {what} of {path.stat().st_size} bytes is too large "
                           f"({MAX_CONFIG_BYTES} at most)")
-    try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    try:   # a regular file only, read bounded (a FIFO or a device is refused: cbr/files.py)
+        return yaml.safe_load(read_file(path, MAX_CONFIG_BYTES, what, ConfigError).decode("utf-8"))
     except UnicodeDecodeError as exc:
         raise ConfigError(f"{path}: not UTF-8 text (byte {exc.start})") from None
     except yaml.YAMLError as exc:

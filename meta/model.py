@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -17,12 +18,14 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from cbr.errors import ConfigError
+from cbr.files import load_json, read_file
 from meta.ranking import ranking_names
 from meta.rules import output_weights
 from meta.signals import SIGNALS
 
 MODEL_FORMAT = "visual-cbr/learned-selector"
 MAX_MODEL_BYTES = 1 << 22
+MAX_MODEL_DEPTH = 32
 
 
 def learned_features(strategies: Sequence[str]) -> list[str]:
@@ -74,14 +77,17 @@ class LearnedSelector:
     @classmethod
     def load(cls, path: str | Path, output: str | None = None) -> "LearnedSelector":
         path = Path(path)
+        if not os.path.exists(path):
+            raise ConfigError(f"selector model not found: {path} (make one with vcbr meta fit)")
+        if path.is_file() and path.stat().st_size > MAX_MODEL_BYTES:
+            raise ConfigError(f"{path}: not a selector model file (larger than {MAX_MODEL_BYTES} bytes)")
+        # a regular file only (a FIFO or a device is refused before it is read), read bounded,
+        # its JSON nesting checked before it is parsed (cbr/files.py)
+        data = read_file(path, MAX_MODEL_BYTES, "selector model", ConfigError)
         try:
-            if path.stat().st_size > MAX_MODEL_BYTES:
-                raise ConfigError(f"{path}: not a selector model file (larger than {MAX_MODEL_BYTES} bytes)")
-            doc = json.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise ConfigError(f"selector model not found: {path} (make one with vcbr meta fit)") from None
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
-            reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
+            doc = load_json(data.decode("utf-8"), MAX_MODEL_BYTES, MAX_MODEL_DEPTH, str(path), ConfigError)
+        except (UnicodeDecodeError, ConfigError) as exc:
+            reason = "not UTF-8" if isinstance(exc, UnicodeDecodeError) else str(exc)[len(str(path)) + 2:]
             raise ConfigError(f"{path}: not a selector model file (corrupt JSON: {reason})") from None
         try:
             payload = doc["payload"]

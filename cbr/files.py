@@ -1,0 +1,341 @@
+"""The one place that opens the files visual-cbr reads: regular files only, bounded, inside.
+
+Every file the project reads (case images, the manifest, trajectories, configs, selector model
+files, saved indexes, calibration files, the feedback log) is opened by ``opened``:
+
+- **regular files only.** ``os.stat`` before anything is opened, then ``os.open`` with
+  ``O_NONBLOCK`` and ``fstat`` of what was opened: a FIFO, a device (``/dev/zero``, even through
+  a symlink), a socket or a folder is refused before a byte is read, and nothing blocks.
+- **bounded.** The caller gives the largest size it accepts; a larger file is refused from its
+  size, and at most that many bytes plus one are ever read, so a file whose size lies (a file
+  that grows while read, a ``/proc`` file of size 0) is still bounded.
+- **inside.** A path a library's manifest names is given with ``inside`` (the library folder):
+  it is resolved (``os.path.realpath``, every symlink) and must lie in that folder or in a folder
+  listed in ``$VCBR_ALLOW_OUTSIDE`` (the user's opt-in: folders separated by ``:``); checked before
+  the file is opened, the resolved path opened with ``O_NOFOLLOW``, and on Linux the open file
+  checked again (``/proc/self/fd``), so a symlink swapped in between does not escape either.
+
+``load_json`` parses JSON within a size and a nesting limit, the nesting measured by a linear
+scan before ``json.loads`` (``[`` x 100 000 is refused in a millisecond, never a
+``RecursionError``). ``read_npz`` reads a saved ``.npz`` into process memory, never a mapping of
+the file (which a truncation under a running process turns into SIGBUS), after checking its
+size and SHA-256 against what was recorded when it was saved. ``set_aside`` renames a damaged
+file ``<name>.damaged-<time>``. Every refusal is one line, of the error class the caller names.
+
+>>> load_json(b'{"a": [1, {"b": "]]"}]}', 100, 3)
+{'a': [1, {'b': ']]'}]}
+>>> load_json("[" * 100000, 1 << 20, 32, "a feedback line")
+Traceback (most recent call last):
+...
+cbr.errors.InputError: a feedback line: nested too deeply (JSON of more than 32 levels)
+>>> read_file("/dev/zero", 10, "index file")
+Traceback (most recent call last):
+...
+cbr.errors.InputError: index file /dev/zero: not a regular file (a character device)
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import math
+import os
+import re
+import stat
+import struct
+import time
+import zipfile
+from contextlib import contextmanager, nullcontext
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterator
+
+import numpy as np
+
+from cbr.errors import InputError, StoreError
+
+ALLOW_OUTSIDE = "VCBR_ALLOW_OUTSIDE"
+_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
+_PROC_FD = os.path.isdir("/proc/self/fd")
+
+
+def _kind(mode: int) -> str:
+    return next((name for test, name in _KINDS if test(mode)), "not a plain file")
+
+
+@lru_cache(maxsize=8)
+def _allowed(value: str) -> tuple[str, ...]:
+    return tuple(os.path.realpath(p) for p in value.split(os.pathsep) if p.strip())
+
+
+def allowed_roots() -> tuple[str, ...]:
+    """The folders of ``$VCBR_ALLOW_OUTSIDE``, resolved: a library's files may lie in them."""
+    return _allowed(os.environ.get(ALLOW_OUTSIDE, ""))
+
+
+def under(path: str, folder: str) -> bool:
+    """Whether ``path`` is ``folder`` or lies in it (both resolved already; no system call).
+
+    >>> under("/lib/a/b.png", "/lib"), under("/library/b.png", "/lib"), under("/x", "/")
+    (True, False, True)
+    """
+    return path == folder or path.startswith(folder.rstrip(os.sep) + os.sep)
+
+
+def within(path: str, root: str) -> bool:
+    """Whether the resolved ``path`` lies in the resolved ``root`` or in an allowed folder."""
+    return under(path, root) or any(under(path, r) for r in allowed_roots())
+
+
+def resolve_inside(path: Any, root: Any, what: str = "file", error: type = InputError) -> str:
+    """``path`` with every symlink resolved, refused unless it lies in ``root`` (resolved too)
+    or in a folder of ``$VCBR_ALLOW_OUTSIDE``."""
+    real = os.path.realpath(path)
+    if not within(real, os.path.realpath(root)):
+        raise error(f"{what} {os.fspath(path)}: leaves the library folder (through a symlink); "
+                    f"{ALLOW_OUTSIDE} lists the folders outside it that may be read")
+    return real
+
+
+@contextmanager
+def opened(path: Any, what: str = "file", error: type = InputError,
+           inside: Any = None) -> Iterator[tuple[int, os.stat_result]]:
+    """``(fd, fstat)`` of ``path`` opened for reading, refused unless it is a regular file (and,
+    with ``inside``, resolved within that folder); closed when the block ends."""
+    name = os.fspath(path)
+    try:
+        target = resolve_inside(name, inside, what, error) if inside is not None else name
+        st = os.stat(target)
+        if not stat.S_ISREG(st.st_mode):
+            raise error(f"{what} {name}: not a regular file ({_kind(st.st_mode)})")
+        flags = os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0)
+        if inside is not None:
+            flags |= getattr(os, "O_NOFOLLOW", 0)
+        fd = os.open(target, flags)
+    except FileNotFoundError:
+        raise error(f"{what} not found: {name}") from None
+    except OSError as exc:
+        raise error(f"cannot read {what} {name}: {exc.strerror or exc}") from None
+    try:
+        fst = os.fstat(fd)
+        if not stat.S_ISREG(fst.st_mode):     # swapped between the stat and the open
+            raise error(f"{what} {name}: not a regular file ({_kind(fst.st_mode)})")
+        if inside is not None and _PROC_FD:
+            try:
+                real = os.readlink(f"/proc/self/fd/{fd}")
+            except OSError:
+                real = target
+            if not within(real, os.path.realpath(inside)):
+                raise error(f"{what} {name}: leaves the library folder (replaced while opened)")
+        yield fd, fst
+    finally:
+        os.close(fd)
+
+
+def _read_fd(fd: int, size: int, max_bytes: int, what: str, name: str, error: type) -> bytearray:
+    """At most ``max_bytes`` + 1 bytes of ``fd`` into one buffer (``size`` is only a hint)."""
+    buf = bytearray(min(max(size, 0), max_bytes) + 1)
+    n = 0
+    while True:
+        if n == len(buf):
+            if n > max_bytes:
+                raise error(f"{what} {name}: larger than {max_bytes} bytes (it grew while read)")
+            buf.extend(bytes(min(max(len(buf), 1 << 16), max_bytes + 1 - len(buf))))
+        with memoryview(buf) as view:
+            got = os.readv(fd, [view[n:]])
+        if got == 0:
+            break
+        n += got
+    del buf[n:]
+    return buf
+
+
+def read_file(path: Any, max_bytes: int, what: str = "file", error: type = InputError,
+              inside: Any = None) -> bytes:
+    """The bytes of the regular file ``path``, at most ``max_bytes`` of them (see the module
+    docstring); one-line ``error``s naming ``what`` and the path."""
+    return bytes(read_buffer(path, max_bytes, what, error, inside))
+
+
+def read_buffer(path: Any, max_bytes: int, what: str = "file", error: type = InputError,
+                inside: Any = None) -> bytearray:
+    """``read_file`` into a writable buffer (no copy of a large file)."""
+    name = os.fspath(path)
+    with opened(path, what, error, inside) as (fd, st):
+        if st.st_size > max_bytes:
+            raise error(f"{what} {name} is {st.st_size} bytes, more than {max_bytes}")
+        try:
+            return _read_fd(fd, st.st_size, max_bytes, what, name, error)
+        except OSError as exc:
+            raise error(f"cannot read {what} {name}: {exc.strerror or exc}") from None
+
+
+def read_text(path: Any, max_bytes: int, what: str = "file", error: type = InputError,
+              inside: Any = None) -> str:
+    """``read_file`` decoded as UTF-8 (a clear error naming the first bad byte otherwise)."""
+    data = read_file(path, max_bytes, what, error, inside)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise error(f"{what} {os.fspath(path)}: not UTF-8 text (byte {exc.start})") from None
+
+
+# -- JSON within limits ------------------------------------------------------------------------
+_STRING = re.compile(rb'"[^"\\]*+(?:\\.[^"\\]*+)*+"', re.S)
+_STEP = np.zeros(256, np.int8)
+_STEP[[ord("["), ord("{")]] = 1
+_STEP[[ord("]"), ord("}")]] = -1
+
+
+def json_depth(data: bytes) -> int:
+    """How deeply JSON text nests (brackets outside strings), in one linear scan.
+
+    >>> json_depth(b'[1, {"a": "[[[", "b": [2]}]'), json_depth(b'"x"')
+    (3, 0)
+    """
+    if data.count(b"[") + data.count(b"{") <= 1:
+        return int(bool(data.count(b"[") + data.count(b"{")))
+    bare = _STRING.sub(b"", data) if b'"' in data else data
+    steps = _STEP[np.frombuffer(bare, np.uint8)]
+    return int(np.cumsum(steps, dtype=np.int64).max(initial=0))
+
+
+def load_json(data: str | bytes | bytearray, max_bytes: int, max_depth: int,
+              what: str = "JSON", error: type = InputError) -> Any:
+    """``json.loads`` of ``data``, refused (one ``error`` line naming ``what``) when it is larger
+    than ``max_bytes``, nests deeper than ``max_depth`` (checked before parsing) or is not JSON."""
+    raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else bytes(data)
+    if len(raw) > max_bytes:
+        raise error(f"{what}: {len(raw)} bytes of JSON, more than {max_bytes}")
+    if raw.count(b"[") + raw.count(b"{") > max_depth and json_depth(raw) > max_depth:
+        raise error(f"{what}: nested too deeply (JSON of more than {max_depth} levels)")
+    try:
+        return json.loads(data if isinstance(data, str) else raw)
+    except RecursionError:
+        raise error(f"{what}: nested too deeply") from None
+    except (ValueError, UnicodeDecodeError) as exc:   # JSONDecodeError, too many digits
+        raise error(f"{what}: not valid JSON ({str(exc).splitlines()[0][:120]})") from None
+
+
+def read_json(path: Any, max_bytes: int, max_depth: int, what: str = "JSON file",
+              error: type = InputError, inside: Any = None) -> Any:
+    """``load_json`` of the regular file ``path`` (read with ``read_file``)."""
+    return load_json(read_file(path, max_bytes, what, error, inside), max_bytes, max_depth,
+                     f"{what} {os.fspath(path)}", error)
+
+
+# -- saved arrays ------------------------------------------------------------------------------
+def sha256(data: Any) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def read_npz(path: Any, max_bytes: int, size: int | None = None, digest: str | None = None,
+             what: str = "saved index file", error: type = StoreError) -> dict[str, np.ndarray]:
+    """The arrays of an .npz file, read into process memory (writable, independent of the file
+    from then on), refused unless its size and SHA-256 are ``size`` and ``digest`` when given."""
+    name = os.fspath(path)
+    buf = read_buffer(path, max_bytes, what, error)
+    if size is not None and len(buf) != size:
+        raise error(f"{what} {name} is {len(buf)} bytes, {size} when it was saved")
+    if digest is not None and sha256(buf) != digest:
+        raise error(f"{what} {name}: its SHA-256 differs from the one recorded when it was saved")
+    return npz_arrays(buf, f"{what} {name}", error)
+
+
+class _View(io.RawIOBase):
+    """A seekable read-only file over a buffer, without copying it (for ``zipfile``)."""
+
+    def __init__(self, buf: Any):
+        self.buf, self.pos = memoryview(buf), 0
+
+    def readable(self) -> bool:
+        return True
+
+    def seekable(self) -> bool:
+        return True
+
+    def tell(self) -> int:
+        return self.pos
+
+    def seek(self, offset: int, whence: int = 0) -> int:
+        self.pos = max(0, offset + (0, self.pos, len(self.buf))[whence])
+        return self.pos
+
+    def readinto(self, b: Any) -> int:
+        n = max(0, min(len(b), len(self.buf) - self.pos))
+        b[:n] = self.buf[self.pos:self.pos + n]
+        self.pos += n
+        return n
+
+
+def npz_arrays(buf: bytearray, what: str = "npz", error: type = StoreError) -> dict[str, np.ndarray]:
+    """The arrays of an .npz held in ``buf``: stored members are views of it (no copy), each
+    checked to lie inside its member; compressed members are read, their declared size bounded
+    by the buffer's; object arrays and pickles are refused."""
+    from numpy.lib import format as npformat
+
+    out: dict[str, np.ndarray] = {}
+    view = _View(buf)
+    try:
+        with zipfile.ZipFile(view) as zf:
+            for info in zf.infolist():
+                key = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
+                if info.compress_type == zipfile.ZIP_STORED:
+                    head = bytes(view.buf[info.header_offset:info.header_offset + 30])
+                    if len(head) != 30 or head[:4] != b"PK\x03\x04":
+                        raise ValueError(f"damaged zip member {info.filename}")
+                    name_len, extra_len = struct.unpack("<HH", head[26:30])
+                    view.seek(info.header_offset + 30 + name_len + extra_len)
+                    end: int | None = view.tell() + info.compress_size
+                    fh: Any = view
+                    held: Any = nullcontext()
+                else:
+                    fh = held = zf.open(info)
+                    end = None
+                with held:
+                    version = npformat.read_magic(fh)
+                    if version not in ((1, 0), (2, 0)):
+                        raise ValueError(f"{key}: npy format {version} is not read")
+                    reader = npformat.read_array_header_1_0 if version == (1, 0) else npformat.read_array_header_2_0
+                    shape, fortran, dtype = reader(fh)
+                    if dtype.hasobject:
+                        raise ValueError(f"{key} is an object array")
+                    count = math.prod(shape)
+                    nbytes = count * dtype.itemsize
+                    if end is None:              # compressed: bounded before it is inflated
+                        if nbytes > 4 * len(buf) + (1 << 20):
+                            raise ValueError(f"{key} declares {nbytes} bytes")
+                        arr = np.frombuffer(fh.read(nbytes), dtype=dtype, count=count)
+                    else:
+                        offset = view.tell()
+                        if offset + nbytes > min(end, len(buf)):
+                            raise ValueError(f"{key} is truncated")
+                        arr = np.frombuffer(buf, dtype=dtype, count=count, offset=offset) \
+                            if count else np.empty(0, dtype)
+                    if arr.size != count:
+                        raise ValueError(f"{key} is truncated")
+                    out[key] = arr.reshape(shape, order="F" if fortran else "C")
+    except (ValueError, OSError, EOFError, KeyError, TypeError, struct.error, zipfile.BadZipFile,
+            zipfile.LargeZipFile, NotImplementedError, OverflowError, MemoryError) as exc:
+        raise error(f"{what}: not a readable .npz ({str(exc).splitlines()[0][:160] if str(exc) else type(exc).__name__})") from None
+    return out
+
+
+# -- damaged files -----------------------------------------------------------------------------
+def damaged_name(path: Any) -> str:
+    """Where a damaged file is set aside: ``<path>.damaged-<time>``."""
+    stamp = time.strftime("%Y%m%dT%H%M%S") + f".{time.time_ns() % 10**9:09d}"
+    return f"{os.fspath(path)}.damaged-{stamp}"
+
+
+def set_aside(path: Any) -> Path | None:
+    """Rename a damaged file (or a symlink, or a special file: never what it points to) out of
+    the way; its new path, or None when it cannot be renamed (a read-only folder, gone)."""
+    aside = damaged_name(path)
+    try:
+        os.replace(path, aside)
+    except OSError:
+        return None
+    return Path(aside)
