@@ -17,15 +17,22 @@ True
 from __future__ import annotations
 
 import json
+import logging
 import os
+import stat
 import time
 from contextlib import nullcontext
 from pathlib import Path
 from typing import Any, Callable, ContextManager
 
 from cbr.errors import InputError, StoreError
+from cbr.files import json_depth, load_json, read_file
 
+log = logging.getLogger(__name__)
 FEEDBACK_NAME = "feedback.jsonl"
+MAX_LOG_BYTES = 256 << 20     # a log this large is refused whole (rotate it): ~500 000 records
+MAX_RECORD_BYTES = 1 << 20
+MAX_RECORD_DEPTH = 64
 
 
 class FeedbackLog:
@@ -36,6 +43,7 @@ class FeedbackLog:
         self.path = Path(path) if path is not None else None
         self.lock = lock or nullcontext
         self._memory: list[dict[str, Any]] = []
+        self._refused = 0      # lines skipped as not records, when last warned about
 
     def add(self, target_hash: str, retrieved: str | None, correct: bool, label: str | None,
             record: dict[str, Any]) -> int:
@@ -43,9 +51,13 @@ class FeedbackLog:
         entry = {"created": time.time(), "target_hash": target_hash, "retrieved": retrieved,
                  "correct": bool(correct), "label": label, **record}
         try:
-            entry = json.loads(json.dumps(entry, allow_nan=False, default=_plain))
-        except (TypeError, ValueError) as exc:
+            text = json.dumps(entry, allow_nan=False, default=_plain)
+        except (TypeError, ValueError, RecursionError) as exc:
             raise InputError(f"a feedback record must be plain finite JSON data: {exc}") from None
+        if len(text) > MAX_RECORD_BYTES - 64 or json_depth(text.encode()) > MAX_RECORD_DEPTH:
+            raise InputError(f"a feedback record must be at most {MAX_RECORD_BYTES - 64} bytes of "
+                             f"JSON, nested at most {MAX_RECORD_DEPTH} deep")
+        entry = json.loads(text)
         if self.path is None:
             entry["id"] = len(self._memory) + 1
             self._memory.append(entry)
@@ -54,9 +66,12 @@ class FeedbackLog:
             entry["id"] = len(self.records()) + 1
             line = json.dumps(entry, allow_nan=False) + "\n"
             try:
-                fd = os.open(self.path, os.O_RDWR | os.O_APPEND | os.O_CREAT, 0o644)
+                fd = os.open(self.path, os.O_RDWR | os.O_APPEND | os.O_CREAT | os.O_NONBLOCK, 0o644)
                 try:
-                    size = os.fstat(fd).st_size
+                    st = os.fstat(fd)
+                    if not stat.S_ISREG(st.st_mode):
+                        raise StoreError(f"cannot append to {self.path}: not a regular file")
+                    size = st.st_size
                     if size and os.pread(fd, 1, size - 1) != b"\n":
                         line = "\n" + line   # a line torn by a crash stays a line of its own
                     os.write(fd, line.encode("utf-8"))
@@ -68,18 +83,32 @@ class FeedbackLog:
         return entry["id"]
 
     def records(self) -> list[dict[str, Any]]:
+        """Every record, in the order written. A line torn by a crash is skipped; so is a line
+        that is not a record (nested deeper than ``MAX_RECORD_DEPTH``, longer than
+        ``MAX_RECORD_BYTES``), with one warning, so the log stays usable. The log must be a
+        regular file of at most ``MAX_LOG_BYTES`` (cbr/files.py), else a ``StoreError``."""
         if self.path is None:
             return [dict(r) for r in self._memory]
-        if not self.path.is_file():
+        if not os.path.lexists(self.path):
             return []
-        out = []
-        for line in self.path.read_text(encoding="utf-8", errors="replace").splitlines():
+        data = read_file(self.path, MAX_LOG_BYTES, "feedback log", StoreError)
+        out, refused = [], 0
+        for line in data.decode("utf-8", errors="replace").splitlines():
+            if not line.strip():
+                continue
             try:
-                rec = json.loads(line)
-            except json.JSONDecodeError:
-                continue  # a line torn by a crash
+                rec = load_json(line, MAX_RECORD_BYTES, MAX_RECORD_DEPTH, "record", StoreError)
+            except StoreError as exc:
+                refused += "not valid JSON" not in str(exc)   # a torn line is no news
+                continue
             if isinstance(rec, dict):
                 out.append(rec)
+        if refused != self._refused:
+            self._refused = refused
+            if refused:
+                log.warning("%s: %d line(s) skipped: not records (nested more than %d deep, or "
+                            "longer than %d bytes)", self.path, refused, MAX_RECORD_DEPTH,
+                            MAX_RECORD_BYTES)
         return out
 
     def __len__(self) -> int:

@@ -34,14 +34,20 @@ from __future__ import annotations
 import json
 import logging
 import math
+import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from cbr.errors import StoreError
+from cbr.files import read_json
+
 log = logging.getLogger(__name__)
 CALIBRATION_FORMAT = "visual-cbr/calibration"
+MAX_CALIBRATION_BYTES = 256 << 20
 
 
 @dataclass(frozen=True)
@@ -134,15 +140,19 @@ class Calibration:
 
     def _load(self) -> None:
         self._loaded = True
-        if self.path is None or not self.path.is_file():
+        if self.path is None or not os.path.lexists(self.path):
             return
-        try:
-            doc = json.loads(self.path.read_text(encoding="utf-8"))
+        try:   # a regular file, bounded, its JSON nesting checked first (cbr/files.py)
+            doc = read_json(self.path, MAX_CALIBRATION_BYTES, 8, "calibration", StoreError)
             if doc.get("format") == CALIBRATION_FORMAT and doc.get("key") == self.key:
-                self.by_digest = {str(d): float(s) for d, s in doc["scores"].items()}
+                scores = {str(d): float(s) for d, s in doc["scores"].items()}
+                if not all(math.isfinite(v) for v in scores.values()):
+                    raise ValueError("a score is NaN or infinite")
+                self.by_digest = scores
                 self.variant = str(doc.get("variant", ""))
-        except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
-            log.warning("%s: the abstention calibration %s is not usable (%s)", self.name, self.path, exc)
+        except (StoreError, ValueError, KeyError, TypeError, AttributeError) as exc:
+            log.warning("%s: the abstention calibration %s is not usable (%s); it is computed "
+                        "again", self.name, self.path, exc)
 
     def scores(self, digests: Sequence[str], nearest: Callable[[int], float],
                progress: Callable[[int], None] | None = None, limit: int | None = None,
@@ -176,9 +186,6 @@ class Calibration:
     def _save(self) -> None:
         if self.path is None:
             return
-        import os
-        import tempfile
-
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
