@@ -5,7 +5,9 @@ parameter or image never serves a stale entry, and each is checked when read: a 
 than ``MAX_BLOB_BYTES``, whose arrays declare more than ``MAX_REPRESENTATION_BYTES`` (checked
 in the archive's directory and each array's header before anything is inflated), that holds
 NaN or Inf, or that has another layout than the encoder declares (an older version, a damaged
-entry) is a miss and is recomputed.
+entry) is a miss and is recomputed. Beside each blob is a digest of its row's key and the blob
+(``entry_digest``): a blob swapped between cases or altered in place no longer matches, and is
+a miss too; ``vcbr cache verify`` counts both kinds.
 
 The cache is disposable; nothing precious lives in it (feedback is cbr/feedback.py). A cache
 that SQLite reports damaged (on open or on any read or write), or that another schema version
@@ -18,6 +20,7 @@ in memory.
 
 from __future__ import annotations
 
+import hashlib
 import io
 import logging
 import os
@@ -38,7 +41,7 @@ from cbr.registry import params_hash
 log = logging.getLogger(__name__)
 
 STORE_NAME = ".vcbr-cache.sqlite"
-SCHEMA_VERSION = "1"
+SCHEMA_VERSION = "2"     # 2: a digest of (key, blob) beside each blob
 SIDE_FILES = ("-wal", "-shm")
 MAX_BLOB_BYTES = 256 << 20
 MAX_REPRESENTATION_BYTES = 256 << 20
@@ -48,9 +51,20 @@ _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS representations (
     case_id TEXT NOT NULL, strategy TEXT NOT NULL, params_hash TEXT NOT NULL,
-    content_hash TEXT NOT NULL, blob BLOB NOT NULL, created REAL NOT NULL,
+    content_hash TEXT NOT NULL, blob BLOB NOT NULL, digest TEXT NOT NULL, created REAL NOT NULL,
     PRIMARY KEY (case_id, strategy, params_hash, content_hash));
 """
+
+
+def entry_digest(case_id: str, strategy: str, params: str, content: str, blob: Any) -> str:
+    """SHA-256 of a row's key and blob: a blob moved to another row (swapped between cases,
+    copied from another version) or altered no longer matches its row, and is a miss."""
+    h = hashlib.sha256("\0".join((case_id, strategy, params, content, "")).encode("utf-8", "surrogatepass"))
+    if isinstance(blob, (bytes, bytearray, memoryview)):
+        h.update(blob)
+    else:
+        h.update(repr(type(blob)).encode())   # not a blob at all: it never matches
+    return h.hexdigest()[:32]
 
 
 def dumps_representation(rep: Mapping[str, np.ndarray]) -> bytes:
@@ -239,25 +253,32 @@ class Store:
         wanted = set(keys)
         name, ph = encoder.name, params_hash(encoder)
 
-        def read(db: sqlite3.Connection) -> list[tuple[str, str, bytes]]:
+        def read(db: sqlite3.Connection) -> list[tuple[str, str, bytes, str]]:
             if len(wanted) <= 64:  # a few keys (a target): primary-key look-ups, no scan
                 return [r for cid, content in wanted for r in db.execute(
-                    "SELECT case_id, content_hash, blob FROM representations WHERE case_id = ? AND "
-                    "strategy = ? AND params_hash = ? AND content_hash = ?",
+                    "SELECT case_id, content_hash, blob, digest FROM representations WHERE "
+                    "case_id = ? AND strategy = ? AND params_hash = ? AND content_hash = ?",
                     (cid, name, ph, content))]
-            return db.execute("SELECT case_id, content_hash, blob FROM representations "
+            return db.execute("SELECT case_id, content_hash, blob, digest FROM representations "
                               "WHERE strategy = ? AND params_hash = ?", (name, ph)).fetchall()
 
         layout = encoder.layout()
         out: dict[tuple[str, str], Representation] = {}
-        for case_id, content, blob in self._guard(read, [], writes=False):
+        moved = 0
+        for case_id, content, blob, digest in self._guard(read, [], writes=False):
             if (case_id, content) in wanted:
+                if entry_digest(case_id, name, ph, content, blob) != digest:
+                    moved += 1      # swapped between rows or altered: recomputed
+                    continue
                 try:
                     rep = loads_representation(blob)
                 except StoreError:
                     continue  # a corrupt entry is recomputed
                 if check_layout(rep, layout) is None:
                     out[(case_id, content)] = rep
+        if moved:
+            self._warn(f"the representation cache {self.path}: {moved} stored representation(s) "
+                       "do not match their case (swapped or altered); they are computed again")
         for cid, content in wanted - set(out):
             rep = self._overlay.get((cid, name, ph, content))
             if rep is not None:
@@ -271,12 +292,17 @@ class Store:
             for cid, content, rep in items:
                 self._overlay[(cid, encoder.name, ph, content)] = rep
             return
-        rows = [(cid, encoder.name, ph, content, dumps_representation(rep), time.time())
-                for cid, content, rep in items]
+        rows = []
+        for cid, content, rep in items:
+            blob = dumps_representation(rep)
+            rows.append((cid, encoder.name, ph, content, blob,
+                         entry_digest(cid, encoder.name, ph, content, blob), time.time()))
 
         def write(db: sqlite3.Connection) -> bool:
             with db:
-                db.executemany("INSERT OR REPLACE INTO representations VALUES (?,?,?,?,?,?)", rows)
+                db.executemany("INSERT OR REPLACE INTO representations (case_id, strategy, "
+                               "params_hash, content_hash, blob, digest, created) "
+                               "VALUES (?,?,?,?,?,?,?)", rows)
             return True
 
         if not self._guard(write, False, writes=True):
@@ -316,18 +342,24 @@ class Store:
             return [] if not os.path.exists(self.path) else [f"{self.path} cannot be opened"]
         try:
             problems = [r[0] for r in self.db.execute("PRAGMA quick_check").fetchall() if r[0] != "ok"]
-            bad = 0
-            total = 0
-            for (blob,) in self.db.execute("SELECT blob FROM representations"):
+            bad = moved = total = 0
+            for cid, name, ph, content, blob, digest in self.db.execute(
+                    "SELECT case_id, strategy, params_hash, content_hash, blob, digest "
+                    "FROM representations"):
                 total += 1
                 try:
                     loads_representation(blob)
                 except StoreError:
                     bad += 1
+                    continue
+                moved += entry_digest(cid, name, ph, content, blob) != digest
         except sqlite3.Error as exc:
             return [f"SQLite: {exc}"]
         if bad:
             problems.append(f"{bad} of {total} stored representations do not decode")
+        if moved:
+            problems.append(f"{moved} of {total} stored representations do not match their key "
+                            "(swapped between cases or altered; each is recomputed when read)")
         return problems[:20]
 
 
