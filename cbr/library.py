@@ -21,6 +21,7 @@ manifest is refused when a library is loaded or a case retained, before anything
 from __future__ import annotations
 
 import datetime
+import io
 import math
 import os
 import tempfile
@@ -33,6 +34,7 @@ import yaml
 
 from cbr.case import Case, ImageSource, read_image
 from cbr.errors import InputError
+from cbr.files import ALLOW_OUTSIDE, read_file, read_text, within
 
 MANIFEST = "cases.yaml"
 MAX_MANIFEST_BYTES = 256 << 20
@@ -48,24 +50,25 @@ except AttributeError:  # pragma: no cover - PyYAML built without libyaml
     _Loader, _Dumper = yaml.SafeLoader, yaml.SafeDumper
 
 
-def read_trajectory(path: Path) -> np.ndarray:
-    """An action model from CSV: a header line of column names, then one row per time step."""
+def read_trajectory(path: Path, root: str | None = None) -> np.ndarray:
+    """An action model from CSV: a header line of column names, then one row per time step.
+    A regular file of at most ``MAX_TRAJECTORY_BYTES``; with ``root`` (a library folder), one
+    that resolves inside it (cbr/files.py)."""
+    text = read_text(path, MAX_TRAJECTORY_BYTES, "trajectory", InputError, inside=root)
     try:
-        if path.stat().st_size > MAX_TRAJECTORY_BYTES:
-            raise InputError(f"trajectory {path} is larger than {MAX_TRAJECTORY_BYTES} bytes")
         try:  # the plain case parsed directly (np.loadtxt costs ~1 ms a file: a library's open)
             rows = [[float(v) for v in line.split(",")]
-                    for line in path.read_text(encoding="utf-8").splitlines()[1:] if line.strip()]
+                    for line in text.splitlines()[1:] if line.strip()]
             if rows and len({len(r) for r in rows}) == 1 and len(rows[0]) >= 2:
                 arr = np.array(rows, dtype=np.float64)
                 if np.isfinite(arr).all():
                     return arr
-        except (ValueError, UnicodeDecodeError):
+        except ValueError:
             pass
         with warnings.catch_warnings():   # "input contained no data": said below, once
             warnings.simplefilter("ignore")
-            arr = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, encoding="utf-8")
-    except (OSError, ValueError) as exc:
+            arr = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
+    except ValueError as exc:
         raise InputError(f"cannot read trajectory {path}: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
     if arr.shape[1] < 2 or len(arr) == 0:
         raise InputError(f"trajectory {path} must have a header and rows of x, y[, ...]")
@@ -115,22 +118,37 @@ def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None
 
 
 def _inside(root: Path, rel: Any, where: str, real: dict[str, str] | None = None) -> Path:
-    """``root / rel`` with every symlink resolved, refused if it leaves ``root``. ``real``
-    caches resolved folders across the calls of one load (most cases share folders)."""
+    """``root / rel`` with every symlink resolved, refused if it leaves ``root`` (unless into a
+    folder of ``$VCBR_ALLOW_OUTSIDE``, cbr/files.py). ``real`` caches resolved folders across
+    the calls of one load (most cases share folders): a path costs one ``lstat`` then, and a
+    ``realpath`` only when it is a symlink. The path returned is in the resolved folder, under
+    its own file name."""
     if not isinstance(rel, str) or not rel:
         raise InputError(f"{where}: must be a relative path string")
     if os.path.isabs(rel):
         raise InputError(f"{where}: path {rel!r} must be relative to the library folder")
-    norm = os.path.normpath(rel)      # lexical: no system call per path component
+    norm = os.path.normpath(rel)      # lexical first: '..' refused without a system call
     if norm == ".." or norm.startswith(".." + os.sep) or "\x00" in norm:
         raise InputError(f"{where}: path {rel!r} leaves the library folder")
-    return Path(os.path.abspath(root), norm)
+    real = {} if real is None else real
+    if "" not in real:
+        real[""] = os.path.realpath(os.path.abspath(root))
+    folder, name = os.path.split(norm)
+    if folder not in real:
+        real[folder] = os.path.realpath(os.path.join(real[""], folder))
+    path = os.path.join(real[folder], name)
+    if not within(real[folder], real[""]) or (os.path.islink(path) and
+                                              not within(os.path.realpath(path), real[""])):
+        raise InputError(f"{where}: path {rel!r} leaves the library folder through a symlink "
+                         f"(${ALLOW_OUTSIDE} names the folders outside it that may be read)")
+    return Path(path)
 
 
 def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
-                     check_files: bool = True) -> Case:
+                     check_files: bool = True, real: dict[str, str] | None = None) -> Case:
     """A case from a manifest entry; ``check_files`` False checks the entry alone (its files
-    may not be written yet)."""
+    may not be written yet). Its images are read, whenever they are, only inside ``root``."""
+    real = {} if real is None else real
     if not isinstance(entry, dict):
         raise InputError(f"{MANIFEST}: case #{index + 1} must be a mapping, not {type(entry).__name__}")
     cid = entry.get("id")
@@ -153,23 +171,23 @@ def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
             raise InputError(f"{where}: field '{key}' must be a mapping")
     images = {}
     for key in ("initial", "final"):
-        path = _inside(root, entry[key], f"{where}: field '{key}'")
+        path = _inside(root, entry[key], f"{where}: field '{key}'", real)
         if check_files and not path.is_file():
             raise InputError(f"{where}: field '{key}': image {entry[key]} not found")
         if check_files and check_images:
             try:
-                read_image(path)
+                read_image(path, real[""])
             except InputError as exc:
                 raise InputError(f"{where}: field '{key}': {exc}") from None
-        images[key] = ImageSource(path)
+        images[key] = ImageSource(path, real[""])
     traj = None
     if entry.get("trajectory") is not None:
-        tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'")
+        tpath = _inside(root, entry["trajectory"], f"{where}: field 'trajectory'", real)
         if check_files and not tpath.is_file():
             raise InputError(f"{where}: field 'trajectory': file {entry['trajectory']} not found")
         if check_files:
             try:
-                traj = read_trajectory(tpath)
+                traj = read_trajectory(tpath, real[""])
             except InputError as exc:
                 raise InputError(f"{where}: field 'trajectory': {exc}") from None
     metadata = {k: plain(v, f"{where}: field {k!r}") for k, v in entry.items() if k not in _RESERVED}
@@ -193,20 +211,17 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
     manifest = root / MANIFEST
     if not root.is_dir():
         raise InputError(f"library folder not found: {root}")
-    if not manifest.is_file():
+    if not os.path.lexists(manifest) or manifest.is_dir():
         raise InputError(f"{root} is not a case library: {MANIFEST} is missing")
     try:
-        if manifest.stat().st_size > MAX_MANIFEST_BYTES:
-            raise InputError(f"{manifest}: larger than {MAX_MANIFEST_BYTES} bytes")
-        doc = yaml.load(manifest.read_text(encoding="utf-8"), Loader=_Loader)
+        text = read_file(manifest, MAX_MANIFEST_BYTES, "manifest", InputError).decode("utf-8")
+        doc = yaml.load(text, Loader=_Loader)
     except UnicodeDecodeError as exc:
         raise InputError(f"{manifest}: not UTF-8 text (byte {exc.start})") from None
     except yaml.YAMLError as exc:
         raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
     except RecursionError:
         raise InputError(f"{manifest}: nested too deeply") from None
-    except OSError as exc:
-        raise InputError(f"{manifest}: cannot be read: {exc.strerror or exc}") from None
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):
@@ -230,7 +245,7 @@ def parse_cases(root: Path, entries: list[Any], check_images: bool = True) -> li
     seen: set[str] = set()
     real: dict[str, str] = {}
     for i, entry in enumerate(entries):
-        case = case_from_entry(root, entry, i, check_images)
+        case = case_from_entry(root, entry, i, check_images, real=real)
         if case.id in seen:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         seen.add(case.id)
