@@ -13,7 +13,10 @@ lose each other's cases, and a crash at any point leaves either the old or the n
 The feedback log (cbr/feedback.py) appends under the same lock. A case's files go to
 ``retained/<escaped id>/``, where the escape is reversible (every byte outside ``A-Za-z0-9_-``
 becomes ``%XX``), so two ids never share a folder. A retain that fails removes the folder it
-created: no orphan files.
+created: no orphan files; one killed midway leaves a folder no entry names, which the next
+transaction removes (under the lock, after a minute, if it holds only what a retain writes).
+Deleting goes through descriptors of ``retained/`` opened without following symlinks, so it
+never reaches outside the library; a ``retained/`` leading out of it is refused for writing.
 
 >>> escape_id("box/p1/003"), escape_id("x_y"), escape_id("..")
 ('box%2Fp1%2F003', 'x_y', '%2E%2E')
@@ -22,9 +25,11 @@ created: no orphan files.
 from __future__ import annotations
 
 import hashlib
+import logging
 import os
 import re
 import shutil
+import time
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,13 +40,17 @@ from filelock import FileLock, Timeout
 
 from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
+from cbr.files import ALLOW_OUTSIDE, within
 from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, plain, read_manifest,
                          write_manifest, write_trajectory)
 
+log = logging.getLogger(__name__)
 LOCK_NAME = ".vcbr.lock"
 LOCK_TIMEOUT = 120.0   # seconds a writer waits for another before giving up with a StoreError
 RETAINED = "retained"
 _MAX_NAME = 120
+ORPHAN_AGE = 60.0      # seconds: a folder no manifest entry names is an orphan after this long
+_RETAIN_FILE = re.compile(r"(initial|final)(\.[A-Za-z0-9]{1,8})?|trajectory\.csv")
 
 
 def escape_id(case_id: str) -> str:
@@ -107,6 +116,7 @@ class LibraryWriter:
                 doc = {"name": self.name, "cases": []}
             manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
                                 doc.get("description"))
+            self._clean_orphans(manifest.entries)
             read = {id(e): dict(e) for e in manifest.entries}
             yield manifest
             changed = [e for e in manifest.entries if read.get(id(e)) != e]   # new or edited
@@ -122,6 +132,11 @@ class LibraryWriter:
         duplicate id, here or written by another process, or a field the manifest cannot hold
         is refused before anything is written."""
         folder = self.root / RETAINED / escape_id(case.id)
+        base = os.path.realpath(self.root / RETAINED)
+        if os.path.lexists(self.root / RETAINED) and not within(base, os.path.realpath(self.root)):
+            raise StoreError(f"{self.root}: {RETAINED}/ leads out of the library folder (a "
+                             f"symlink); a case is not written there (${ALLOW_OUTSIDE} names the "
+                             "folders outside it that may hold a library's files)")
         created = False
         try:
             with self.transaction() as manifest:
@@ -134,24 +149,76 @@ class LibraryWriter:
                 self._write_files(case, stored, folder)
                 manifest.entries.append(entry)
         except BaseException:
-            if created and folder.exists():
-                shutil.rmtree(folder, ignore_errors=True)  # no orphan files
+            if created and folder.exists():   # no orphan files: only the folder it created,
+                with self._retained_fd() as fd:   # by descriptor (or through an allowed symlink)
+                    shutil.rmtree(folder.name if fd is not None else folder, ignore_errors=True,
+                                  dir_fd=fd)
             raise
         return stored
 
     def remove(self, case_id: str) -> dict[str, Any]:
         """Take a case out of the manifest, then delete its folder under ``retained/`` unless
         another case uses its files (files elsewhere, the cases it was made with, stay); returns
-        its entry. A crash between the two steps leaves orphan files, never a case without its
-        images."""
+        its entry. A crash between the two steps leaves orphan files (removed at a later write,
+        ``_clean_orphans``), never a case without its images. Nothing is deleted when
+        ``retained/`` is not a real folder of the library (a symlink to elsewhere): the entry
+        goes, the files stay."""
         with self.transaction() as manifest:
             entry = manifest.find(case_id)
             manifest.entries = [e for e in manifest.entries if e is not entry]
             rest = [self.root / str(e.get(k)) for e in manifest.entries for k in ("initial", "final")]
         folder = self.root / RETAINED / escape_id(case_id)
-        if folder.is_dir() and not folder.is_symlink() and not any(_inside(p, folder) for p in rest):
-            shutil.rmtree(folder, ignore_errors=True)
+        if folder.is_dir() and not any(_inside(p, folder) for p in rest):
+            with self._retained_fd() as fd:
+                if fd is None:
+                    log.warning("%s: the files of case %s are left: %s/ is not a folder of the "
+                                "library (a symlink?)", self.root, case_id, RETAINED)
+                else:        # by descriptor, never following a symlink out of the library
+                    shutil.rmtree(folder.name, ignore_errors=True, dir_fd=fd)
         return entry
+
+    @contextmanager
+    def _retained_fd(self) -> Iterator[int | None]:
+        """A descriptor of ``retained/`` when it is a real folder of the library (neither it nor
+        the library's own path traversed through a symlink there), else None."""
+        fds: list[int] = []
+        try:
+            fds.append(os.open(os.path.realpath(self.root), os.O_RDONLY | os.O_DIRECTORY))
+            fds.append(os.open(RETAINED, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=fds[0]))
+        except OSError:
+            pass
+        try:
+            yield fds[1] if len(fds) == 2 else None
+        finally:
+            for fd in fds:
+                os.close(fd)
+
+    def _clean_orphans(self, entries: list[Any]) -> None:
+        """Under the lock: remove what an interrupted retain left, the folders under
+        ``retained/`` that no manifest entry names, older than ``ORPHAN_AGE`` seconds and holding
+        only what a retain writes (``initial.*``, ``final.*``, ``trajectory.csv``, all regular
+        files). Everything by descriptor: nothing outside the library, no symlink followed."""
+        named = set()
+        for entry in entries:
+            for key in ("initial", "final", "trajectory"):
+                value = entry.get(key) if isinstance(entry, dict) else None
+                if isinstance(value, str):
+                    parts = os.path.normpath(value).split(os.sep)
+                    if len(parts) > 2 and parts[0] == RETAINED:
+                        named.add(parts[1])
+        now = time.time()
+        with self._retained_fd() as fd:
+            if fd is None:
+                return
+            with os.scandir(fd) as found:
+                candidates = [d.name for d in found if d.name not in named
+                              and d.is_dir(follow_symlinks=False)
+                              and now - d.stat(follow_symlinks=False).st_mtime > ORPHAN_AGE]
+            for name in candidates:
+                try:
+                    _remove_orphan(fd, name)
+                except OSError as exc:
+                    log.info("%s: %s/%s is not removed (%s)", self.root, RETAINED, name, exc)
 
     def relabel(self, case_id: str, label: str | None = None,
                 metadata: dict | None = None) -> dict[str, Any]:
@@ -199,6 +266,23 @@ class LibraryWriter:
                 raise StoreError(f"case {case.id}: cannot write {dest}")
         if case.trajectory is not None:
             write_trajectory(folder / "trajectory.csv", case.trajectory)
+
+
+def _remove_orphan(parent: int, name: str) -> None:
+    """Remove the folder ``name`` of the folder open as ``parent`` if it holds only files a
+    retain writes; relative to descriptors, never following a symlink."""
+    fd = os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=parent)
+    try:
+        with os.scandir(fd) as found:
+            files = [(d.name, d.is_file(follow_symlinks=False)) for d in found]
+        if not all(ok and _RETAIN_FILE.fullmatch(f) for f, ok in files):
+            return        # not only what a retain writes: someone else's, left alone
+        for f, _ in files:
+            os.unlink(f, dir_fd=fd)
+    finally:
+        os.close(fd)
+    os.rmdir(name, dir_fd=parent)
+    log.info("removed %s/%s, left by an interrupted retain", RETAINED, name)
 
 
 def _inside(path: Path | None, folder: Path) -> bool:
