@@ -12,8 +12,10 @@ class ErrorOut(BaseModel):
 
 
 class HealthOut(BaseModel):
-    status: Literal["ok"] = "ok"
-    cases: int = Field(description="Cases in the memory")
+    status: Literal["ok", "degraded"] = Field("ok", description="degraded: some cases are set aside "
+                                              "(GET /info lists them and why); retrievals go on without them")
+    cases: int = Field(description="Cases in the memory (those set aside not counted)")
+    skipped: int = Field(0, description="Cases of the manifest set aside: they cannot be read or encoded")
 
 
 class IndexInfo(BaseModel):
@@ -57,6 +59,15 @@ class LimitsInfo(BaseModel):
     max_pixels: int
     max_k: int
     max_batch: int
+    work_bytes: int = Field(description="Decoded images that the requests in flight may hold together")
+
+
+class KeptInfo(BaseModel):
+    count: int = Field(description="Retrievals kept for reuse, revise and explain")
+    bytes: int = Field(description="What they hold (the uploaded images as sent, and an estimate of the rest)")
+    max_count: int = Field(description="--keep")
+    max_bytes: int = Field(description="--keep-mb, in bytes: the oldest are forgotten first")
+    evicted: int = Field(description="Retrievals forgotten since the start")
 
 
 class InfoOut(BaseModel):
@@ -69,6 +80,8 @@ class InfoOut(BaseModel):
     config: ConfigInfo
     cache: CacheInfo
     limits: LimitsInfo
+    kept: KeptInfo
+    skipped: dict[str, str] = Field(description="Cases set aside (they cannot be read or encoded): id -> why")
     auth: bool = Field(description="Whether requests need a bearer token")
     uptime_s: float
     refreshes: int = Field(description="Times a read found the manifest changed (by another process) and re-read it")

@@ -6,23 +6,25 @@ inter-process lock (cbr/retained.py) like ``vcbr retain``. Before every request 
 checked (one ``stat``): when another process changed it, the memory re-reads it under the
 exclusive lock. After every write and refresh the indexes and the abstention calibration are
 brought up to date before any read runs, so reads never change the memory.
+
+Recent retrievals are kept (cbr/service/kept.py) under a count and a byte budget; the images
+of the requests in flight are bounded by a work budget (twice a largest pair of images by
+default, so two of the largest allowed requests decode at once and more wait).
 """
 
 from __future__ import annotations
 
-import secrets
 import shutil
 import tempfile
 import threading
 import time
-from collections import OrderedDict
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
 
-from cbr.case import Demonstration
-from cbr.memory import CaseMemory, Retrieval
+from cbr.memory import CaseMemory
+from cbr.service.kept import WORK_FACTOR, Decoding, Kept, KeptRetrievals, WorkBudget
 
 
 class RWLock:
@@ -72,17 +74,16 @@ class Limits:
     max_pixels: int = 40_000_000            # per image
     max_k: int = 1000
     max_batch: int = 32
+    keep_bytes: int = 256 * 1024 * 1024     # kept retrievals, all together (--keep-mb)
+    work_bytes: int | None = None           # decoded images in flight; None: two largest pairs
+
+    @property
+    def work(self) -> int:
+        """The work budget: ``work_bytes``, or two pairs of the largest images allowed."""
+        return self.work_bytes or 2 * 2 * WORK_FACTOR * 3 * self.max_pixels
 
 
-@dataclass
-class Kept:
-    """A retrieval kept for reuse, revise and explain."""
-
-    target: Demonstration
-    retrieval: Retrieval
-    k: int
-    strategy: str | None
-    created: float = field(default_factory=time.time)
+__all__ = ["Kept", "Limits", "RWLock", "ServiceState"]
 
 
 class ServiceState:
@@ -93,7 +94,8 @@ class ServiceState:
         self.token = token or None
         self.lock = RWLock()
         self.keep = keep
-        self._kept: OrderedDict[str, Kept] = OrderedDict()
+        self.retrievals = KeptRetrievals(keep, self.limits.keep_bytes, self._forget)
+        self.decoding = Decoding(WorkBudget(self.limits.work))
         self._kept_lock = threading.Lock()
         self._own_explain_dir = explain_dir is None
         self.explain_dir = Path(explain_dir or tempfile.mkdtemp(prefix="vcbr-explain-"))
@@ -133,21 +135,15 @@ class ServiceState:
 
     # -- retrievals --------------------------------------------------------------------------
     def keep_retrieval(self, kept: Kept) -> str:
-        rid = secrets.token_hex(8)
-        with self._kept_lock:
-            self._kept[rid] = kept
-            while len(self._kept) > self.keep:
-                old, _ = self._kept.popitem(last=False)
-                self._explain_locks.pop(old, None)
-                shutil.rmtree(self.explain_dir / old, ignore_errors=True)
-        return rid
+        return self.retrievals.add(kept)
 
     def kept(self, rid: str) -> Kept | None:
+        return self.retrievals.get(rid)
+
+    def _forget(self, rid: str) -> None:
         with self._kept_lock:
-            found = self._kept.get(rid)
-            if found is not None:
-                self._kept.move_to_end(rid)
-            return found
+            self._explain_locks.pop(rid, None)
+        shutil.rmtree(self.explain_dir / rid, ignore_errors=True)
 
     def explain_lock(self, rid: str) -> threading.Lock:
         with self._kept_lock:

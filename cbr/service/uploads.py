@@ -1,19 +1,25 @@
 """Uploaded images: PNG or JPEG only, their size read from the header before anything is
-decoded (a small file can declare a gigapixel image), then decoded as a library image is.
+decoded (a small file can declare a gigapixel image), kept as the bytes received and decoded
+when a step needs the pixels (``EncodedImage``).
 
 >>> png_or_jpeg_size(b"\\x89PNG\\r\\n\\x1a\\n" + b"\\x00\\x00\\x00\\rIHDR" + (640).to_bytes(4, "big") + (480).to_bytes(4, "big"))
 ('png', 640, 480)
 >>> png_or_jpeg_size(b"GIF89a...") is None
 True
+>>> import cv2; png = cv2.imencode(".png", np.zeros((20, 30, 3), np.uint8))[1].tobytes()
+>>> img = check_upload(png, "initial", 1000)
+>>> img.width, img.height, img.decoded_bytes, img.image.shape, img.release(), img._array is None
+(30, 20, 1800, (20, 30, 3), None, True)
 """
 
 from __future__ import annotations
 
+import hashlib
 import struct
 
 import numpy as np
 
-from cbr.case import decode_image
+from cbr.case import ImageSource, decode_image
 from cbr.errors import InputError
 from cbr.service.errors import UploadError
 
@@ -50,8 +56,51 @@ def png_or_jpeg_size(data: bytes) -> tuple[str, int, int] | None:
     raise UploadError("a JPEG without a frame header", 415)
 
 
-def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
-    """The image of an upload field, or an ``UploadError`` naming the field."""
+class EncodedImage(ImageSource):
+    """An upload as the compressed bytes received (checked: PNG or JPEG, its size within the
+    limit); ``image`` decodes them when a step needs the pixels, ``release`` forgets the pixels.
+
+    A kept retrieval holds these, not arrays: a 6000 x 6000 PNG of 125 kB is 108 MB decoded.
+    The content digest is the bytes' SHA-1, as for an image file (cbr/case.py), so the
+    representations cached at retrieval are found again by reuse, explain and retain."""
+
+    __slots__ = ("data", "field", "kind", "width", "height")
+
+    def __init__(self, data: bytes, field: str, kind: str, width: int, height: int):
+        # not ImageSource.__init__: neither a path nor an array, the pixels come from ``data``
+        self.path = None
+        self._array = None
+        self._digest = None
+        self.data = bytes(data)
+        self.field, self.kind, self.width, self.height = field, kind, width, height
+
+    @property
+    def decoded_bytes(self) -> int:
+        """What the decoded pixels take (3 channels)."""
+        return self.width * self.height * 3
+
+    @property
+    def image(self) -> np.ndarray:
+        arr = self._array
+        if arr is None:
+            arr = self._array = decode_checked(self.data, self.field, self.kind)
+        return arr
+
+    def release(self) -> None:
+        self._array = None
+
+    def digest(self) -> str:
+        if self._digest is None:
+            self._digest = hashlib.sha1(self.data).hexdigest()
+        return self._digest
+
+    def __repr__(self) -> str:
+        return f"EncodedImage({self.field}: {self.kind} {self.width} x {self.height}, {len(self.data)} bytes)"
+
+
+def check_upload(data: bytes, field: str, max_pixels: int) -> EncodedImage:
+    """The upload of ``field`` as an ``EncodedImage`` once its header is checked (not decoded),
+    or an ``UploadError`` naming the field."""
     if not data:
         raise UploadError(f"field '{field}': the file is empty")
     try:
@@ -66,9 +115,20 @@ def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
                           "allowed (--max-pixels)", 413)
     if w == 0 or h == 0:
         raise UploadError(f"field '{field}': a {w} x {h} {kind.upper()} image", 415)
+    return EncodedImage(data, field, kind, w, h)
+
+
+def decode_checked(data: bytes, field: str, kind: str) -> np.ndarray:
+    """Decode checked upload bytes as a library image is decoded; an ``UploadError`` naming the
+    field when they do not decode (415) or the image is refused (400, e.g. too small)."""
     try:
         return decode_image(data, f"field '{field}'")
     except InputError as exc:
         if str(exc).startswith("cannot decode image"):
             raise UploadError(f"field '{field}': the {kind.upper()} does not decode", 415) from None
         raise UploadError(f"field '{field}': {exc}", 400) from None
+
+
+def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
+    """The image of an upload field, or an ``UploadError`` naming the field."""
+    return check_upload(data, field, max_pixels).image

@@ -53,18 +53,20 @@ def _retain(state, target, label, case_id, group, meta) -> Case:
     bad = [k for k in meta if k in RESERVED_KEYS or str(k).startswith("_")]
     if bad:
         raise ServiceError(422, f"field 'metadata': key {bad[0]!r} is reserved")
-    with state.reading() as memory:     # encoded while other reads go on, not under the write lock
-        memory.prepare_case(target)
-    with state.writing() as memory:
-        for attempt in range(20):
-            cid = case_id or _next_id(memory, attempt)
-            case = Case(target.initial, target.final, id=cid, label=label, group=group, metadata=meta)
-            try:
-                return memory.retain(case)
-            except InputError as exc:
-                if case_id is not None or "is a duplicate" not in str(exc):
-                    raise
-                memory.refresh()          # another process took that id: the next one
+    with state.decoding.use([target.initial, target.final]):
+        target.load()                       # a 415 before any lock
+        with state.reading() as memory:     # encoded while other reads go on, not under the write lock
+            memory.prepare_case(target)
+        with state.writing() as memory:
+            for attempt in range(20):
+                cid = case_id or _next_id(memory, attempt)
+                case = Case(target.initial, target.final, id=cid, label=label, group=group, metadata=meta)
+                try:
+                    return memory.retain(case)
+                except InputError as exc:
+                    if case_id is not None or "is a duplicate" not in str(exc):
+                        raise
+                    memory.refresh()          # another process took that id: the next one
         raise ServiceError(409, "could not find a free case id; give one")
 
 

@@ -13,7 +13,7 @@ from cbr.case import Case, Demonstration
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
-from cbr.service.uploads import decode_upload
+from cbr.service.uploads import check_upload
 
 
 def service(request: Request) -> ServiceState:
@@ -46,15 +46,55 @@ def read_upload(upload: Any, field: str, state: ServiceState) -> bytes:
 
 def target_from(initial: bytes, final: bytes, state: ServiceState,
                 names: tuple[str, str] = ("initial", "final")) -> Demonstration:
-    si = decode_upload(initial, names[0], state.limits.max_pixels)
-    sf = decode_upload(final, names[1], state.limits.max_pixels)
-    return Demonstration(si, sf)
+    """The uploaded pair as a target whose images are the bytes received, their headers checked;
+    they are decoded under ``state.decoding.use`` (``target.load()`` there: a 415 at once)."""
+    return Demonstration(check_upload(initial, names[0], state.limits.max_pixels),
+                         check_upload(final, names[1], state.limits.max_pixels))
+
+
+#: a JSON form field (metadata) at most this long and this deeply nested
+MAX_JSON_FIELD = 64 * 1024
+MAX_JSON_DEPTH = 32
 
 
 def json_field(text: str | None, field: str) -> Any:
+    """A form field holding JSON, refused with 422 when it is not JSON, longer than
+    ``MAX_JSON_FIELD`` or nested deeper than ``MAX_JSON_DEPTH`` (checked before parsing)."""
     if text is None or text == "":
         return None
+    if len(text) > MAX_JSON_FIELD:
+        raise ServiceError(422, f"field '{field}': {len(text)} characters of JSON, more than {MAX_JSON_FIELD}")
+    if _depth(text) > MAX_JSON_DEPTH:
+        raise ServiceError(422, f"field '{field}': JSON nested more than {MAX_JSON_DEPTH} levels deep")
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise ServiceError(422, f"field '{field}': not JSON ({exc.msg})") from None
+    except (RecursionError, ValueError) as exc:        # too deep after all; too many digits
+        raise ServiceError(422, f"field '{field}': not JSON ({type(exc).__name__})") from None
+
+
+def _depth(text: str) -> int:
+    """How deeply JSON text nests (brackets outside strings); linear, no recursion.
+
+    >>> _depth('[1, {"a": "[[[", "b": [2]}]'), _depth('["]]]", [[]]]'), _depth('"x"')
+    (3, 3, 0)
+    """
+    depth = deepest = 0
+    in_string = escaped = False
+    for ch in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif ch in "]}":
+            depth -= 1
+    return deepest

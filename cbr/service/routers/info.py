@@ -10,16 +10,23 @@ from fastapi import APIRouter, Request
 from cbr import __version__
 from cbr.segments import INDEX_DIR
 from cbr.service.models import (AbstainInfo, CacheInfo, ConfigInfo, HealthOut, IndexInfo, InfoOut,
-                                LimitsInfo, StrategyInfo)
+                                KeptInfo, LimitsInfo, StrategyInfo)
 from cbr.service.routers.common import service
 
 router = APIRouter(tags=["info"])
 
 
-@router.get("/health", response_model=HealthOut, summary="Alive, and how many cases")
+def skipped(memory) -> dict[str, str]:
+    """The cases the memory set aside (``CaseMemory.skipped``: id -> why), one line each."""
+    found = getattr(memory, "skipped", None) or {}
+    return {str(k): " ".join(str(v).split()) for k, v in dict(found).items()}
+
+
+@router.get("/health", response_model=HealthOut, summary="Alive, how many cases, and any set aside")
 def health(request: Request) -> HealthOut:
     with service(request).reading() as memory:
-        return HealthOut(cases=len(memory))
+        bad = skipped(memory)
+        return HealthOut(status="degraded" if bad else "ok", cases=len(memory), skipped=len(bad))
 
 
 @router.get("/info", response_model=InfoOut, summary="The library, its strategies, config and cache")
@@ -54,7 +61,8 @@ def info(request: Request) -> InfoOut:
                             index_dir=str(folder) if folder is not None else None,
                             index_files=len(files), index_bytes=sum(f.stat().st_size for f in files)),
             limits=LimitsInfo(max_body_bytes=limits.max_body, max_pixels=limits.max_pixels,
-                              max_k=limits.max_k, max_batch=limits.max_batch),
+                              max_k=limits.max_k, max_batch=limits.max_batch, work_bytes=limits.work),
+            kept=KeptInfo(**state.retrievals.stats()), skipped=skipped(memory),
             auth=state.token is not None, uptime_s=time.time() - state.started,
             refreshes=state.refreshes)
 

@@ -9,6 +9,7 @@ from fastapi import APIRouter, File, Form, Request, UploadFile
 from fastapi.responses import FileResponse
 
 from cbr.service.errors import ServiceError
+from cbr.service.kept import candidate_images
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
                                 ReuseIn, ReuseOut, ReviseIn, ReviseOut)
 from cbr.service.routers.common import case_out, case_url, read_upload, service, target_from
@@ -42,12 +43,17 @@ def _retrieval_out(rid: str, kept: Kept) -> RetrievalOut:
 def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strategy: str | None,
               names: tuple[str, str] = ("initial", "final")) -> RetrievalOut:
     target = target_from(initial, final, state, names)
-    with state.reading() as memory:
-        if strategy is not None and strategy not in memory.strategies:
-            raise ServiceError(422, f"field 'strategy': {strategy!r} is not configured; configured: "
-                                    f"{', '.join(memory.strategies)}")
-        retrieval = memory.retrieve(target, k=k, strategy=strategy)
-    retrieval.target_representations = {}   # ~1 MB each; the store has them if explain needs them
+    with state.decoding.use([target.initial, target.final]):
+        target.load()                       # a 415 before any lock
+        with state.reading() as memory:
+            if strategy is not None and strategy not in memory.strategies:
+                raise ServiceError(422, f"field 'strategy': {strategy!r} is not configured; configured: "
+                                        f"{', '.join(memory.strategies)}")
+            retrieval = memory.retrieve(target, k=k, strategy=strategy)
+    # kept: the candidates and the uploaded bytes (the pixels were released above); the target's
+    # representations (~1 MB each) are in the store if explain needs them
+    retrieval.target_representations = {}
+    retrieval.target = target
     kept = Kept(target, retrieval, k, strategy)
     return _retrieval_out(state.keep_retrieval(kept), kept)
 
@@ -88,8 +94,10 @@ def retrieve_batch(request: Request,
 def _kept(state: ServiceState, rid: str) -> Kept:
     kept = state.kept(rid)
     if kept is None:
+        stats = state.retrievals.stats()
         raise ServiceError(404, f"no retrieval with id {rid!r} (unknown, or forgotten: the service keeps "
-                                f"the last {state.keep})")
+                                f"the last {stats['max_count']} within {stats['max_bytes']} bytes, --keep "
+                                "and --keep-mb)")
     return kept
 
 
@@ -104,8 +112,9 @@ def reuse(request: Request, body: ReuseIn) -> ReuseOut:
     kept = _kept(state, body.retrieval_id)
     if body.rank > len(kept.retrieval.candidates):
         raise ServiceError(422, f"field 'rank': the retrieval has {len(kept.retrieval.candidates)} candidates")
-    with state.reading() as memory:
-        plan = memory.reuse(kept.retrieval, kept.target, rank=body.rank)
+    with state.decoding.use([kept.target.initial], also=candidate_images(kept.retrieval)):
+        with state.reading() as memory:
+            plan = memory.reuse(kept.retrieval, kept.target, rank=body.rank)
     return ReuseOut(retrieval_id=body.retrieval_id, rank=body.rank,
                     case_id=kept.retrieval.candidates[body.rank - 1].case.id,
                     trajectory=plan.trajectory.tolist(), transform=plan.transform.tolist(),
@@ -122,14 +131,15 @@ def revise(request: Request, body: ReviseIn) -> ReviseOut:
         raise ServiceError(422, "field 'label': must not be blank")
     if body.retain_as is not None and not body.retain_as.strip():
         raise ServiceError(422, "field 'retain_as': must not be blank")
-    if body.retain_as is not None:
-        with state.reading() as memory:
-            memory.prepare_case(kept.target)
-    with state.writing() as memory:
-        correct = memory.revise(kept.target, kept.retrieval, label=body.label, correct=body.correct,
-                                retain_as=body.retain_as)
-        retained = case_out(memory.case(body.retain_as)) if body.retain_as is not None else None
-        records = len(memory.feedback())
+    with state.decoding.use([kept.target.initial, kept.target.final]):
+        if body.retain_as is not None:
+            with state.reading() as memory:
+                memory.prepare_case(kept.target)
+        with state.writing() as memory:
+            correct = memory.revise(kept.target, kept.retrieval, label=body.label, correct=body.correct,
+                                    retain_as=body.retain_as)
+            retained = case_out(memory.case(body.retain_as)) if body.retain_as is not None else None
+            records = len(memory.feedback())
     return ReviseOut(retrieval_id=body.retrieval_id, correct=correct, feedback_records=records,
                      retained=retained)
 
@@ -148,7 +158,8 @@ def explain(request: Request, retrieval_id: str) -> ExplainOut:
     with state.explain_lock(retrieval_id):
         manifest = out / "figures.json"
         if not manifest.is_file():
-            with state.reading() as memory:
+            with state.decoding.use([kept.target.initial, kept.target.final], also=[case.initial, case.final]), \
+                    state.reading() as memory:
                 if case.id not in memory:
                     raise ServiceError(404, f"case {case.id} was removed since the retrieval")
                 drawn = draw(memory, kept.target, kept.retrieval, out)
