@@ -1,10 +1,13 @@
-"""Run the service: open the memory, make it warm, serve it with uvicorn."""
+"""Run the service: open the memory, make it warm, serve it with uvicorn within its bounds
+(the Host and Origin checks, cbr/service/guard.py; header, body and idle timeouts and a
+connection cap, cbr/service/protocol.py)."""
 
 from __future__ import annotations
 
 import ipaddress
 import sys
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from cbr.memory import CaseMemory
@@ -20,25 +23,42 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+@dataclass
+class Network:
+    """Who may connect and for how long (docs/security.md)."""
+
+    allow_hosts: list[str] = field(default_factory=list)      # besides loopback and the bound host
+    allow_origins: list[str] = field(default_factory=list)    # besides the service's own origin
+    header_timeout: float = 5.0       # s for a request head, from the connection or last response
+    body_timeout: float = 120.0       # s for a request body, from its head
+    idle_timeout: int = 5             # s a keep-alive connection may stay idle
+    max_connections: int = 256
+
+
 def build(library: str | Path, config: str | Path | None = None, token: str | None = None,
-          limits: Limits | None = None, keep: int = 128, show_progress: bool = True):
+          limits: Limits | None = None, keep: int = 128, show_progress: bool = True,
+          host: str = "127.0.0.1", network: Network | None = None):
     """(the app, its state): the memory opened and warm (indexes loaded or prepared, selector,
     calibration), ready for its first request."""
     from cbr.service.app import create_app
 
+    network = network or Network()
     memory = CaseMemory.open(library, config=config, show_progress=show_progress)
     state = ServiceState(memory, limits=limits, token=token, keep=keep)
     state.warm()
-    return create_app(state), state
+    return create_app(state, host, network.allow_hosts, network.allow_origins), state
 
 
 def serve(library: str | Path, config: str | Path | None = None, host: str = "127.0.0.1",
           port: int = 8000, token: str | None = None, limits: Limits | None = None, keep: int = 128,
-          access_log: bool = False) -> int:
+          access_log: bool = False, network: Network | None = None) -> int:
     import uvicorn
 
+    from cbr.service.protocol import protocol_class
+
+    network = network or Network()
     t0 = time.perf_counter()
-    app, state = build(library, config, token, limits, keep)
+    app, state = build(library, config, token, limits, keep, host=host, network=network)
     memory = state.memory
     if not is_loopback(host) and token is None:
         print(f"vcbr serve: warning: serving {host} without --token: anyone who can reach port {port} "
@@ -48,7 +68,9 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
           f"{'; bearer token required' if token else ''}", file=sys.stderr, flush=True)
     try:
         uvicorn.run(app, host=host, port=port, log_level="warning", access_log=access_log,
-                    timeout_graceful_shutdown=5)
+                    timeout_graceful_shutdown=5, timeout_keep_alive=network.idle_timeout,
+                    http=protocol_class(network.header_timeout, network.body_timeout,
+                                        network.max_connections))
     finally:
         state.close()
     return 0
