@@ -134,40 +134,49 @@ def opened(path: Any, what: str = "file", error: type = InputError,
         os.close(fd)
 
 
-def _read_fd(fd: int, size: int, max_bytes: int, what: str, name: str, error: type) -> bytearray:
-    """At most ``max_bytes`` + 1 bytes of ``fd`` into one buffer (``size`` is only a hint)."""
-    buf = bytearray(min(max(size, 0), max_bytes) + 1)
+_CHUNK = 8 << 20
+
+
+def _read_fd(fd: int, size: int, max_bytes: int, what: str, name: str, error: type,
+             hasher: Any = None) -> np.ndarray:
+    """At most ``max_bytes`` + 1 bytes of ``fd`` (``size`` is only a hint) into one uint8
+    buffer, fed to ``hasher`` chunk by chunk as they are read (while they are in the cache)."""
+    buf = np.empty(min(max(size, 0), max_bytes) + 1, np.uint8)
     n = 0
     while True:
-        if n == len(buf):
+        if n == len(buf):               # a file that grew, or whose size lies: bounded still
             if n > max_bytes:
                 raise error(f"{what} {name}: larger than {max_bytes} bytes (it grew while read)")
-            buf.extend(bytes(min(max(len(buf), 1 << 16), max_bytes + 1 - len(buf))))
-        with memoryview(buf) as view:
-            got = os.readv(fd, [view[n:]])
+            grown = np.empty(min(max(2 * n, 1 << 16), max_bytes + 1), np.uint8)
+            grown[:n] = buf
+            buf = grown
+        view = memoryview(buf)[n:n + _CHUNK]
+        got = os.readv(fd, [view])
         if got == 0:
             break
+        if hasher is not None:
+            hasher.update(view[:got])
         n += got
-    del buf[n:]
-    return buf
+    return buf[:n]
 
 
 def read_file(path: Any, max_bytes: int, what: str = "file", error: type = InputError,
               inside: Any = None) -> bytes:
     """The bytes of the regular file ``path``, at most ``max_bytes`` of them (see the module
     docstring); one-line ``error``s naming ``what`` and the path."""
-    return bytes(read_buffer(path, max_bytes, what, error, inside))
+    return read_buffer(path, max_bytes, what, error, inside).tobytes()
 
 
 def read_buffer(path: Any, max_bytes: int, what: str = "file", error: type = InputError,
-                inside: Any = None) -> bytearray:
-    """``read_file`` into a writable buffer (no copy of a large file)."""
+                inside: Any = None, hasher: Any = None) -> np.ndarray:
+    """``read_file`` into a writable uint8 array (no copy of a large file), fed to ``hasher``
+    (a ``hashlib`` object) as it is read."""
     name = os.fspath(path)
     with opened(path, what, error, inside) as (fd, st):
         if st.st_size > max_bytes:
             raise error(f"{what} {name} is {st.st_size} bytes, more than {max_bytes}")
         try:
-            return _read_fd(fd, st.st_size, max_bytes, what, name, error)
+            return _read_fd(fd, st.st_size, max_bytes, what, name, error, hasher)
         except OSError as exc:
             raise error(f"cannot read {what} {name}: {exc.strerror or exc}") from None
 
@@ -236,10 +245,11 @@ def read_npz(path: Any, max_bytes: int, size: int | None = None, digest: str | N
     """The arrays of an .npz file, read into process memory (writable, independent of the file
     from then on), refused unless its size and SHA-256 are ``size`` and ``digest`` when given."""
     name = os.fspath(path)
-    buf = read_buffer(path, max_bytes, what, error)
+    hasher = hashlib.sha256() if digest is not None else None
+    buf = read_buffer(path, max_bytes, what, error, hasher=hasher)
     if size is not None and len(buf) != size:
         raise error(f"{what} {name} is {len(buf)} bytes, {size} when it was saved")
-    if digest is not None and sha256(buf) != digest:
+    if hasher is not None and hasher.hexdigest() != digest:
         raise error(f"{what} {name}: its SHA-256 differs from the one recorded when it was saved")
     return npz_arrays(buf, f"{what} {name}", error)
 
@@ -270,7 +280,7 @@ class _View(io.RawIOBase):
         return n
 
 
-def npz_arrays(buf: bytearray, what: str = "npz", error: type = StoreError) -> dict[str, np.ndarray]:
+def npz_arrays(buf: Any, what: str = "npz", error: type = StoreError) -> dict[str, np.ndarray]:
     """The arrays of an .npz held in ``buf``: stored members are views of it (no copy), each
     checked to lie inside its member; compressed members are read, their declared size bounded
     by the buffer's; object arrays and pickles are refused."""

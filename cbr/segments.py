@@ -17,8 +17,13 @@ With a folder (``.vcbr-index/`` beside the representation cache), every segment 
 hashes the strategy's name, version and every parameter with the segment's digests, and a
 listing ``<strategy>-<params key>.json`` names the segments and their alive rows. A memory
 opened later loads the listing instead of preparing anything: it needs neither the cases'
-representations nor their images, only their digests. A listing or file that is missing,
-damaged or of other cases is a miss, and the index is prepared (and saved) again.
+representations nor their images, only their digests. The listing records each file's size
+and SHA-256; a file is read whole into process memory (cbr/files.py ``read_npz``), never mapped,
+so one truncated or replaced under a running process cannot crash it (SIGBUS), and it is
+checked against both before it is used. A listing or file that is missing or of other cases is
+a miss; one that is damaged (not JSON, nested too deeply, another size or digest, a FIFO or a
+device in its place) is set aside as ``<name>.damaged-<time>`` with a warning, and the index
+is prepared (and saved) again.
 
 Saving uses the strategy's ``save_prepared``/``load_prepared`` hooks when it has them
 (cbr/protocols.py), otherwise ``dump_tree``/``load_tree`` below: nested dicts, lists, tuples,
@@ -44,11 +49,10 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import io
 import json
 import logging
-import mmap
 import os
-import struct
 import tempfile
 import time
 import zipfile
@@ -58,7 +62,8 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from cbr.errors import InputError
+from cbr.errors import InputError, StoreError
+from cbr.files import load_json, read_json, read_npz, set_aside, sha256
 from cbr.protocols import PersistentPrepared, index_variant, prepared_types
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -69,6 +74,9 @@ log = logging.getLogger(__name__)
 INDEX_DIR = ".vcbr-index"
 TREE_KEY = "__tree__"
 LISTING_FORMAT = "visual-cbr/index"
+LISTING_VERSION = 2          # 2: each segment's file size and SHA-256
+MAX_LISTING_BYTES = 256 << 20
+MAX_INDEX_BYTES = 1 << 36    # a file named without a recorded size (``map_npz``)
 Fetch = Callable[[Sequence[int]], "list[Representation]"]
 
 
@@ -123,7 +131,8 @@ def dump_tree(obj: Any, types: Iterable[type] = ()) -> dict[str, np.ndarray]:
 def load_tree(arrays: Mapping[str, np.ndarray], types: Iterable[type] = ()) -> Any:
     """Inverse of ``dump_tree``; only the listed dataclass types are instantiated."""
     by_name = {t.__qualname__: t for t in types}
-    tree = json.loads(bytes(np.asarray(arrays[TREE_KEY], dtype=np.uint8)).decode("utf-8"))
+    tree = load_json(bytes(np.asarray(arrays[TREE_KEY], dtype=np.uint8)), MAX_LISTING_BYTES, 400,
+                     "a saved index's structure", ValueError)
 
     def build(node: Any) -> Any:
         if not isinstance(node, dict):
@@ -184,6 +193,8 @@ class Segment:
     prepared: Any
     alive: np.ndarray
     file: str | None = None
+    size: int | None = None       # of the file, and its SHA-256, as written
+    sha256: str | None = None
 
     @property
     def rows(self) -> int:
@@ -343,13 +354,15 @@ class StrategyIndex:
             self.folder.mkdir(parents=True, exist_ok=True)
             for seg in self.segments:
                 name = self._segment_name(seg)
-                if seg.file != name or not (self.folder / name).is_file():
-                    _atomic_npz(self.folder / name, _save_arrays(self.strategy, seg.prepared))
-                    seg.file = name
-            listing = {"format": LISTING_FORMAT, "version": 1, "strategy": self.strategy.name,
-                       "key": self.key, "created": time.time(),
-                       "segments": [{"file": s.file, "digests": s.digests,
-                                     "dead": np.nonzero(~s.alive)[0].tolist()} for s in self.segments]}
+                if seg.file != name or seg.sha256 is None or not (self.folder / name).is_file():
+                    data = npz_bytes(_save_arrays(self.strategy, seg.prepared))
+                    _atomic_write(self.folder / name, data)
+                    seg.file, seg.size, seg.sha256 = name, len(data), sha256(data)
+            listing = {"format": LISTING_FORMAT, "version": LISTING_VERSION,
+                       "strategy": self.strategy.name, "key": self.key, "created": time.time(),
+                       "segments": [{"file": s.file, "size": s.size, "sha256": s.sha256,
+                                     "digests": s.digests, "dead": np.nonzero(~s.alive)[0].tolist()}
+                                    for s in self.segments]}
             assert self.listing_path is not None
             _atomic_write(self.listing_path, json.dumps(listing).encode("utf-8"))
             self._collect_garbage()
@@ -357,31 +370,55 @@ class StrategyIndex:
             log.info("%s: the prepared index is not saved (%s)", self.strategy.name, exc)
 
     def load(self) -> bool:
-        """Segments from the listing, if it and every file it names are readable and match."""
+        """Segments from the listing, if it and every file it names are readable and match (a
+        damaged one is set aside, see the module docstring)."""
         path = self.listing_path
-        if path is None or not path.is_file():
+        if path is None or not os.path.lexists(path):
             return False
+        assert self.folder is not None
         try:
-            doc = json.loads(path.read_text(encoding="utf-8"))
-            if doc.get("format") != LISTING_FORMAT or doc.get("key") != self.key:
-                return False
-            segments = []
-            for entry in doc["segments"]:
+            doc = read_json(path, MAX_LISTING_BYTES, 8, "index listing", StoreError)
+            if not isinstance(doc, dict) or doc.get("format") != LISTING_FORMAT \
+                    or doc.get("key") != self.key:
+                raise StoreError(f"index listing {path}: not a listing of this strategy's index")
+        except StoreError as exc:
+            return self._damaged(path, exc)
+        if doc.get("version") != LISTING_VERSION:
+            return False     # written by another version: prepared again
+        segments = []
+        for entry in doc.get("segments") or []:
+            try:
                 digests = [str(d) for d in entry["digests"]]
-                seg = Segment(digests, None, np.ones(len(digests), bool), entry["file"])
+                seg = Segment(digests, None, np.ones(len(digests), bool), str(entry["file"]),
+                              int(entry["size"]), str(entry["sha256"]))
                 if self._segment_name(seg) != entry["file"]:
                     return False
                 seg.alive[np.asarray(entry["dead"], dtype=np.int64)] = False
-                seg.prepared = _load_arrays(self.strategy, map_npz(self.folder / entry["file"]))  # type: ignore[operator]
-                segments.append(seg)
-        except (OSError, KeyError, TypeError, ValueError, IndexError, EOFError, zipfile.BadZipFile,
-                struct.error) as exc:
-            log.warning("%s: the saved index in %s is not usable (%s); it is prepared again",
-                        self.strategy.name, self.folder, exc)
-            return False
+            except (KeyError, TypeError, ValueError, IndexError) as exc:
+                return self._damaged(path, StoreError(f"index listing {path}: damaged ({exc!r})"))
+            file = self.folder / seg.file
+            if not os.path.lexists(file):
+                return False
+            try:
+                arrays = read_npz(file, seg.size, seg.size, seg.sha256)
+            except StoreError as exc:
+                return self._damaged(file, exc)
+            try:
+                seg.prepared = _load_arrays(self.strategy, arrays)
+            except (KeyError, TypeError, ValueError, IndexError, EOFError, AttributeError) as exc:
+                log.warning("%s: the saved index in %s is not usable (%s); it is prepared again",
+                            self.strategy.name, self.folder, exc)
+                return False
+            segments.append(seg)
         self.segments = segments
         self.loaded_from_disk = True
         return True
+
+    def _damaged(self, path: Path, exc: Exception) -> bool:
+        aside = set_aside(path)
+        log.warning("%s: %s; %s, and the index is prepared again", self.strategy.name, exc,
+                    f"set aside as {aside.name}" if aside else "it cannot be set aside")
+        return False
 
     def _collect_garbage(self, min_age: float = 60.0) -> None:
         """Delete this strategy's segment files that no listing names (older than a minute, so a
@@ -391,8 +428,9 @@ class StrategyIndex:
         named: set[str] = set()
         for listing in self.folder.glob(f"{prefix}*.json"):
             try:
-                named.update(s["file"] for s in json.loads(listing.read_text())["segments"])
-            except (OSError, ValueError, KeyError, TypeError):
+                doc = read_json(listing, MAX_LISTING_BYTES, 8, "index listing", StoreError)
+                named.update(str(s["file"]) for s in doc["segments"])
+            except (StoreError, KeyError, TypeError):
                 continue
         now = time.time()
         for f in self.folder.glob(f"{prefix}*.npz"):
@@ -405,46 +443,31 @@ class StrategyIndex:
 
 
 def map_npz(path: Path) -> dict[str, np.ndarray]:
-    """The arrays of an uncompressed .npz (what ``np.savez`` writes), memory-mapped instead of
-    read: opening a saved index of hundreds of MB costs milliseconds, and only the pages a
-    query touches are read. The mapping is private (copy-on-write): the arrays are writable and
-    the file never changes. Object arrays are refused; a compressed member is read normally.
+    """The arrays of a saved .npz, read into process memory (cbr/files.py ``read_npz``: the
+    arrays are writable, and independent of the file once read, so nothing that happens to it
+    later reaches them). The name is kept from when they were memory-mapped.
 
     >>> import tempfile; d = tempfile.mkdtemp()
     >>> np.savez(f"{d}/x.npz", a=np.arange(4.0), b=np.eye(2, dtype=np.uint8))
     >>> m = map_npz(Path(d) / "x.npz"); m["a"].tolist(), m["b"].tolist()
     ([0.0, 1.0, 2.0, 3.0], [[1, 0], [0, 1]])
     """
+    return read_npz(path, MAX_INDEX_BYTES)
+
+
+def npz_bytes(arrays: Mapping[str, np.ndarray]) -> bytes:
+    """An uncompressed .npz of ``arrays`` whose bytes depend on the arrays alone (no time stamp),
+    so two processes saving one segment write the same file, of the same digest."""
     from numpy.lib import format as npformat
 
-    out: dict[str, np.ndarray] = {}
-    with open(path, "rb") as fh, zipfile.ZipFile(fh) as zf:
-        size = os.fstat(fh.fileno()).st_size
-        mm = mmap.mmap(fh.fileno(), 0, flags=mmap.MAP_PRIVATE,
-                       prot=mmap.PROT_READ | mmap.PROT_WRITE) if size else None
-        for info in zf.infolist():
-            name = info.filename[:-4] if info.filename.endswith(".npy") else info.filename
-            if info.compress_type != zipfile.ZIP_STORED or mm is None:
-                with zf.open(info) as member:
-                    out[name] = npformat.read_array(member, allow_pickle=False)
-                continue
-            head = mm[info.header_offset:info.header_offset + 30]
-            if len(head) != 30 or head[:4] != b"PK\x03\x04":
-                raise ValueError(f"{path.name}: damaged zip member {info.filename}")
-            name_len, extra_len = struct.unpack("<HH", head[26:30])
-            fh.seek(info.header_offset + 30 + name_len + extra_len)
-            version = npformat.read_magic(fh)
-            reader = npformat.read_array_header_1_0 if version == (1, 0) else npformat.read_array_header_2_0
-            shape, fortran, dtype = reader(fh)
-            if dtype.hasobject:
-                raise ValueError(f"{path.name}: {name} is an object array")
-            count = int(np.prod(shape, dtype=np.int64))
-            offset = fh.tell()
-            if offset + count * dtype.itemsize > size:
-                raise ValueError(f"{path.name}: {name} is truncated")
-            arr = np.frombuffer(mm, dtype=dtype, count=count, offset=offset)
-            out[name] = arr.reshape(shape, order="F" if fortran else "C")
-    return out
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for key, arr in arrays.items():
+            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.external_attr = 0o644 << 16
+            with zf.open(info, "w", force_zip64=True) as member:
+                npformat.write_array(member, np.asanyarray(arr), allow_pickle=False)
+    return out.getvalue()
 
 
 def _safe(name: str) -> str:
@@ -468,7 +491,3 @@ def _atomic(path: Path, write: Callable[[Any], None], suffix: str = ".tmp") -> N
 
 def _atomic_write(path: Path, data: bytes) -> None:
     _atomic(path, lambda fh: fh.write(data))
-
-
-def _atomic_npz(path: Path, arrays: Mapping[str, np.ndarray]) -> None:
-    _atomic(path, lambda fh: np.savez(fh, **arrays), suffix=".npz.tmp")
