@@ -173,7 +173,9 @@ def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
     for key in ("initial", "final"):
         path = _inside(root, entry[key], f"{where}: field '{key}'", real)
         if check_files and not path.is_file():
-            raise InputError(f"{where}: field '{key}': image {entry[key]} not found")
+            raise InputError(f"{where}: field '{key}': image {entry[key]} "
+                             + ("not found" if not path.exists() or path.is_dir()
+                                else "is not a regular file (a FIFO, a device or a socket)"))
         if check_files and check_images:
             try:
                 read_image(path, real[""])
