@@ -3,6 +3,10 @@ with it; a failed retain leaves nothing behind; a memory follows the manifest.""
 
 from __future__ import annotations
 
+import os
+import time
+
+import cv2
 import numpy as np
 import pytest
 import yaml
@@ -119,3 +123,87 @@ def test_ids_that_differ_never_share_a_folder(toy_library):
         case = reopened.case(cid)
         np.testing.assert_array_equal(case.initial.image, scene(k, 30 + 20 * k))
         assert case.initial.path.parent.name == escape_id(cid)
+
+
+# -- nothing outside the library is deleted; orphans of interrupted retains are removed ----------
+def _outside_victim(tmp_path):
+    """A folder outside the library holding a case's images and a precious file."""
+    out = tmp_path / "outside"
+    (out / "victim").mkdir(parents=True)
+    cv2.imwrite(str(out / "victim" / "initial.png"), scene(1, 100))
+    cv2.imwrite(str(out / "victim" / "final.png"), scene(2, 100))
+    (out / "victim" / "precious.txt").write_text("keep me")
+    return out
+
+
+def _tree(folder):
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
+
+
+@pytest.mark.parametrize("how", ["retained/ a symlink", "the case's folder a symlink"])
+def test_remove_deletes_nothing_outside_the_library(toy_library, tmp_path, how):
+    out = _outside_victim(tmp_path)
+    before = _tree(out)
+    if how == "retained/ a symlink":
+        (toy_library / RETAINED).symlink_to(out, target_is_directory=True)
+        cid = "victim"
+    else:
+        (toy_library / RETAINED).mkdir()
+        cid = "victim/2"
+        (toy_library / RETAINED / escape_id(cid)).symlink_to(out / "victim", target_is_directory=True)
+    doc = _doc(toy_library)
+    doc["cases"].append({"id": cid, "label": "x", "initial": f"{RETAINED}/{escape_id(cid)}/initial.png",
+                         "final": f"{RETAINED}/{escape_id(cid)}/final.png"})
+    (toy_library / MANIFEST).write_text(yaml.safe_dump(doc, sort_keys=False))
+    writer = LibraryWriter(toy_library, "toy")
+    assert writer.remove(cid)["id"] == cid                 # the entry goes ...
+    assert cid not in {e["id"] for e in _doc(toy_library)["cases"]}
+    assert _tree(out) == before and (out / "victim" / "precious.txt").read_text() == "keep me"
+
+
+def test_retain_refuses_a_retained_folder_leading_outside(toy_library, tmp_path, monkeypatch):
+    monkeypatch.delenv("VCBR_ALLOW_OUTSIDE", raising=False)
+    out = _outside_victim(tmp_path)
+    before = _tree(out)
+    (toy_library / RETAINED).symlink_to(out, target_is_directory=True)
+    manifest = (toy_library / MANIFEST).read_bytes()
+    with pytest.raises(VCBRError, match=r"retained/ leads out of the library folder"):
+        LibraryWriter(toy_library, "toy").retain(Case(scene(1, 80), scene(2, 90), id="n/1", label="x"))
+    assert _tree(out) == before and (toy_library / MANIFEST).read_bytes() == manifest
+
+
+def _orphan(lib, name, files, age):
+    """A folder under retained/ that no entry names, last changed ``age`` seconds ago."""
+    folder = lib / RETAINED / name
+    folder.mkdir(parents=True)
+    for f in files:
+        (folder / f).write_bytes(b"\x89PNG partial")
+    os.utime(folder, (0, time.time() - age))
+    return folder
+
+
+def test_orphans_of_interrupted_retains_are_removed_at_the_next_write(toy_library, tmp_path):
+    writer = LibraryWriter(toy_library, "toy")
+    writer.retain(Case(scene(1, 80), scene(2, 90), id="kept/1", label="x"))
+    old = _orphan(toy_library, "killed%2F1", ["initial.png", "final.png"], age=120)
+    partial = _orphan(toy_library, "killed%2F2", ["initial.jpg"], age=120)
+    empty = _orphan(toy_library, "killed%2F3", [], age=120)
+    young = _orphan(toy_library, "in-progress", ["initial.png"], age=5)
+    theirs = _orphan(toy_library, "someone-elses", ["initial.png", "notes.txt"], age=120)
+    out = _outside_victim(tmp_path)
+    before = _tree(out)
+    (toy_library / RETAINED / "a-link").symlink_to(out / "victim", target_is_directory=True)
+    writer.relabel("dark/000", "darker")                   # any write cleans
+    assert not old.exists() and not partial.exists() and not empty.exists()
+    assert young.exists() and theirs.exists() and (theirs / "notes.txt").exists()
+    assert (toy_library / RETAINED / "a-link").is_symlink() and _tree(out) == before
+    assert (toy_library / RETAINED / escape_id("kept/1") / "initial.png").is_file()
+    memory = CaseMemory.open(toy_library, config=TOY)
+    assert len(memory) == 7 and memory.case("kept/1").initial.image.shape == (180, 300, 3)
+
+
+def test_no_orphan_cleaning_through_a_symlinked_retained_folder(toy_library, tmp_path):
+    _orphan(tmp_path, "elsewhere-killed", ["initial.png"], age=120)      # outside the library
+    (toy_library / RETAINED).symlink_to(tmp_path / RETAINED, target_is_directory=True)
+    LibraryWriter(toy_library, "toy").relabel("dark/000", "darker")
+    assert (tmp_path / RETAINED / "elsewhere-killed" / "initial.png").exists()
