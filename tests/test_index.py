@@ -5,7 +5,9 @@ writes picked up."""
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -21,7 +23,7 @@ from cbr.datasets.tabletop import generate_library
 from cbr.fusion import ranks
 from cbr.library import load_library
 from cbr.segments import INDEX_DIR, dump_tree, load_tree, map_npz
-from tests.conftest import TOY_CONFIG, scene
+from tests.conftest import TOY_CONFIG, scene, write_library
 
 REPO = Path(__file__).resolve().parent.parent
 SMALL = Config.from_dict({"strategies": {"fractal": {"levels": 3, "min_block": 20},
@@ -297,3 +299,114 @@ def test_calibration_scores_of_another_index_variant_are_made_again(tmp_path):
     assert calls == [0, 1]                                     # same variant: nothing scored
     again.scores(["a", "b"], nearest, variant="sampled")
     assert calls == [0, 1, 0, 1]                               # another: every case again
+
+
+# -- saved files damaged, swapped or special: set aside and rebuilt, never a crash or a hang ---
+def _saved(lib: Path, kind: str) -> Path:
+    ext = ".npz" if kind == "npz" else ".json"
+    return next(p for p in (lib / INDEX_DIR).glob(f"test-histogram-*{ext}")
+                if not p.name.endswith(".calibration.json"))
+
+
+def _special(path: Path, kind: str) -> None:
+    path.unlink()
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "folder":
+        path.mkdir()
+    else:
+        path.symlink_to("/dev/zero")
+
+
+def _flip(path: Path, at: float) -> None:
+    data = bytearray(path.read_bytes())
+    data[int(len(data) * at)] ^= 0x01
+    path.write_bytes(bytes(data))
+
+
+def _edit_listing(lib: Path, edit) -> None:
+    path = _saved(lib, "json")
+    doc = json.loads(path.read_text())
+    edit(doc)
+    path.write_text(json.dumps(doc))
+
+
+def _swap_in_another_librarys(lib: Path) -> None:
+    other = write_library(lib.parent / "other", n_per_label=4)
+    CaseMemory.open(other, config=TOY).scores(Demonstration(scene(1, 100), scene(2, 100)))
+    shutil.copyfile(_saved(other, "npz"), _saved(lib, "npz"))
+
+
+INDEX_DAMAGE = {
+    "npz truncated": lambda lib: os.truncate(_saved(lib, "npz"), 200),
+    "npz one byte flipped in its arrays": lambda lib: _flip(_saved(lib, "npz"), 0.5),
+    "npz zeroed in place": lambda lib: _saved(lib, "npz").write_bytes(bytes(_saved(lib, "npz").stat().st_size)),
+    "npz swapped with another library's": _swap_in_another_librarys,
+    "npz a symlink to /dev/zero": lambda lib: _special(_saved(lib, "npz"), "dev-zero"),
+    "npz a FIFO": lambda lib: _special(_saved(lib, "npz"), "fifo"),
+    "npz a folder": lambda lib: _special(_saved(lib, "npz"), "folder"),
+    "listing [ x 100000": lambda lib: _saved(lib, "json").write_text("[" * 100000),
+    "listing not JSON": lambda lib: _saved(lib, "json").write_text("{not json"),
+    "listing a FIFO": lambda lib: _special(_saved(lib, "json"), "fifo"),
+    "listing a symlink to /dev/zero": lambda lib: _special(_saved(lib, "json"), "dev-zero"),
+    "listing a digest altered": lambda lib: _edit_listing(lib, lambda d: d["segments"][0].update(sha256="0" * 64)),
+    "listing a size of 2^50": lambda lib: _edit_listing(lib, lambda d: d["segments"][0].update(size=1 << 50)),
+    "listing a segment of text": lambda lib: _edit_listing(lib, lambda d: d.update(segments=["x"])),
+    "listing of version 1 (no digests)": lambda lib: _edit_listing(lib, lambda d: (
+        d.update(version=1), d["segments"][0].pop("sha256"))),
+}
+
+
+@pytest.mark.parametrize("damage", list(INDEX_DAMAGE))
+def test_a_damaged_saved_index_is_set_aside_and_rebuilt(toy_library, damage, caplog):
+    target = Demonstration(scene(77, 140), scene(78, 60, shift=20))
+    want = CaseMemory.open(toy_library, config=TOY).scores(target)["test-histogram"]
+    INDEX_DAMAGE[damage](toy_library)
+    old = signal.signal(signal.SIGALRM, lambda *_: (_ for _ in ()).throw(TimeoutError("hung")))
+    signal.alarm(30)
+    try:
+        memory = CaseMemory.open(toy_library, config=TOY)
+        np.testing.assert_array_equal(memory.scores(target)["test-histogram"], want)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+    assert not memory.retriever.indexes["test-histogram"].loaded_from_disk
+    aside = list((toy_library / INDEX_DIR).glob("*.damaged-*"))
+    assert len(aside) == (0 if "version 1" in damage else 1), aside
+    again = CaseMemory.open(toy_library, config=TOY)   # the rebuilt index is saved and sound
+    np.testing.assert_array_equal(again.scores(target)["test-histogram"], want)
+    assert again.retriever.indexes["test-histogram"].loaded_from_disk
+
+
+TRUNCATED_UNDER_A_READER = """
+import os, sys
+from pathlib import Path
+import numpy as np
+from cbr import CaseMemory, Config
+from tests.conftest import TOY_CONFIG, toy_target
+lib, how = Path(sys.argv[1]), sys.argv[2]
+cfg = Config.from_dict(TOY_CONFIG)
+before = CaseMemory.open(lib, config=cfg, show_progress=False)
+want = {k: before.scores(toy_target(k))["test-histogram"] for k in ("dark", "bright")}
+memory = CaseMemory.open(lib, config=cfg, show_progress=False)
+assert np.array_equal(memory.scores(toy_target("dark"))["test-histogram"], want["dark"])
+assert memory.retriever.indexes["test-histogram"].loaded_from_disk
+for f in (lib / ".vcbr-index").glob("*.npz"):
+    if how == "truncated":
+        os.truncate(f, 100)
+    else:
+        with open(f, "r+b") as fh:
+            fh.write(bytes(f.stat().st_size))
+assert np.array_equal(memory.scores(toy_target("bright"))["test-histogram"], want["bright"])
+print("survived")
+"""
+
+
+@pytest.mark.parametrize("how", ["truncated", "overwritten in place"])
+def test_a_saved_index_changed_under_a_running_process_never_crashes_it(toy_library, how):
+    from tests.conftest import PLUGIN_DIR
+
+    out = subprocess.run([sys.executable, "-c", TRUNCATED_UNDER_A_READER, str(toy_library), how],
+                         capture_output=True, text=True, cwd=REPO, timeout=120,
+                         env={**os.environ, "PYTHONPATH": f"{REPO}{os.pathsep}{PLUGIN_DIR}"})
+    assert out.returncode == 0 and "survived" in out.stdout, (out.returncode, out.stderr[-2000:])

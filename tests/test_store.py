@@ -233,3 +233,32 @@ def test_a_damaged_cache_that_cannot_be_renamed_is_skipped_not_fatal(toy_library
     assert "cannot be set aside" in caplog.text
     assert (toy_library / STORE_NAME).read_bytes() == b"junk" * 1000
     assert (toy_library / "feedback.jsonl").read_bytes() == feedback
+
+
+@pytest.mark.parametrize("swap", ["blob", "blob and digest"])
+def test_blobs_swapped_between_cases_are_a_miss_and_verify_says_so(toy_library, capsys, caplog, swap):
+    import shutil
+
+    from cbr.segments import INDEX_DIR
+
+    _filled(toy_library)
+    db = sqlite3.connect(toy_library / STORE_NAME)
+    cols = ["blob"] if swap == "blob" else ["blob", "digest"]
+    rows = {cid: db.execute(f"SELECT {', '.join(cols)} FROM representations WHERE case_id = ?",
+                            (cid,)).fetchone() for cid in ("dark/000", "bright/000")}
+    with db:
+        for a, b in (("dark/000", "bright/000"), ("bright/000", "dark/000")):
+            db.execute(f"UPDATE representations SET {', '.join(c + ' = ?' for c in cols)} "
+                       "WHERE case_id = ?", (*rows[b], a))
+    db.close()
+    assert main(["cache", "verify", str(toy_library)]) == 1
+    assert "2 of 7 stored representations do not match their key" in capsys.readouterr().out
+    shutil.rmtree(toy_library / INDEX_DIR)            # the index is prepared from the cache again
+    with caplog.at_level(logging.WARNING, logger="cbr.store"):
+        memory = CaseMemory.open(toy_library, config=TOY, show_progress=False)
+        own = memory.case("dark/000")
+        r = memory.retrieve(Demonstration(own.initial, own.final), k=1)
+    assert r.best.case.id == "dark/000" and r.best.case.label == "dark"
+    assert "do not match their case" in caplog.text
+    memory.store.close()
+    assert main(["cache", "verify", str(toy_library)]) == 0      # recomputed and stored again
