@@ -72,6 +72,14 @@ class ImageSource:
             self._array = read_image(self.path, self.root)
         return self._array
 
+    def file_bytes(self) -> bytes:
+        """The image file's bytes, read as every read of it is: a regular file, at most
+        ``MAX_IMAGE_BYTES``, inside its library folder when it came from a manifest (what a
+        server sends for a case image; cbr/files.py)."""
+        if self.path is None:
+            raise InputError("an in-memory image has no file")
+        return _read_bytes(self.path, self.root)
+
     def digest(self) -> str:
         """Hash of the image content: the file's bytes when there is a file (whether or not it
         was decoded first: the cache key must not depend on the order of calls), else the

@@ -249,7 +249,8 @@ class LibraryWriter:
         metadata = dict(case.metadata)
         if case.trajectory is not None:
             metadata["_trajectory_path"] = (folder / "trajectory.csv").relative_to(self.root).as_posix()
-        return Case(ImageSource(paths["initial"]), ImageSource(paths["final"]),
+        root = os.path.realpath(self.root)      # its files are read inside the library only
+        return Case(ImageSource(paths["initial"], root), ImageSource(paths["final"], root),
                     objects=list(case.objects), object_features=dict(case.object_features),
                     parameters=dict(case.parameters), trajectory=case.trajectory,
                     id=case.id, label=case.label, group=case.group, metadata=metadata)

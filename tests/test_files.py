@@ -328,6 +328,9 @@ def test_a_symlink_swapped_in_after_loading_is_not_read(tmp_path, monkeypatch):
         _ = src.image
     with pytest.raises(InputError, match="leaves the library folder"):
         src.digest()
+    with pytest.raises(InputError, match="leaves the library folder"):
+        src.file_bytes()                     # what a server sends for a case's image
+    assert cases[1].initial.file_bytes()[:4] == b"\x89PNG"
 
 
 def test_symlinks_inside_the_library_are_fine(tmp_path, monkeypatch):
