@@ -261,8 +261,8 @@ class LibraryWriter:
             assert dest is not None
             if src.path is not None and src.path == dest:
                 continue
-            if src.path is not None:
-                shutil.copyfile(src.path, dest)
+            if src.path is not None:   # read as every image is: a regular file, bounded
+                Path(dest).write_bytes(src.file_bytes())
             elif not cv2.imwrite(str(dest), src.image):
                 raise StoreError(f"case {case.id}: cannot write {dest}")
         if case.trajectory is not None:

@@ -207,3 +207,19 @@ def test_no_orphan_cleaning_through_a_symlinked_retained_folder(toy_library, tmp
     (toy_library / RETAINED).symlink_to(tmp_path / RETAINED, target_is_directory=True)
     LibraryWriter(toy_library, "toy").relabel("dark/000", "darker")
     assert (tmp_path / RETAINED / "elsewhere-killed" / "initial.png").exists()
+
+
+@pytest.mark.parametrize("kind", ["a symlink to /dev/zero", "a FIFO"])
+def test_retain_never_copies_a_special_file(toy_library, tmp_path, kind):
+    src = tmp_path / "special.png"
+    if kind == "a FIFO":
+        os.mkfifo(src)
+    else:
+        src.symlink_to("/dev/zero")
+    good = tmp_path / "good.png"
+    cv2.imwrite(str(good), scene(3, 90))
+    writer = LibraryWriter(toy_library, "toy")
+    with pytest.raises(VCBRError, match="not a regular file"):
+        writer.retain(Case(good, src, id="special/1", label="x"))
+    assert not (toy_library / RETAINED / escape_id("special/1")).exists()
+    assert "special/1" not in {e["id"] for e in _doc(toy_library)["cases"]}
