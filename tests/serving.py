@@ -1,15 +1,20 @@
-"""Test helpers for `vcbr serve`: a real server process on a free loopback port, and the small
-libraries it serves (rendered once per session, representations cached, copied per test)."""
+"""Test helpers for `vcbr serve`: a real server process on a free loopback port (or uvicorn on a
+thread of the test process, ``InProcess``, to serve an app a test changed), the small libraries
+they serve (rendered once per session, representations cached, copied per test), raw HTTP on a
+socket, the server's memory, and a small tmpfs to fill."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import socket
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
+from typing import Iterator
 
 import httpx
 import yaml
@@ -135,3 +140,136 @@ def text_page(seed: int, size=(360, 600)):
         line = " ".join(rng.choice(words, 5))
         cv2.putText(img, line, (12, y), cv2.FONT_HERSHEY_SIMPLEX, 0.8, (20, 20, 20), 2, cv2.LINE_AA)
     return img
+
+
+class InProcess:
+    """uvicorn on a thread of this process serving ``app`` with the service's bounded protocol
+    (cbr/service/protocol.py), on 127.0.0.1 and a free port, until ``stop``."""
+
+    def __init__(self, app, header_timeout: float = 5.0, body_timeout: float = 120.0,
+                 max_connections: int = 256, idle_timeout: int = 5):
+        import uvicorn
+
+        from cbr.service.protocol import protocol_class
+
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        config = uvicorn.Config(app, host="127.0.0.1", port=self.port, log_level="critical",
+                                timeout_keep_alive=idle_timeout,
+                                http=protocol_class(header_timeout, body_timeout, max_connections))
+        self.server = uvicorn.Server(config)
+        self.thread = threading.Thread(target=self.server.run, daemon=True)
+        self.thread.start()
+        deadline = time.monotonic() + 30
+        while not self.server.started:
+            if time.monotonic() > deadline or not self.thread.is_alive():
+                raise RuntimeError("uvicorn did not start")
+            time.sleep(0.02)
+
+    def stop(self) -> None:
+        self.server.should_exit = True
+        self.thread.join(timeout=15)
+
+    def __enter__(self) -> "InProcess":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+
+def raw_http(port: int, data: bytes, timeout: float = 10.0) -> tuple[int | None, bytes]:
+    """Send ``data`` on a new socket and read until the server closes it or ``timeout``:
+    (the status of the first response or None, everything read)."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as sock:
+        try:
+            sock.sendall(data)
+        except OSError:
+            pass
+        got = b""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                chunk = sock.recv(65536)
+            except socket.timeout:
+                break
+            except OSError:
+                break
+            if not chunk:
+                break
+            got += chunk
+            head, sep, body = got.partition(b"\r\n\r\n")
+            if sep and b"content-length:" in head.lower():
+                length = int(head.lower().split(b"content-length:")[1].split(b"\r\n")[0])
+                if len(body) >= length:
+                    break
+    try:
+        status = int(got.split(b" ", 2)[1]) if got.startswith(b"HTTP/1.") else None
+    except (IndexError, ValueError):
+        status = None
+    return status, got
+
+
+def rss_mb(pid: int, key: str = "VmRSS") -> float:
+    """A process's resident memory (``VmRSS``) or its peak (``VmHWM``), in MB."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith(key + ":"):
+            return int(line.split()[1]) / 1024
+    raise KeyError(key)
+
+
+def big_pair(folder: Path, side: int = 6000) -> tuple[Path, Path]:
+    """Two ``side`` x ``side`` PNGs of flat shapes: 36 MP, about 125 kB each at 6000."""
+    import cv2
+    import numpy as np
+
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for i, name in enumerate(("big-a.png", "big-b.png")):
+        path = folder / f"{side}-{name}"
+        if not path.exists():
+            img = np.full((side, side, 3), 120, np.uint8)
+            f = side / 6000
+            cv2.rectangle(img, (int((1000 + i * 400) * f), int(1000 * f)),
+                          (int((2500 + i * 400) * f), int(2600 * f)), (30, 60, 200), -1)
+            cv2.circle(img, (int(4200 * f), int((4000 - i * 300) * f)), int(700 * f), (200, 180, 20), -1)
+            cv2.imwrite(str(path), img, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+        out.append(path)
+    return out[0], out[1]
+
+
+@contextlib.contextmanager
+def small_tmpfs(folder: Path, size_mb: int) -> Iterator[Path | None]:
+    """A tmpfs of ``size_mb`` mounted at ``folder`` (None when this machine does not allow it:
+    not root, or no mount), unmounted afterwards."""
+    folder.mkdir(parents=True, exist_ok=True)
+    if os.geteuid() != 0 or shutil.which("mount") is None:
+        yield None
+        return
+    done = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size_mb}m", "tmpfs", str(folder)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        yield None
+        return
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", "-l", str(folder)], capture_output=True)
+
+
+def fill(folder: Path) -> Path:
+    """Write a file in ``folder`` until its file system is full."""
+    filler = folder / "filler.bin"
+    fd = os.open(filler, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    try:
+        block = b"\0" * (1 << 20)
+        while True:
+            try:
+                if os.write(fd, block) < len(block):
+                    block = block[:4096]
+            except OSError:
+                if len(block) <= 1:
+                    break
+                block = block[:max(1, len(block) // 16)]
+    finally:
+        os.close(fd)
+    return filler

@@ -45,8 +45,13 @@ ERRORS: dict[int | str, dict[str, Any]] = {
 NO_SPACE = {errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC)}
 
 
+MAX_DETAIL = 1000
+
+
 def one_line(text: Any) -> str:
-    return " ".join(str(text).split())
+    """The text on one line, at most ``MAX_DETAIL`` characters (an error may quote a value)."""
+    line = " ".join(str(text).split())
+    return line if len(line) <= MAX_DETAIL else line[:MAX_DETAIL - 3] + "..."
 
 
 def _chain(exc: BaseException, suppressed: bool = True) -> Iterable[BaseException]:

@@ -12,7 +12,7 @@ from cbr.case import Case
 from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
-from cbr.service.routers.common import case_out, json_field, read_upload, service, target_from
+from cbr.service.routers.common import case_out, json_field, read_upload, service, target_from, text_field
 
 router = APIRouter(tags=["cases"])
 
@@ -40,9 +40,9 @@ def add_case(request: Request, response: Response,
     meta = json_field(metadata, "metadata") or {}
     if not isinstance(meta, dict):
         raise ServiceError(422, "field 'metadata': must be a JSON object")
-    if not label.strip():
-        raise ServiceError(422, "field 'label': must not be blank")
-    stored = _retain(state, target, label, id or None, group or None, meta)
+    text_field(label, "label")
+    stored = _retain(state, target, label, text_field(id or None, "id", "id"), text_field(group or None, "group"),
+                     meta)
     response.headers["Location"] = case_out(stored).url
     return case_out(stored)
 
@@ -99,6 +99,7 @@ def get_case(request: Request, case_id: str) -> CaseOut:
 def patch_case(request: Request, case_id: str, patch: CasePatch) -> CaseOut:
     if patch.label is None and patch.metadata is None:
         raise ServiceError(422, "field 'label': give a label and/or metadata")
+    text_field(patch.label, "label")
     with service(request).writing() as memory:
         return case_out(memory.relabel(case_id, label=patch.label, metadata=patch.metadata))
 

@@ -9,7 +9,8 @@ from urllib.parse import quote
 from fastapi import Request
 from starlette.datastructures import UploadFile
 
-from cbr.case import Case, Demonstration
+from cbr.case import MAX_ID, MAX_LABEL, Case, Demonstration, check_text
+from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
@@ -50,6 +51,20 @@ def target_from(initial: bytes, final: bytes, state: ServiceState,
     they are decoded under ``state.decoding.use`` (``target.load()`` there: a 415 at once)."""
     return Demonstration(check_upload(initial, names[0], state.limits.max_pixels),
                          check_upload(final, names[1], state.limits.max_pixels))
+
+
+def text_field(value: str | None, field: str, kind: str = "label") -> str | None:
+    """A case id (``kind="id"``), label or group as sent, or 422 naming the field when it is
+    blank, longer than the library allows or not printable (cbr/case.py ``check_text``)."""
+    if value is None:
+        return None
+    if not value.strip():
+        raise ServiceError(422, f"field '{field}': must not be blank")
+    try:
+        check_text(value, f"field '{field}'", MAX_ID if kind == "id" else MAX_LABEL)
+    except InputError as exc:
+        raise ServiceError(422, str(exc)) from None
+    return value
 
 
 #: a JSON form field (metadata) at most this long and this deeply nested

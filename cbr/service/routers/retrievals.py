@@ -12,7 +12,7 @@ from cbr.service.errors import ServiceError
 from cbr.service.kept import candidate_images
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
                                 ReuseIn, ReuseOut, ReviseIn, ReviseOut)
-from cbr.service.routers.common import case_out, case_url, read_upload, service, target_from
+from cbr.service.routers.common import case_out, case_url, read_upload, service, target_from, text_field
 from cbr.service.state import Kept, ServiceState
 
 router = APIRouter(tags=["retrievals"])
@@ -47,7 +47,7 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
         target.load()                       # a 415 before any lock
         with state.reading() as memory:
             if strategy is not None and strategy not in memory.strategies:
-                raise ServiceError(422, f"field 'strategy': {strategy!r} is not configured; configured: "
+                raise ServiceError(422, f"field 'strategy': {ascii(strategy[:80])} is not configured; configured: "
                                         f"{', '.join(memory.strategies)}")
             retrieval = memory.retrieve(target, k=k, strategy=strategy)
     # kept: the candidates and the uploaded bytes (the pixels were released above); the target's
@@ -95,7 +95,7 @@ def _kept(state: ServiceState, rid: str) -> Kept:
     kept = state.kept(rid)
     if kept is None:
         stats = state.retrievals.stats()
-        raise ServiceError(404, f"no retrieval with id {rid!r} (unknown, or forgotten: the service keeps "
+        raise ServiceError(404, f"no retrieval with id {ascii(rid[:80])} (unknown, or forgotten: the service keeps "
                                 f"the last {stats['max_count']} within {stats['max_bytes']} bytes, --keep "
                                 "and --keep-mb)")
     return kept
@@ -127,10 +127,8 @@ def revise(request: Request, body: ReviseIn) -> ReviseOut:
     kept = _kept(state, body.retrieval_id)
     if body.label is None and body.correct is None:
         raise ServiceError(422, "field 'label': give the true label or correct")
-    if body.label is not None and not body.label.strip():
-        raise ServiceError(422, "field 'label': must not be blank")
-    if body.retain_as is not None and not body.retain_as.strip():
-        raise ServiceError(422, "field 'retain_as': must not be blank")
+    text_field(body.label, "label")
+    text_field(body.retain_as, "retain_as", "id")
     with state.decoding.use([kept.target.initial, kept.target.final]):
         if body.retain_as is not None:
             with state.reading() as memory:
