@@ -325,7 +325,7 @@ def check_text(value: str, what: str, limit: int) -> None:
     (a newline, NUL, an escape sequence: what would corrupt a terminal, a log line or a file
     name); the error shows the value escaped, never raw.
 
-    >>> check_text("pouring/p1/a-1", "field 'id'", MAX_ID)
+    >>> check_text("skill/p1/a-1", "field 'id'", MAX_ID)
     >>> check_text("a\x1b[31mb", "field 'id'", MAX_ID)
     Traceback (most recent call last):
     ...

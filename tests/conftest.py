@@ -109,14 +109,18 @@ REPO = Path(__file__).resolve().parent.parent
 
 def bundled_subset(out: Path, groups: tuple[str, ...]) -> Path:
     """cases/tabletop restricted to the participants ``groups``, in ``out``: its manifest
-    filtered, its image folders linked (nothing is written into the source tree)."""
+    filtered and those cases' files copied (a library reads nothing outside its folder; nothing
+    is written into the source tree)."""
+    import shutil
+
     bundled = REPO / "cases" / "tabletop"
-    out.mkdir(parents=True, exist_ok=True)
-    for item in bundled.iterdir():
-        if item.is_dir() and not (out / item.name).exists():
-            (out / item.name).symlink_to(item, target_is_directory=True)
     doc = yaml.safe_load((bundled / "cases.yaml").read_text())
     doc["cases"] = [e for e in doc["cases"] if e.get("group") in groups]
+    for entry in doc["cases"]:
+        for key in ("initial", "final", "trajectory"):
+            if entry.get(key):
+                (out / entry[key]).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(bundled / entry[key], out / entry[key])
     (out / "cases.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     return out
 

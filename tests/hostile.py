@@ -594,10 +594,12 @@ def manifest_cases() -> list[Hostile]:
                                  setup=lambda lib, tmp, text=text: (lib / "cases.yaml").write_bytes(text),
                                  says=text_says[name]))
     for name, data in image_bytes().items():
-        if name not in VALID_IMAGES:
+        if name not in VALID_IMAGES:   # the case is set aside with one warning saying why, not a wedge
+            aside = r"WARNING: case dark/000 is set aside: case dark/000: field 'initial': .*" + IMAGE_SAYS[name]
             cases.append(Hostile("manifest", f"case image: {name}", command("info"), setup=lambda lib, tmp, data=data:
-                                 (lib / "dark" / "000" / "initial.png").write_bytes(data),
-                                 says=r"case dark/000: field 'initial': .*" + IMAGE_SAYS[name]))
+                                 (lib / "dark" / "000" / "initial.png").write_bytes(data), expect="ok",
+                                 check=lambda res, aside=aside: bool(re.search(aside, res.err)) and
+                                 "set aside dark/000" in res.out))
 
     def trajectory(text: str) -> Callable[[Path, Path], Any]:
         def setup(lib: Path, tmp: Path) -> None:
@@ -1004,7 +1006,11 @@ def api_cases() -> list[Hostile]:
                                 r"field 'parameters'\.v: nan is not a finite number"),
         "group a list": (new_case(group=["a"]), r"field 'group' must be a string"),
         "id with slashes and dots": (new_case(id="../../etc/x"), None),
-        "id of 5000 characters": (new_case(id="x" * 5000), None),
+        "id of 5000 characters": (new_case(id="x" * 5000), r"field 'id' is 5000 characters long, 256 at most"),
+        "id of 256 characters": (new_case(id="x" * 256), None),
+        "id with a newline and an escape": (new_case(id="a\n\x1b[31mb"), r"field 'id' must be printable text"),
+        "id with NUL": (new_case(id="a\x00b"), r"field 'id' must be printable text: 'a\\x00b'"),
+        "label of 1 MB": (new_case(label="y" * (1 << 20)), r"field 'label' is 1048576 characters long, 128 at most"),
         "id empty": (new_case(id=""), r"a case needs a non-empty string id"),
         "label empty": (new_case(label=""), r"a case needs a non-empty string label"),
         "label an int": (new_case(label=3), r"a case needs a non-empty string label"),
@@ -1135,8 +1141,8 @@ def cli_cases() -> list[Hostile]:
         "retain a duplicate id": r"case dark/000: field 'id' is a duplicate",
         "retain an empty label": r"a case needs a non-empty string label",
         "retain an empty id": r"a case needs a non-empty string id",
-        "retain a missing trajectory": r"cannot read trajectory \S*none\.csv: .*No such file",
-        "retain a trajectory that is an image": r"cannot read trajectory \S+si\.png: .*utf-8",
+        "retain a missing trajectory": r"trajectory not found: \S*none\.csv",
+        "retain a trajectory that is an image": r"trajectory \S+si\.png: not UTF-8 text",
         "evaluate an unknown protocol": r"protocol not found: nope \(built-in: .*loo",
         "evaluate an unknown strategy": r"--strategy 'nope' is not in the config; configured: test-histogram",
         "evaluate an unknown field": r"no case of toy has the field 'nope'",
