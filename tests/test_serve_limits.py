@@ -165,9 +165,11 @@ def test_300_silent_and_slow_header_sockets_are_closed_within_the_header_timeout
             held = time.monotonic() - opened
             assert len(closed) == 300, f"{300 - len(closed)} sockets still open after {held:.1f} s"
             late = max(t for t, _ in closed.values())
+            print(f"300 sockets: the last closed after {late:.2f} s", flush=True)
             assert late < timeout + 3, f"the last socket was closed after {late:.1f} s"
             refused = [got for got in (g for _, g in closed.values()) if b" 503 " in got[:20]]
             timed_out = [got for got in (g for _, g in closed.values()) if b" 408 " in got[:20]]
+            print(f"{len(refused)} refused at once (503), {len(timed_out)} timed out (408)", flush=True)
             assert len(refused) >= 300 - 256 - 5 and all(b"connections" in g for g in refused)
             assert timed_out and all(g.endswith(b'"}') for g in timed_out)
         finally:
