@@ -1,12 +1,14 @@
 """`vcbr serve` within its bounds: memory (kept retrievals hold the uploads as sent, under
 --keep-mb; large uploads leave no trace; a batch decodes one pair at a time), time (slow and
 silent clients closed within the header, body and idle timeouts; connections capped), a full
-disk (503 on every write, the library intact, writes again once there is room) and a case that
-cannot be decoded (set aside and reported, retrievals go on). Loops are bounded in count and
-time; servers bind 127.0.0.1."""
+disk (503 on every write, the library intact, writes again once there is room), a case that
+cannot be decoded (set aside and reported, retrievals go on) and a case image swapped under the
+server (a symlink out, a FIFO, /dev/zero, a non-image: never served). Loops are bounded in count
+and time; servers bind 127.0.0.1."""
 
 from __future__ import annotations
 
+import os
 import selectors
 import shutil
 import socket
@@ -256,3 +258,46 @@ def test_a_case_that_cannot_be_decoded_is_set_aside_and_reported(serve_template)
         assert health["status"] == "degraded" and health["skipped"] == 1 and health["cases"] == 6
         skipped = httpx.get(f"{server.url}/info").json()["skipped"]
         assert list(skipped) == ["broken/1"] and "\n" not in skipped["broken/1"]
+
+
+# -- a case's image file swapped under a running server ----------------------------------------
+SWAPS = {
+    "a symlink to a secret outside the library": "pouring/p1/a-1-initial.jpg",
+    "a text file (not an image) inside the library": "pouring/p1/b-1-initial.jpg",
+    "a FIFO (nothing ever written to it)": "box-closing/p1/a-1-initial.jpg",
+    "a symlink to /dev/zero": "box-closing/p1/b-1-initial.jpg",
+    "deleted": "pouring/p1/novel-1-initial.jpg",
+}
+
+
+@pytest.fixture(scope="module")
+def swapped(serve_template, tmp_path_factory):
+    lib = serve_template.copy()
+    with Server(lib, "--config", str(serve_template.config)) as server:
+        yield server, lib, tmp_path_factory.mktemp("outside")
+
+
+@pytest.mark.parametrize("kind", list(SWAPS))
+def test_a_case_image_swapped_under_the_server_is_never_served_as_it_is_now(swapped, kind):
+    server, lib, outside = swapped
+    name = SWAPS[kind]
+    case_id = name.rsplit("-", 1)[0]
+    secret = outside / "secret.txt"
+    secret.write_text("SECRET-CONTENT-4711")
+    path = lib / name
+    assert httpx.get(f"{server.url}/cases/{case_id.replace('/', '%2F')}/images/initial").status_code == 200
+    path.unlink()
+    if "outside" in kind:
+        path.symlink_to(secret)
+    elif "text file" in kind:
+        path.write_text("SECRET-CONTENT-4711")
+    elif "FIFO" in kind:
+        os.mkfifo(path)
+    elif "dev/zero" in kind:
+        path.symlink_to("/dev/zero")
+    t = time.monotonic()
+    response = httpx.get(f"{server.url}/cases/{case_id.replace('/', '%2F')}/images/initial", timeout=30)
+    assert time.monotonic() - t < 10, "the read waited"
+    assert response.status_code == 404 and b"SECRET" not in response.content, (kind, response.text[:200])
+    one_line(response)
+    assert httpx.get(f"{server.url}/health").status_code == 200

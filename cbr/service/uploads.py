@@ -67,10 +67,10 @@ class EncodedImage(ImageSource):
     __slots__ = ("data", "field", "kind", "width", "height")
 
     def __init__(self, data: bytes, field: str, kind: str, width: int, height: int):
-        # not ImageSource.__init__: neither a path nor an array, the pixels come from ``data``
-        self.path = None
-        self._array = None
-        self._digest = None
+        # not ImageSource.__init__: neither a path nor an array, the pixels come from ``data``;
+        # every attribute of an ImageSource (path, its library folder, pixels, digest) is None
+        for name in ImageSource.__slots__:
+            setattr(self, name, None)
         self.data = bytes(data)
         self.field, self.kind, self.width, self.height = field, kind, width, height
 

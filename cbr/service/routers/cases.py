@@ -6,9 +6,8 @@ import mimetypes
 from typing import Literal
 
 from fastapi import APIRouter, File, Form, Query, Request, Response, UploadFile
-from fastapi.responses import FileResponse
 
-from cbr.case import Case
+from cbr.case import Case, image_size
 from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
@@ -78,15 +77,24 @@ def _next_id(memory, attempt: int) -> str:
 
 
 @router.get("/cases/{case_id:path}/images/{which}", summary="A case's image",
-            response_class=FileResponse, responses={200: {"content": {"image/*": {}}}})
-def case_image(request: Request, case_id: str, which: Literal["initial", "final"]) -> FileResponse:
+            response_class=Response, responses={200: {"content": {"image/*": {}}}})
+def case_image(request: Request, case_id: str, which: Literal["initial", "final"]) -> Response:
+    """The image file's bytes, read as the library reads it (a regular file inside the library,
+    bounded: ``ImageSource.file_bytes``) and only when they are an image, never whatever a path
+    names by the time it is sent."""
     with service(request).reading() as memory:
         case = memory.case(case_id)
         src = case.initial if which == "initial" else case.final
-    if src.path is None or not src.path.is_file():
+    if src.path is None:
         raise ServiceError(404, f"case {case_id}: the {which} image is not a file")
+    try:
+        data = src.file_bytes()
+    except InputError as exc:
+        raise ServiceError(404, f"case {case_id}: the {which} image cannot be served: {exc}") from None
+    if image_size(data) is None:
+        raise ServiceError(404, f"case {case_id}: the {which} image file is not an image")
     kind = mimetypes.guess_type(src.path.name)[0] or "application/octet-stream"
-    return FileResponse(src.path, media_type=kind)
+    return Response(data, media_type=kind)
 
 
 @router.get("/cases/{case_id:path}", response_model=CaseOut, summary="One case")
