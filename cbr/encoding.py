@@ -144,10 +144,9 @@ def _image_bytes(src: ImageSource, case: Case, which: str) -> bytes | np.ndarray
     if src.path is None:
         return src.image
     try:
-        data = src.path.read_bytes()
-    except OSError as exc:
-        raise InputError(f"case {case.id}: cannot read {which} image {src.path}: "
-                         f"{exc.strerror or exc}") from None
+        data = src.file_bytes()        # cbr/files.py: a regular file inside the library, bounded
+    except InputError as exc:
+        raise InputError(f"case {case.id}: {which} image: {exc}") from None
     if hashlib.sha1(data).hexdigest() != src.digest():
         raise InputError(f"case {case.id}: the {which} image {src.path} changed since the library "
                          "was opened; run it again")

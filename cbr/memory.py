@@ -339,7 +339,7 @@ def _decodable(cases: list[Case]) -> tuple[list[Case], dict[str, tuple[Case, str
         try:
             for key, src in (("initial", case.initial), ("final", case.final)):
                 try:
-                    read_image(src.path)
+                    read_image(src.path, src.root)
                 except InputError as exc:
                     raise InputError(f"case {case.id}: field '{key}': {exc}") from None
             good.append(case)

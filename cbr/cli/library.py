@@ -4,7 +4,6 @@ and ``relabel`` change its cases, ``generate`` renders a synthetic library."""
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 from cbr.case import Case
@@ -67,10 +66,9 @@ def _add_relabel(sub) -> None:
 def cmd_relabel(args: argparse.Namespace) -> int:
     metadata = None
     if args.metadata is not None:
-        try:
-            metadata = json.loads(args.metadata)
-        except json.JSONDecodeError as exc:
-            raise InputError(f"--metadata is not JSON: {exc.msg}") from None
+        from cbr.files import load_json
+
+        metadata = load_json(args.metadata, 1 << 20, 32, "--metadata", InputError)
         if not isinstance(metadata, dict):
             raise InputError("--metadata must be a JSON object")
     if args.label is None and metadata is None:
