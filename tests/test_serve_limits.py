@@ -55,7 +55,10 @@ def test_large_uploads_are_kept_as_sent_and_a_batch_decodes_one_pair_at_a_time(s
         pairs = [("initial", si.read_bytes()), ("final", sf.read_bytes())] * 4
         batch = httpx.post(f"{server.url}/retrieve/batch", files=pairs, timeout=600)
         assert batch.status_code == 200 and len(batch.json()["results"]) == 4
-        assert rss_mb(server.proc.pid, "VmHWM") - peak < 150, "a batch held more than one decoded pair"
+        batch_peak = rss_mb(server.proc.pid, "VmHWM") - peak
+        print(f"six retrievals grew the server by {grown:.1f} MB (peak {peak - before:.0f} MB over the start); "
+              f"a batch of 4 raised the peak by {batch_peak:.1f} MB", flush=True)
+        assert batch_peak < 150, f"a batch of 4 raised the peak by {batch_peak:.0f} MB: more than one decoded pair"
         kept = httpx.get(f"{server.url}/info").json()["kept"]
         assert kept["count"] == 11 and kept["bytes"] < 11 * 2 * si.stat().st_size + 11 * 10_000
         assert kept["max_bytes"] == 256 * 1024 * 1024 and kept["evicted"] == 0
@@ -64,7 +67,9 @@ def test_large_uploads_are_kept_as_sent_and_a_batch_decodes_one_pair_at_a_time(s
             plan = client.reuse(ids[0])
             assert np.array(plan["transform"]).shape == (2, 3)
             assert client.explain(ids[0])["figures"]
-        assert rss_mb(server.proc.pid) - before < 250
+        after = rss_mb(server.proc.pid) - before
+        print(f"after reuse and explain of a big retrieval: grown {after:.1f} MB", flush=True)
+        assert after < 200, f"after reuse and explain of a big retrieval the server had grown {after:.0f} MB"
 
 
 def test_kept_retrievals_stay_within_keep_mb_oldest_forgotten_first(serve_template, tmp_path):

@@ -4,7 +4,10 @@ connection cap, cbr/service/protocol.py)."""
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import ipaddress
+import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -35,6 +38,26 @@ class Network:
     max_connections: int = 256
 
 
+#: glibc's M_MMAP_THRESHOLD, and the size from which blocks are mapped (returned when freed)
+_M_MMAP_THRESHOLD = -3
+MAP_FROM = 4 << 20
+
+
+def map_large_blocks(size: int = MAP_FROM) -> bool:
+    """Have glibc map every allocation of ``size`` bytes or more and unmap it when freed, instead
+    of keeping it in a heap arena: decoding a large upload on a worker thread otherwise leaves
+    tens of MB per thread held after the request (3 reuses of a 36 MP pair: +60 to +135 MB of RSS
+    without, +0.3 MB with; 30 small retrievals took 9.3 s against 9.2 s). Not done when the
+    ``MALLOC_MMAP_THRESHOLD_`` environment variable sets it, nor off glibc. Whether it was set."""
+    if os.environ.get("MALLOC_MMAP_THRESHOLD_") is not None or not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        return bool(libc.mallopt(_M_MMAP_THRESHOLD, int(size)))
+    except (OSError, AttributeError):
+        return False
+
+
 def build(library: str | Path, config: str | Path | None = None, token: str | None = None,
           limits: Limits | None = None, keep: int = 128, show_progress: bool = True,
           host: str = "127.0.0.1", network: Network | None = None):
@@ -57,6 +80,7 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
     from cbr.service.protocol import protocol_class
 
     network = network or Network()
+    map_large_blocks()          # before any worker thread has its heap
     t0 = time.perf_counter()
     app, state = build(library, config, token, limits, keep, host=host, network=network)
     memory = state.memory
