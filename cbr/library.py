@@ -154,7 +154,7 @@ def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
     cid = entry.get("id")
     if not isinstance(cid, str) or not cid:
         raise InputError(f"{MANIFEST}: case #{index + 1}: field 'id' must be a non-empty string")
-    where = f"case {cid}"
+    where = f"case {cid if cid.isprintable() else ascii(cid)}"
     for key in ("label", "initial", "final"):
         if key not in entry:
             raise InputError(f"{where}: field '{key}' is missing")

@@ -23,7 +23,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.case import Case, Demonstration, read_image
-from cbr.caseset import CaseSet
+from cbr.caseset import CaseSet, load_entries
 from cbr.config import Config
 from cbr.errors import ConfigError, InputError, StoreError, UnreadableCase
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
@@ -82,17 +82,22 @@ class CaseMemory:
         config = _config(config)
         # every image is checked at open (its header and a decode): a case whose image does not
         # decode is set aside at once (``skipped``, one warning), not a failure at the first encode
+        _inside_library(root)
         try:
             name, cases = load_library(root)
             bad: dict[str, tuple[Case, str]] = {}
+            refused: dict[str, str] = {}
         except InputError:
-            name, cases = load_library(root, check_images=False)
+            name, cases, refused = load_entries(root)
             cases, bad = _decodable(cases)
         if read_only is None:
             read_only = not os.access(root, os.W_OK)
         memory = cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
                      show_progress, read_only=read_only)
         memory.caseset.set_aside(bad)
+        memory.caseset.refused = refused
+        for cid, why in refused.items():
+            log.warning("%s: entry %s is left out: %s", name, cid, why)
         return memory
 
     @classmethod
@@ -130,7 +135,7 @@ class CaseMemory:
     def skipped(self) -> dict[str, str]:
         """The cases set aside because they cannot be encoded: id -> why (they stay in the
         manifest; a case whose entry is changed to name other files is tried again)."""
-        return {cid: why for cid, (_, why) in self.caseset.skipped.items()}
+        return {cid: why for cid, (_, why) in self.caseset.skipped.items()} | self.caseset.refused
 
     def _skipping(self, run):
         """``run()``, setting aside each case it finds that cannot be encoded, and again."""
@@ -330,6 +335,20 @@ class CaseMemory:
 
     def feedback(self) -> list[dict[str, Any]]:
         return self.feedback_log.records()
+
+
+def _inside_library(root: Path) -> None:
+    """Refuse a library whose cache, index folder or feedback log is a symlink leading out of
+    it: what the memory writes there would land outside the library."""
+    real = os.path.realpath(root)
+    allowed = [os.path.realpath(p) for p in os.environ.get("VCBR_ALLOW_OUTSIDE", "").split(":") if p]
+    for name in (STORE_NAME, INDEX_DIR, FEEDBACK_NAME):
+        path = root / name
+        if path.is_symlink():
+            target = os.path.realpath(path)
+            if not any(os.path.commonpath([target, top]) == top for top in [real, *allowed]):
+                raise StoreError(f"{path} is a symlink leading out of the library ({target}); "
+                                 "what the memory writes there would land outside it")
 
 
 def _decodable(cases: list[Case]) -> tuple[list[Case], dict[str, tuple[Case, str]]]:

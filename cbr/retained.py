@@ -29,6 +29,7 @@ import logging
 import os
 import re
 import shutil
+import stat
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -207,6 +208,13 @@ class LibraryWriter:
                     if len(parts) > 2 and parts[0] == RETAINED:
                         named.add(parts[1])
         now = time.time()
+        for tmp in self.root.glob(".cases.*.yaml.tmp"):   # a manifest write killed midway
+            try:
+                st = tmp.lstat()
+                if stat.S_ISREG(st.st_mode) and now - st.st_mtime > ORPHAN_AGE:
+                    tmp.unlink()
+            except OSError as exc:
+                log.info("%s: %s is not removed (%s)", self.root, tmp.name, exc)
         with self._retained_fd() as fd:
             if fd is None:
                 return

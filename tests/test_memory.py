@@ -17,7 +17,7 @@ import pytest
 
 from cbr import CaseMemory, Config, Demonstration
 from cbr.case import Case, VCBRError
-from cbr.errors import ConfigError
+from cbr.errors import ConfigError, StoreError
 from cbr.library import load_library
 from cbr.store import STORE_NAME
 from tests.conftest import TOY_CONFIG, HistogramStrategy, scene, write_library
@@ -274,3 +274,24 @@ def test_a_case_that_cannot_be_decoded_is_set_aside_not_a_wedge(tmp_path):
     memory.retain(Case(scene(1, 90), scene(2, 90), id="new/1", label="dark"))  # when the manifest
     assert reopened.retrieve(_target("dark")).best.case.label == "dark"       # is read again
     assert reopened.skipped == {} and len(reopened) == 7 and "dark/001" in reopened
+
+
+def test_an_entry_that_does_not_parse_is_left_out_not_a_wedge(tmp_path):
+    import yaml
+
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    outside = tmp_path / "secret.png"
+    cv2.imwrite(str(outside), scene(3, 90))
+    (lib / "leak.png").symlink_to(outside)
+    doc = yaml.safe_load((lib / "cases.yaml").read_text())
+    doc["cases"].append({"id": "leak", "label": "dark", "initial": "leak.png", "final": "leak.png"})
+    (lib / "cases.yaml").write_text(yaml.safe_dump(doc))
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"      # a runtime edit
+    assert "leak" in memory.skipped and "leaves the library" in memory.skipped["leak"]
+    reopened = CaseMemory.open(lib, config=TOY)                            # and at open
+    assert len(reopened) == 6 and "leak" in reopened.skipped
+    (lib / ".vcbr-index").rename(tmp_path / "index-outside")
+    (lib / ".vcbr-index").symlink_to(tmp_path / "index-outside")
+    with pytest.raises(StoreError, match="symlink leading out of the library"):
+        CaseMemory.open(lib, config=TOY)

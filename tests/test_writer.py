@@ -223,3 +223,18 @@ def test_retain_never_copies_a_special_file(toy_library, tmp_path, kind):
         writer.retain(Case(good, src, id="special/1", label="x"))
     assert not (toy_library / RETAINED / escape_id("special/1")).exists()
     assert "special/1" not in {e["id"] for e in _doc(toy_library)["cases"]}
+
+
+def test_a_manifest_temp_file_left_by_a_killed_write_is_cleaned_by_the_next_write(toy_library):
+    import os
+    import time
+
+    stale = toy_library / ".cases.abc123.yaml.tmp"
+    stale.write_text("cases: [half")
+    fresh = toy_library / ".cases.def456.yaml.tmp"
+    fresh.write_text("cases: [another writer, now")
+    old = time.time() - 3600
+    os.utime(stale, (old, old))
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.relabel("dark/000", label="dim")
+    assert not stale.exists() and fresh.exists()          # only one older than a minute
