@@ -29,7 +29,7 @@ from typing import Callable, Iterator, Sequence
 
 from cbr.case import Case
 from cbr.errors import InputError
-from cbr.library import MANIFEST, load_library, parse_cases, read_manifest
+from cbr.library import MANIFEST, load_library, parse_cases
 from cbr.retained import LibraryWriter, relabelled
 
 #: for each position of the new cases, the old position whose representations still hold
@@ -53,8 +53,6 @@ class CaseSet:
         #: while their entry names the same files
         self.skipped: dict[str, tuple[Case, str]] = {}
         self._skipped_digest: dict[str, str] = {}
-        #: manifest entries that do not parse (a path out of the library, a bad field): id -> why
-        self.refused: dict[str, str] = {}
         for case in cases:
             self.add(case)
 
@@ -153,7 +151,7 @@ class CaseSet:
         sig = _signature(self.root / MANIFEST)
         if sig == self._signature:
             return None
-        _, cases, self.refused = load_entries(self.root)
+        _, cases = load_library(self.root, check_images=False)
         mapping = self.replace(cases)
         self._signature = sig
         return mapping
@@ -188,29 +186,6 @@ class CaseSet:
         mapping = self.replace(parse_cases(self.root, entries, check_images=False))
         self._signature = (st.st_ino, st.st_size, st.st_mtime_ns)
         return mapping
-
-
-def load_entries(root: Path, check_images: bool = False) -> tuple[str, list[Case], dict[str, str]]:
-    """The library's cases, and the entries that do not parse with why: one bad entry (a path
-    leading out, a field the checks refuse) is left out and reported instead of refusing the
-    whole library (a manifest that does not parse as a whole still refuses)."""
-    try:
-        name, cases = load_library(root, check_images)
-        return name, cases, {}
-    except InputError:
-        doc = read_manifest(root)
-    cases, refused = [], {}
-    for i, entry in enumerate(doc["cases"]):
-        try:
-            cases.extend(parse_cases(root, [entry], check_images))
-        except InputError as exc:
-            cid = entry.get("id") if isinstance(entry, dict) else None
-            key = cid if isinstance(cid, str) and cid.isprintable() and len(cid) <= 256 else f"#{i + 1}"
-            refused[key] = str(exc)
-    ids = [c.id for c in cases]
-    if len(set(ids)) != len(ids):
-        raise InputError(f"{MANIFEST}: two cases share an id")
-    return str(doc.get("name") or root.name), cases, refused
 
 
 def _signature(path: Path) -> tuple[int, int, int] | None:

@@ -23,7 +23,7 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.case import Case, Demonstration, read_image
-from cbr.caseset import CaseSet, load_entries
+from cbr.caseset import CaseSet
 from cbr.config import Config
 from cbr.errors import ConfigError, InputError, StoreError, UnreadableCase
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
@@ -86,18 +86,14 @@ class CaseMemory:
         try:
             name, cases = load_library(root)
             bad: dict[str, tuple[Case, str]] = {}
-            refused: dict[str, str] = {}
         except InputError:
-            name, cases, refused = load_entries(root)
+            name, cases = load_library(root, check_images=False)
             cases, bad = _decodable(cases)
         if read_only is None:
             read_only = not os.access(root, os.W_OK)
         memory = cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
                      show_progress, read_only=read_only)
         memory.caseset.set_aside(bad)
-        memory.caseset.refused = refused
-        for cid, why in refused.items():
-            log.warning("%s: entry %s is left out: %s", name, cid, why)
         return memory
 
     @classmethod
@@ -135,7 +131,7 @@ class CaseMemory:
     def skipped(self) -> dict[str, str]:
         """The cases set aside because they cannot be encoded: id -> why (they stay in the
         manifest; a case whose entry is changed to name other files is tried again)."""
-        return {cid: why for cid, (_, why) in self.caseset.skipped.items()} | self.caseset.refused
+        return {cid: why for cid, (_, why) in self.caseset.skipped.items()}
 
     def _skipping(self, run):
         """``run()``, setting aside each case it finds that cannot be encoded, and again."""

@@ -818,6 +818,10 @@ def lying_header() -> bytes:
 ZIP_BOMB = b""
 
 
+#: cache damage that leaves the cache a symlink out of the library: refused at open (docs/security.md)
+CACHE_LEADS_OUT = {"a symlink to a garbage file"}
+
+
 def cache_cases() -> list[Hostile]:
     cases = []
     for name, damage in CACHE_DAMAGE.items():
@@ -835,9 +839,11 @@ def cache_cases() -> list[Hostile]:
                     return out
                 return cli(command, lib, "--config", toy_config(tmp))
             check = top_is_dark if command in ("retrieve", "retain") else None
-            cases.append(Hostile("cache", f"{name} ({command})", run, expect="ok", check=check,
-                                 setup=lambda lib, tmp, damage=damage: damage(lib),
-                                 writes=command == "retain"))
+            out = name in CACHE_LEADS_OUT      # what the memory would write lands outside: refused
+            cases.append(Hostile("cache", f"{name} ({command})", run, expect="refused" if out else "ok",
+                                 check=check, setup=lambda lib, tmp, damage=damage: damage(lib),
+                                 writes=command == "retain",
+                                 says=r"\.vcbr-cache\.sqlite is a symlink leading out of the library" if out else None))
         cases.append(Hostile("cache", f"{name} (cache verify)", lambda lib, tmp: cli("cache", "verify", lib),
                              expect="ok", ok_codes=(0, 1), setup=lambda lib, tmp, damage=damage: damage(lib)))
     return cases

@@ -276,21 +276,9 @@ def test_a_case_that_cannot_be_decoded_is_set_aside_not_a_wedge(tmp_path):
     assert reopened.skipped == {} and len(reopened) == 7 and "dark/001" in reopened
 
 
-def test_an_entry_that_does_not_parse_is_left_out_not_a_wedge(tmp_path):
-    import yaml
-
+def test_a_cache_or_index_folder_symlinked_out_of_the_library_is_refused(tmp_path):
     lib = write_library(tmp_path / "lib")
-    memory = CaseMemory.open(lib, config=TOY)
-    outside = tmp_path / "secret.png"
-    cv2.imwrite(str(outside), scene(3, 90))
-    (lib / "leak.png").symlink_to(outside)
-    doc = yaml.safe_load((lib / "cases.yaml").read_text())
-    doc["cases"].append({"id": "leak", "label": "dark", "initial": "leak.png", "final": "leak.png"})
-    (lib / "cases.yaml").write_text(yaml.safe_dump(doc))
-    assert memory.retrieve(_target("dark")).best.case.label == "dark"      # a runtime edit
-    assert "leak" in memory.skipped and "leaves the library" in memory.skipped["leak"]
-    reopened = CaseMemory.open(lib, config=TOY)                            # and at open
-    assert len(reopened) == 6 and "leak" in reopened.skipped
+    CaseMemory.open(lib, config=TOY).prepare_all()
     (lib / ".vcbr-index").rename(tmp_path / "index-outside")
     (lib / ".vcbr-index").symlink_to(tmp_path / "index-outside")
     with pytest.raises(StoreError, match="symlink leading out of the library"):
