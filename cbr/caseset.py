@@ -29,7 +29,7 @@ from typing import Callable, Iterator, Sequence
 
 from cbr.case import Case
 from cbr.errors import InputError
-from cbr.library import MANIFEST, load_library, parse_cases
+from cbr.library import MANIFEST, parse_cases, read_manifest
 from cbr.retained import LibraryWriter, relabelled
 
 #: for each position of the new cases, the old position whose representations still hold
@@ -53,6 +53,9 @@ class CaseSet:
         #: while their entry names the same files
         self.skipped: dict[str, tuple[Case, str]] = {}
         self._skipped_digest: dict[str, str] = {}
+        #: manifest entries left out because they do not load (read while running): key -> why,
+        #: the key the entry's id (or ``#N``); ``"manifest"`` when the whole file did not parse
+        self.refused: dict[str, str] = {}
         for case in cases:
             self.add(case)
 
@@ -145,16 +148,28 @@ class CaseSet:
 
     def refresh(self) -> Mapping | None:
         """Take in what other processes wrote: when the manifest changed on disk, re-read it and
-        ``replace``; None (after one ``stat``) when nothing changed."""
+        ``replace``; None (after one ``stat``) when nothing changed. An entry that does not load
+        is left out and reported (``refused``); a manifest that does not parse at all leaves
+        the cases as they were (reported under ``"manifest"``) until it is written again."""
         if self.root is None:
             return None
         sig = _signature(self.root / MANIFEST)
         if sig == self._signature:
             return None
-        _, cases = load_library(self.root, check_images=False)
-        mapping = self.replace(cases)
         self._signature = sig
-        return mapping
+        try:
+            entries = read_manifest(self.root)["cases"]
+        except InputError as exc:
+            self.refused = {"manifest": f"{MANIFEST} is not read, the cases stay as they were: {exc}"}
+            return None
+        return self._take(entries)
+
+    def _take(self, entries: list) -> Mapping:
+        """``replace`` with the cases of these manifest entries, those that do not load refused."""
+        refused: dict[str, str] = {}
+        cases = parse_cases(self.root, entries, check_images=False, refused=refused)   # type: ignore[arg-type]
+        self.refused = refused
+        return self.replace(cases)
 
     def retain(self, case: Case) -> Mapping:
         """Add ``case``: through the writer (its files copied under ``retained/``), or in memory."""
@@ -164,7 +179,9 @@ class CaseSet:
         return self.write(lambda writer: writer.retain(case))
 
     def remove(self, case_id: str) -> Mapping:
-        self.case(case_id)
+        """Take a case out; an entry ``refused`` by id can be taken out too (it holds no case)."""
+        if case_id not in self.refused or self.writer is None:
+            self.case(case_id)
         if self.writer is None:
             return self.replace([c for c in self.cases if c.id != case_id])
         return self.write(lambda writer: writer.remove(case_id))
@@ -183,9 +200,8 @@ class CaseSet:
         with self.writer.lock:          # reentrant: the manifest as written, before anyone else
             change(self.writer)
             st, entries = self.writer.written            # type: ignore[misc]
-        mapping = self.replace(parse_cases(self.root, entries, check_images=False))
         self._signature = (st.st_ino, st.st_size, st.st_mtime_ns)
-        return mapping
+        return self._take(entries)
 
 
 def _signature(path: Path) -> tuple[int, int, int] | None:

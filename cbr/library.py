@@ -32,7 +32,7 @@ from typing import Any, Iterable
 import numpy as np
 import yaml
 
-from cbr.case import Case, ImageSource, read_image
+from cbr.case import MAX_ID, Case, ImageSource, read_image
 from cbr.errors import InputError
 from cbr.files import ALLOW_OUTSIDE, read_file, read_text, within
 
@@ -75,6 +75,12 @@ def read_trajectory(path: Path, root: str | None = None) -> np.ndarray:
     if not np.isfinite(arr).all():
         raise InputError(f"trajectory {path} holds NaN or infinite values")
     return arr
+
+
+#: metadata given as JSON text (``vcbr relabel --metadata``, the service's form field): at most
+#: this many bytes and this deep, one limit for every way in
+MAX_METADATA_JSON = 64 * 1024
+MAX_METADATA_DEPTH = 32
 
 
 def plain(value: Any, where: str, _depth: int = 0, _budget: list[int] | None = None) -> Any:
@@ -204,7 +210,8 @@ def case_from_entry(root: Path, entry: Any, index: int, check_images: bool,
                     id=cid, label=entry["label"], group=None if group is None else str(group),
                     metadata=metadata)
     except InputError as exc:
-        raise InputError(f"{where}: {exc}") from None
+        text = str(exc)
+        raise InputError(text if text.startswith(where + ":") else f"{where}: {text}") from None
 
 
 def read_manifest(library_dir: str | Path) -> dict[str, Any]:
@@ -241,29 +248,53 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
     return doc
 
 
-def parse_cases(root: Path, entries: list[Any], check_images: bool = True) -> list[Case]:
-    """Cases from manifest entries; every problem raises ``InputError`` naming case and field."""
+def parse_cases(root: Path, entries: list[Any], check_images: bool = True,
+                refused: dict[str, str] | None = None) -> list[Case]:
+    """Cases from manifest entries; every problem raises ``InputError`` naming case and field.
+
+    With ``refused`` (a dict), an entry that does not load is left out instead and recorded
+    there: its id (``#N``, its position, when it has no usable id) -> the one-line reason. A
+    running memory reads a manifest edited under it so: one bad entry is reported, not a wedge.
+    """
     cases: list[Case] = []
     seen: set[str] = set()
     real: dict[str, str] = {}
     for i, entry in enumerate(entries):
-        case = case_from_entry(root, entry, i, check_images, real=real)
-        if case.id in seen:
-            raise InputError(f"case {case.id}: field 'id' is a duplicate")
+        try:
+            case = case_from_entry(root, entry, i, check_images, real=real)
+            if case.id in seen:
+                raise InputError(f"case {case.id}: field 'id' is a duplicate")
+        except InputError as exc:
+            if refused is None:
+                raise
+            key = entry_key(entry, i)
+            refused[key if key not in refused and key not in seen else f"#{i + 1}"] = str(exc)
+            continue
         seen.add(case.id)
         cases.append(case)
     return cases
 
 
-def load_library(library_dir: str | Path, check_images: bool = True) -> tuple[str, list[Case]]:
+def entry_key(entry: Any, index: int) -> str:
+    """How a manifest entry is named in reports: its id when that is a printable string of a
+    valid length, else ``#N`` (its 1-based position)."""
+    cid = entry.get("id") if isinstance(entry, dict) else None
+    if isinstance(cid, str) and cid and cid.isprintable() and len(cid) <= MAX_ID:
+        return cid
+    return f"#{index + 1}"
+
+
+def load_library(library_dir: str | Path, check_images: bool = True,
+                 refused: dict[str, str] | None = None) -> tuple[str, list[Case]]:
     """Read and validate a library folder; returns (name, cases).
 
     Every problem raises ``InputError`` naming the case and the field. ``check_images`` decodes
     each image once (an undecodable file is caught at load rather than at first retrieval).
+    ``refused``: as in ``parse_cases``, a bad entry is left out and recorded there.
     """
     root = Path(library_dir)
     doc = read_manifest(root)
-    return str(doc.get("name") or root.name), parse_cases(root, doc["cases"], check_images)
+    return str(doc.get("name") or root.name), parse_cases(root, doc["cases"], check_images, refused)
 
 
 def _realpath(path: str, _cache: dict[str, str] = {}) -> str:  # noqa: B006 - a deliberate cache

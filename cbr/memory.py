@@ -75,25 +75,37 @@ class CaseMemory:
 
     @classmethod
     def open(cls, library_dir: str | Path, config: Config | Mapping[str, Any] | str | Path | None = None,
-             show_progress: bool = True, read_only: bool | None = None) -> "CaseMemory":
+             show_progress: bool = True, read_only: bool | None = None,
+             strict: bool = True) -> "CaseMemory":
         """A library folder's memory. ``read_only`` None: read-only when the folder is not
-        writable by this process."""
+        writable by this process. ``strict``: a manifest entry that does not load refuses the
+        library (an ``InputError`` naming case and field); False leaves it out and reports it
+        in ``skipped`` (what a running memory does with an entry edited under it)."""
         root = Path(library_dir)
         config = _config(config)
         # every image is checked at open (its header and a decode): a case whose image does not
         # decode is set aside at once (``skipped``, one warning), not a failure at the first encode
         _inside_library(root)
+        refused: dict[str, str] = {}
+        bad: dict[str, tuple[Case, str]] = {}
         try:
-            name, cases = load_library(root)
-            bad: dict[str, tuple[Case, str]] = {}
+            name, cases = load_library(root, check_images=strict,
+                                       refused=None if strict else refused)
         except InputError:
+            if not strict:
+                raise                          # the manifest itself does not parse
             name, cases = load_library(root, check_images=False)
+            cases, bad = _decodable(cases)
+        if not strict:
             cases, bad = _decodable(cases)
         if read_only is None:
             read_only = not os.access(root, os.W_OK)
         memory = cls(cases, config, Store(root / STORE_NAME, read_only=read_only), root, name,
                      show_progress, read_only=read_only)
         memory.caseset.set_aside(bad)
+        memory.caseset.refused = refused
+        for key, why in memory.caseset.refused.items():
+            log.warning("%s: manifest entry %s is left out: %s", name, key, why)
         return memory
 
     @classmethod
@@ -129,9 +141,12 @@ class CaseMemory:
 
     @property
     def skipped(self) -> dict[str, str]:
-        """The cases set aside because they cannot be encoded: id -> why (they stay in the
-        manifest; a case whose entry is changed to name other files is tried again)."""
-        return {cid: why for cid, (_, why) in self.caseset.skipped.items()}
+        """The cases set aside because they cannot be encoded, and the manifest entries refused
+        because they do not load (an edit under a running memory): id -> why. They stay in the
+        manifest; a case whose entry is changed to name other files is tried again, and
+        ``remove`` takes a refused entry out by its id."""
+        return {**{cid: why for cid, (_, why) in self.caseset.skipped.items()},
+                **self.caseset.refused}
 
     def _skipping(self, run):
         """``run()``, setting aside each case it finds that cannot be encoded, and again."""
@@ -254,12 +269,13 @@ class CaseMemory:
         if self.read_only:
             raise StoreError(f"{self.root} is opened read-only: cannot {what}")
 
-    def remove(self, case_id: str) -> Case:
+    def remove(self, case_id: str) -> Case | None:
         """Remove a case from the manifest under the library's lock, its files under
-        ``retained/`` deleted; its index rows become tombstones. Returns the removed case."""
+        ``retained/`` deleted; its index rows become tombstones. Returns the removed case, or
+        None when ``case_id`` named a manifest entry that was refused (``skipped``), not a case."""
         self._writable("remove")
         self.refresh()
-        case = self.case(case_id)
+        case = self.case(case_id) if case_id in self.caseset else None
         self.cache.remap(self.caseset.remove(case_id))
         return case
 

@@ -73,7 +73,7 @@ class Manifest:
 
     def find(self, case_id: str) -> dict[str, Any]:
         for entry in self.entries:
-            if entry.get("id") == case_id:
+            if isinstance(entry, dict) and entry.get("id") == case_id:
                 return entry
         raise InputError(f"no case with id {case_id!r} in the library")
 
@@ -118,11 +118,11 @@ class LibraryWriter:
             manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
                                 doc.get("description"))
             self._clean_orphans(manifest.entries)
-            read = {id(e): dict(e) for e in manifest.entries}
+            read = {id(e): dict(e) if isinstance(e, dict) else e for e in manifest.entries}
+            repeated = _repeated_ids(manifest.entries)     # a hand edit may have left some
             yield manifest
             changed = [e for e in manifest.entries if read.get(id(e)) != e]   # new or edited
-            ids = [e.get("id") if isinstance(e, dict) else None for e in manifest.entries]
-            if len(set(ids)) != len(ids):
+            if _repeated_ids(manifest.entries) > repeated:
                 raise InputError("the change would give two cases the same id")
             parse_cases(self.root, changed, check_images=False)
             write_manifest(self.root, manifest.name, manifest.entries, manifest.description)
@@ -141,7 +141,7 @@ class LibraryWriter:
         created = False
         try:
             with self.transaction() as manifest:
-                if any(e.get("id") == case.id for e in manifest.entries):
+                if any(isinstance(e, dict) and e.get("id") == case.id for e in manifest.entries):
                     raise InputError(f"case {case.id}: field 'id' is a duplicate")
                 stored = self._stored(case, folder)
                 entry = case_entry(stored, self.root)
@@ -167,7 +167,8 @@ class LibraryWriter:
         with self.transaction() as manifest:
             entry = manifest.find(case_id)
             manifest.entries = [e for e in manifest.entries if e is not entry]
-            rest = [self.root / str(e.get(k)) for e in manifest.entries for k in ("initial", "final")]
+            rest = [self.root / str(e.get(k)) for e in manifest.entries if isinstance(e, dict)
+                    for k in ("initial", "final")]
         folder = self.root / RETAINED / escape_id(case_id)
         if folder.is_dir() and not any(_inside(p, folder) for p in rest):
             with self._retained_fd() as fd:
@@ -271,10 +272,19 @@ class LibraryWriter:
                 continue
             if src.path is not None:   # read as every image is: a regular file, bounded
                 Path(dest).write_bytes(src.file_bytes())
-            elif not cv2.imwrite(str(dest), src.image):
-                raise StoreError(f"case {case.id}: cannot write {dest}")
+            else:   # encoded in memory, then written: a full disk is an OSError (ENOSPC), never
+                ok, data = cv2.imencode(Path(dest).suffix or ".png", src.image)   # a short file
+                if not ok:
+                    raise StoreError(f"case {case.id}: cannot encode {Path(dest).name}")
+                Path(dest).write_bytes(data.tobytes())
         if case.trajectory is not None:
             write_trajectory(folder / "trajectory.csv", case.trajectory)
+
+
+def _repeated_ids(entries: list[Any]) -> int:
+    """How many entries repeat an id given before them."""
+    ids = [e["id"] for e in entries if isinstance(e, dict) and isinstance(e.get("id"), str)]
+    return len(ids) - len(set(ids))
 
 
 def _remove_orphan(parent: int, name: str) -> None:

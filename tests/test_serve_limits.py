@@ -13,6 +13,7 @@ import selectors
 import shutil
 import socket
 import time
+from pathlib import Path
 
 import cv2
 import httpx
@@ -263,6 +264,33 @@ def test_a_case_that_cannot_be_decoded_is_set_aside_and_reported(serve_template)
         assert health["status"] == "degraded" and health["skipped"] == 1 and health["cases"] == 6
         skipped = httpx.get(f"{server.url}/info").json()["skipped"]
         assert list(skipped) == ["broken/1"] and "\n" not in skipped["broken/1"]
+
+
+def test_a_manifest_entry_that_does_not_load_is_reported_removable_and_not_a_wedge(serve_template):
+    lib = serve_template.copy()
+    si, sf = serve_template.target("pouring")
+    with Server(lib, "--config", str(serve_template.config)) as server:
+        (lib / "leak.png").symlink_to("/etc/passwd")
+        doc = yaml.safe_load((lib / "cases.yaml").read_text())
+        first = {k: v for k, v in doc["cases"][0].items() if k != "trajectory"}
+        doc["cases"] += [dict(first, id="leak/1", initial="leak.png"),
+                         dict(first, id="ansi/1", label="a\x1b[2Jb")]
+        (lib / "cases.yaml.tmp").write_text(yaml.safe_dump(doc, sort_keys=False))
+        (lib / "cases.yaml.tmp").replace(lib / "cases.yaml")
+        response = httpx.post(f"{server.url}/retrieve", files=_files(si, sf), timeout=120)
+        assert response.status_code == 200 and response.json()["label"] == "pouring", response.text
+        assert httpx.get(f"{server.url}/health").json() == {"status": "degraded", "cases": 6, "skipped": 2}
+        skipped = httpx.get(f"{server.url}/info").json()["skipped"]
+        assert sorted(skipped) == ["ansi/1", "leak/1"] and "symlink" in skipped["leak/1"]
+        assert httpx.get(f"{server.url}/cases/leak%2F1/images/initial").status_code == 404
+        gone = httpx.delete(f"{server.url}/cases/leak%2F1")
+        assert gone.status_code == 200 and gone.json() == {"id": "leak/1", "removed": None, "cases": 6}
+        added = httpx.post(f"{server.url}/cases", files=_files(si, sf), data={"label": "pouring", "id": "new/1"})
+        assert added.status_code == 201, added.text
+        assert httpx.get(f"{server.url}/health").json() == {"status": "degraded", "cases": 7, "skipped": 1}
+    assert Path("/etc/passwd").exists()
+    ids = [e["id"] for e in yaml.safe_load((lib / "cases.yaml").read_text())["cases"]]
+    assert "leak/1" not in ids and "ansi/1" in ids and "new/1" in ids
 
 
 # -- a case's image file swapped under a running server ----------------------------------------

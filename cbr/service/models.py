@@ -111,7 +111,9 @@ class CaseListOut(BaseModel):
 
 
 class DeletedOut(BaseModel):
-    removed: CaseOut = Field(description="The case as it was")
+    id: str = Field(description="The id removed")
+    removed: CaseOut | None = Field(description="The case as it was; null when the id named a "
+                                    "manifest entry that was refused (GET /info 'skipped'), not a case")
     cases: int = Field(description="Cases left in the memory")
 
 

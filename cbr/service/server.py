@@ -66,7 +66,8 @@ def build(library: str | Path, config: str | Path | None = None, token: str | No
     from cbr.service.app import create_app
 
     network = network or Network()
-    memory = CaseMemory.open(library, config=config, show_progress=show_progress)
+    # a bad manifest entry is left out and reported (/health degraded), as while running
+    memory = CaseMemory.open(library, config=config, show_progress=show_progress, strict=False)
     state = ServiceState(memory, limits=limits, token=token, keep=keep)
     state.warm()
     return create_app(state, host, network.allow_hosts, network.allow_origins), state

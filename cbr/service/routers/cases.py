@@ -116,4 +116,5 @@ def patch_case(request: Request, case_id: str, patch: CasePatch) -> CaseOut:
 def delete_case(request: Request, case_id: str) -> DeletedOut:
     with service(request).writing() as memory:
         removed = memory.remove(case_id)
-        return DeletedOut(removed=case_out(removed), cases=len(memory))
+        return DeletedOut(id=case_id, removed=None if removed is None else case_out(removed),
+                          cases=len(memory))

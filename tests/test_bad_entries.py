@@ -1,0 +1,115 @@
+"""A manifest entry that does not load, written under a running memory (an edit by hand, another
+tool): it is left out and reported (``skipped``), the other cases go on, writes still work and
+say the truth, and the entry can be taken out by its id. Opening strictly still refuses it with
+one line naming case and field."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cbr import CaseMemory, Config
+from cbr.case import Case
+from cbr.errors import InputError
+from tests.conftest import PLUGIN_DIR, REPO, TOY_CONFIG, scene, write_library
+from tests.conftest import toy_target as _target
+
+TOY = Config.from_dict(TOY_CONFIG)
+
+
+def _deep(n: int) -> list:
+    out: list = []
+    inner = out
+    for _ in range(n):
+        inner.append([])
+        inner = inner[0]
+    return out
+
+
+def _symlink_out(lib: Path, entry: dict) -> dict:
+    (lib / "leak.png").symlink_to("/etc/passwd")
+    return dict(entry, id="bad/1", initial="leak.png")
+
+
+def _fifo(lib: Path, entry: dict) -> dict:
+    os.mkfifo(lib / "pipe.png")
+    return dict(entry, id="bad/1", final="pipe.png")
+
+
+#: kind -> (make the bad entry from a good one, the key it is reported under, what the reason says)
+BAD = {
+    "an image symlinked out of the library": (_symlink_out, "bad/1", "symlink"),
+    "a FIFO as an image": (_fifo, "bad/1", "not a regular file"),
+    "an ANSI escape in the label": (lambda lib, e: dict(e, id="bad/1", label="a\x1b[31mb"), "bad/1", "printable"),
+    "metadata nested 300 deep": (lambda lib, e: dict(e, id="bad/1", extra=_deep(300)), "bad/1", "nested"),
+    "a missing image file": (lambda lib, e: dict(e, id="bad/1", initial="nope.png"), "bad/1", "not found"),
+    "a label that is not text": (lambda lib, e: dict(e, id="bad/1", label=["x"]), "bad/1", "label"),
+    "an id of 100,000 characters": (lambda lib, e: dict(e, id="x" * 100_000), "#7", "id"),
+    "an entry that is not a mapping": (lambda lib, e: "just text", "#7", "mapping"),
+    "a duplicate id": (lambda lib, e: dict(e), "#7", "duplicate"),
+}
+
+
+def _edit(lib: Path, change) -> None:
+    doc = yaml.safe_load((lib / "cases.yaml").read_text())
+    doc["cases"].append(change(lib, dict(doc["cases"][0])))
+    tmp = lib / "cases.yaml.edit"
+    tmp.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=False, width=10**9))
+    tmp.replace(lib / "cases.yaml")
+
+
+@pytest.mark.parametrize("kind", list(BAD))
+def test_a_bad_entry_edited_under_a_running_memory_is_reported_not_a_wedge(tmp_path, kind):
+    make, key, says = BAD[kind]
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    _edit(lib, make)
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"   # not a wedge
+    assert len(memory) == 6 and list(memory.skipped) == [key], memory.skipped
+    assert says in memory.skipped[key] and "\n" not in memory.skipped[key]
+    # a write answers the truth: done, and nothing written before a refusal
+    memory.retain(Case(scene(1, 140), scene(2, 60), id="new/1", label="dark"))
+    assert "new/1" in memory and len(memory) == 7 and list(memory.skipped) == [key]
+    with pytest.raises(InputError, match=says if kind != "a duplicate id" else "duplicate"):
+        CaseMemory.open(lib, config=TOY)                           # strict: one line, refused
+    lenient = CaseMemory.open(lib, config=TOY, strict=False)
+    assert len(lenient) == 7 and list(lenient.skipped) == [key]
+
+
+@pytest.mark.parametrize("kind", [k for k, v in BAD.items() if not v[1].startswith("#")])
+def test_a_refused_entry_is_removed_by_its_id_from_the_cli(tmp_path, kind):
+    make, key, _ = BAD[kind]
+    lib = write_library(tmp_path / "lib")
+    _edit(lib, make)
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text(yaml.safe_dump(TOY_CONFIG))
+    env = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
+    run = subprocess.run([sys.executable, "-m", "cbr.cli", "-q", "remove", str(lib), key, "--config", str(cfg)],
+                         capture_output=True, text=True, timeout=120, env=env, cwd=REPO)
+    assert run.returncode == 0, run.stderr
+    assert f"removed the refused entry {key}" in run.stdout
+    reopened = CaseMemory.open(lib, config=TOY)                    # strict open works again
+    assert len(reopened) == 6 and reopened.skipped == {}
+    if kind == "an image symlinked out of the library":
+        assert Path("/etc/passwd").exists()                       # nothing outside deleted
+
+
+def test_a_manifest_that_stops_parsing_keeps_the_cases_until_it_is_mended(tmp_path):
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    good = (lib / "cases.yaml").read_text()
+    (lib / "cases.yaml").write_text("cases: [unclosed\n")
+    assert memory.retrieve(_target("bright")).best.case.label == "bright"
+    assert len(memory) == 6 and list(memory.skipped) == ["manifest"]
+    with pytest.raises(InputError, match="not valid YAML"):
+        memory.retain(Case(scene(1, 140), scene(2, 60), id="new/1", label="dark"))
+    assert (lib / "cases.yaml").read_text() == "cases: [unclosed\n"   # nothing written over it
+    (lib / "cases.yaml").write_text(good)
+    assert memory.retrieve(_target("bright")).best.case.label == "bright"
+    assert memory.skipped == {} and len(memory) == 6
