@@ -21,7 +21,8 @@ by content and as exchangeable with a target as the whole library, so the bound 
 the sample's size; it keeps a memory of 10,000 cases from scoring every case against every
 other when it opens (O(n^2)). It is saved beside the prepared
 index (``.vcbr-index/<strategy>-<key>.calibration.json``, keyed like the index and by content
-digest). A retained case gets its own entry with one more scoring; the other cases' entries are
+digest, with a SHA-256 of its content checked on reading: a damaged or edited file is recomputed,
+never trusted). A retained case gets its own entry with one more scoring; the other cases' entries are
 not raised by it (their nearest case may now be the new one), which can only make abstaining
 slightly rarer; a removed case's entry is dropped.
 
@@ -31,6 +32,7 @@ slightly rarer; a removed case's entry is dropped.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import math
@@ -148,8 +150,10 @@ class Calibration:
                 scores = {str(d): float(s) for d, s in doc["scores"].items()}
                 if not all(math.isfinite(v) for v in scores.values()):
                     raise ValueError("a score is NaN or infinite")
-                self.by_digest = scores
-                self.variant = str(doc.get("variant", ""))
+                variant = str(doc.get("variant", ""))
+                if doc.get("sha256") != _checksum(self.key, variant, scores):
+                    raise ValueError("its SHA-256 does not match its scores (damaged or edited)")
+                self.by_digest, self.variant = scores, variant
         except (StoreError, ValueError, KeyError, TypeError, AttributeError) as exc:
             log.warning("%s: the abstention calibration %s is not usable (%s); it is computed "
                         "again", self.name, self.path, exc)
@@ -191,8 +195,16 @@ class Calibration:
             fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
                 json.dump({"format": CALIBRATION_FORMAT, "key": self.key, "variant": self.variant,
+                           "sha256": _checksum(self.key, self.variant, self.by_digest),
                            "scores": self.by_digest}, fh)
             os.chmod(tmp, 0o644)
             os.replace(tmp, self.path)
         except OSError as exc:
             log.info("%s: the abstention calibration is not saved (%s)", self.name, exc)
+
+
+def _checksum(key: str, variant: str, scores: Mapping[str, float]) -> str:
+    """SHA-256 of a calibration's content, written with it and checked on reading: a flipped
+    digit would otherwise change which retrievals abstain, silently."""
+    text = json.dumps([key, variant, sorted(scores.items())], separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()

@@ -301,6 +301,41 @@ def test_calibration_scores_of_another_index_variant_are_made_again(tmp_path):
     assert calls == [0, 1, 0, 1]                               # another: every case again
 
 
+def _flip_a_digit(doc: dict) -> None:
+    key = next(iter(doc["scores"]))
+    text = repr(doc["scores"][key])
+    i = next(j for j, ch in enumerate(text) if ch.isdigit() and ch != "0")
+    doc["scores"][key] = float(text[:i] + str((int(text[i]) + 1) % 10) + text[i + 1:])
+
+
+CALIBRATION_EDITS = {
+    "a digit flipped": _flip_a_digit,
+    "a score set to 1e308": lambda doc: doc["scores"].update({next(iter(doc["scores"])): 1e308}),
+    "a score removed": lambda doc: doc["scores"].pop(next(iter(doc["scores"]))),
+    "its checksum removed": lambda doc: doc.pop("sha256"),
+    "scores swapped between two cases": lambda doc: doc.update(scores=dict(zip(
+        doc["scores"], [*list(doc["scores"].values())[1::-1], *list(doc["scores"].values())[2:]]))),
+}
+
+
+@pytest.mark.parametrize("edit", list(CALIBRATION_EDITS))
+def test_a_damaged_calibration_file_is_computed_again_never_trusted(tmp_path, edit):
+    from cbr.novelty import Calibration
+
+    nearest = lambda i: 0.1 * (i + 1) + 1 / 3                   # noqa: E731
+    digests = ["a", "b", "c"]
+    made = Calibration("s", "k", tmp_path).scores(digests, nearest).tolist()
+    path = tmp_path / "s-k.calibration.json"
+    doc = json.loads(path.read_text())
+    assert doc["sha256"]
+    CALIBRATION_EDITS[edit](doc)
+    path.write_text(json.dumps(doc))
+    calls = []
+    again = Calibration("s", "k", tmp_path).scores(digests, lambda i: calls.append(i) or nearest(i))
+    assert again.tolist() == made and calls == [0, 1, 2]        # recomputed, every case
+    assert Calibration("s", "k", tmp_path).scores(digests, lambda i: 1 / 0).tolist() == made   # and saved
+
+
 # -- saved files damaged, swapped or special: set aside and rebuilt, never a crash or a hang ---
 def _saved(lib: Path, kind: str) -> Path:
     ext = ".npz" if kind == "npz" else ".json"
