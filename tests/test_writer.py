@@ -3,8 +3,10 @@ with it; a failed retain leaves nothing behind; a memory follows the manifest.""
 
 from __future__ import annotations
 
+import errno
 import os
 import time
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -67,14 +69,16 @@ def test_a_failed_retain_leaves_no_orphan_files(toy_library, monkeypatch):
     bad = Case(scene(1, 100), scene(2, 100), id="new/1", label="x", metadata={"w": float("nan")})
     with pytest.raises(VCBRError, match="not a finite number"):
         memory.retain(bad)
-    import cv2
     calls = []
+    write_bytes = Path.write_bytes
 
-    def failing_imwrite(path, img):        # the second image cannot be written
-        calls.append(path)
-        return len(calls) == 1 and cv2.imencode(".png", img)[1].tofile(path) is None
-    monkeypatch.setattr("cbr.retained.cv2.imwrite", failing_imwrite)
-    with pytest.raises(VCBRError, match="cannot write"):
+    def disk_full_at_the_second_image(self, data):
+        calls.append(self)
+        if len(calls) == 2:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return write_bytes(self, data)
+    monkeypatch.setattr("cbr.retained.Path.write_bytes", disk_full_at_the_second_image)
+    with pytest.raises(OSError, match="No space left"):
         memory.retain(Case(scene(1, 100), scene(2, 100), id="new/2", label="x"))
     assert len(calls) == 2
     assert not (toy_library / RETAINED).exists() or not any((toy_library / RETAINED).iterdir())

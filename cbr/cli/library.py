@@ -47,9 +47,15 @@ def _add_remove(sub) -> None:
 
 
 def cmd_remove(args: argparse.Namespace) -> int:
-    memory = open_memory(args)
+    from cbr.memory import CaseMemory
+
+    # not strict: a manifest entry that does not load (and so refuses the library elsewhere)
+    # can be taken out by its id
+    memory = CaseMemory.open(args.library, config=args.config, show_progress=not args.quiet,
+                             strict=False)
     case = memory.remove(args.id)
-    print(f"removed {case.id} ({case.label}); the library now holds {len(memory)} cases")
+    what = f"{case.id} ({case.label})" if case is not None else f"the refused entry {args.id}"
+    print(f"removed {what}; the library now holds {len(memory)} cases")
     return 0
 
 
@@ -67,8 +73,10 @@ def cmd_relabel(args: argparse.Namespace) -> int:
     metadata = None
     if args.metadata is not None:
         from cbr.files import load_json
+        from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON
 
-        metadata = load_json(args.metadata, 1 << 20, 32, "--metadata", InputError)
+        metadata = load_json(args.metadata, MAX_METADATA_JSON, MAX_METADATA_DEPTH, "--metadata",
+                             InputError)
         if not isinstance(metadata, dict):
             raise InputError("--metadata must be a JSON object")
     if args.label is None and metadata is None:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from typing import Any
 from urllib.parse import quote
 
@@ -11,6 +10,8 @@ from starlette.datastructures import UploadFile
 
 from cbr.case import MAX_ID, MAX_LABEL, Case, Demonstration, check_text
 from cbr.errors import InputError
+from cbr.files import load_json
+from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
@@ -67,49 +68,13 @@ def text_field(value: str | None, field: str, kind: str = "label") -> str | None
     return value
 
 
-#: a JSON form field (metadata) at most this long and this deeply nested
-MAX_JSON_FIELD = 64 * 1024
-MAX_JSON_DEPTH = 32
-
-
 def json_field(text: str | None, field: str) -> Any:
-    """A form field holding JSON, refused with 422 when it is not JSON, longer than
-    ``MAX_JSON_FIELD`` or nested deeper than ``MAX_JSON_DEPTH`` (checked before parsing)."""
+    """A form field holding JSON, refused with 422 when it is not JSON, larger than
+    ``MAX_METADATA_JSON`` or nested deeper than ``MAX_METADATA_DEPTH`` (checked before parsing;
+    the limits of ``vcbr relabel --metadata``)."""
     if text is None or text == "":
         return None
-    if len(text) > MAX_JSON_FIELD:
-        raise ServiceError(422, f"field '{field}': {len(text)} characters of JSON, more than {MAX_JSON_FIELD}")
-    if _depth(text) > MAX_JSON_DEPTH:
-        raise ServiceError(422, f"field '{field}': JSON nested more than {MAX_JSON_DEPTH} levels deep")
     try:
-        return json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise ServiceError(422, f"field '{field}': not JSON ({exc.msg})") from None
-    except (RecursionError, ValueError) as exc:        # too deep after all; too many digits
-        raise ServiceError(422, f"field '{field}': not JSON ({type(exc).__name__})") from None
-
-
-def _depth(text: str) -> int:
-    """How deeply JSON text nests (brackets outside strings); linear, no recursion.
-
-    >>> _depth('[1, {"a": "[[[", "b": [2]}]'), _depth('["]]]", [[]]]'), _depth('"x"')
-    (3, 3, 0)
-    """
-    depth = deepest = 0
-    in_string = escaped = False
-    for ch in text:
-        if in_string:
-            if escaped:
-                escaped = False
-            elif ch == "\\":
-                escaped = True
-            elif ch == '"':
-                in_string = False
-        elif ch == '"':
-            in_string = True
-        elif ch in "[{":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif ch in "]}":
-            depth -= 1
-    return deepest
+        return load_json(text, MAX_METADATA_JSON, MAX_METADATA_DEPTH, f"field '{field}'", InputError)
+    except InputError as exc:
+        raise ServiceError(422, str(exc)) from None
