@@ -42,12 +42,11 @@ from typing import ClassVar, Sequence
 import cv2
 import numpy as np
 
-from cbr.case import Case, Demonstration, to_grey, to_working_size
+from cbr.case import Case, Demonstration, to_grey
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
+from strategies.change import changed_pixels, changed_region, registered_states
 from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
-from strategies.registration import (apply_lines, colour_lines, match_colour, register_direct,
-                                     register_similarity, register_translation)
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (
@@ -58,45 +57,6 @@ DESCRIPTOR = (
     ("brightness", "shape"), ("unchanged", "shape"),
 )
 DIM = len(DESCRIPTOR)
-
-
-def tolerant_difference(a: np.ndarray, b: np.ndarray, tolerance: int) -> np.ndarray:
-    """Per pixel, how far each image's colour lies outside the range of the other's within
-    ``tolerance`` px (the smaller of the two ways, the largest over channels); 0 px is the plain
-    absolute difference. A residual misregistration or a blur difference of up to ``tolerance``
-    px moves an edge within the other image's neighbourhood range and is not a change."""
-    if tolerance <= 0:
-        return np.abs(a - b).max(axis=2)
-    kernel = np.ones((2 * tolerance + 1, 2 * tolerance + 1), np.uint8)
-
-    def outside(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        lo, hi = cv2.erode(y, kernel), cv2.dilate(y, kernel)
-        return np.maximum(np.maximum(lo - x, x - hi), 0)
-
-    return np.minimum(outside(a, b), outside(b, a)).max(axis=2)
-
-
-def blurred_difference(a: np.ndarray, b: np.ndarray, tolerance: int = 0) -> np.ndarray:
-    """``tolerant_difference`` of the two images after a 5 x 5 Gaussian blur."""
-    return tolerant_difference(cv2.GaussianBlur(a, (5, 5), 0), cv2.GaussianBlur(b, (5, 5), 0), tolerance)
-
-
-def changed_region(a: np.ndarray, b: np.ndarray, threshold: float, min_region: int,
-                   drop_border: bool, tolerance: int = 0) -> np.ndarray:
-    """Boolean mask of the changed pixels between two registered float BGR images."""
-    diff = blurred_difference(a, b, tolerance)
-    mask = (diff > threshold).astype(np.uint8)
-    mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0     # registration border
-    mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-    h, w = mask.shape
-    x, y = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP]
-    cw, ch = stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]
-    keep = stats[:, cv2.CC_STAT_AREA] >= min_region
-    if drop_border:
-        keep &= ~((x <= 4) | (y <= 4) | (x + cw >= w - 4) | (y + ch >= h - 4))
-    keep[0] = False
-    return keep[labels]
 
 
 def _centroid(weight: np.ndarray, xx: np.ndarray, yy: np.ndarray) -> np.ndarray | None:
@@ -133,41 +93,11 @@ class ChangeFlowStrategy(StrategyBase):
 
     # -- encoding --------------------------------------------------------------------------------
     def _states(self, demonstration: Demonstration) -> tuple[np.ndarray, np.ndarray]:
-        size = (int(self.working_size[0]), int(self.working_size[1]))
-
-        def colour(img: np.ndarray) -> np.ndarray:
-            img = to_working_size(img, size)
-            img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR) if img.ndim == 2 else img
-            return img.astype(np.float32)
-
-        a, b = colour(demonstration.initial.image), colour(demonstration.final.image)
-        shaken = register_translation(a.transpose(2, 0, 1), b.transpose(2, 0, 1), "shake")
-        shaken = np.ascontiguousarray(shaken.transpose(1, 2, 0))
-        lines = colour_lines(shaken, a) if self.colour == "match" else None
-        candidates = [apply_lines(shaken, lines)]
-        if self.register != "shake":
-            h, w = demonstration.initial.image.shape[:2]
-            recoloured = apply_lines(b, lines)           # the flow needs one exposure
-
-            def grey(img: np.ndarray) -> np.ndarray:
-                return to_grey(img.clip(0, 255).astype(np.uint8))
-
-            pixel = (w / size[0], h / size[1])
-            if self.register == "similarity":
-                warped = register_similarity(a, recoloured, grey(a), grey(recoloured), pixel)
-            else:       # the direct fit has its own gain and offset; colour is matched after it
-                warped = register_direct(a, b, grey(a), grey(recoloured), pixel)
-            if warped is not None:
-                warped = np.ascontiguousarray(warped)
-                candidates.append(match_colour(warped, a) if self.colour == "match" else warped)
-        # keep the registration that explains more of the scene as unchanged: a fit that
-        # locked onto the moved object leaves the static scene misaligned
-        if len(candidates) == 1:
-            return a, candidates[0]
-        return a, min(candidates, key=lambda c: self._changed_pixels(a, c))
+        return registered_states(demonstration, self.working_size, self.register, self.colour,
+                                 self.diff_threshold, self.tolerance)
 
     def _changed_pixels(self, a: np.ndarray, b: np.ndarray) -> int:
-        return int((blurred_difference(a, b, self.tolerance) > self.diff_threshold).sum())
+        return changed_pixels(a, b, self.diff_threshold, self.tolerance)
 
     def encode(self, demonstration: Demonstration) -> Representation:
         a, b = self._states(demonstration)

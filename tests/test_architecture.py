@@ -29,7 +29,7 @@ LINT = Path(sys.executable).with_name("lint-imports")
 ABOVE_CORE = {"cbr.cli", "cbr.service", "cbr.bench", "cbr.visualisation", "cbr.evaluation",
               "cbr.datasets"}
 SHARED_STRATEGY_MODULES = {"strategies.sift", "strategies.registration", "strategies.photometric",
-                           "strategies.figures"}
+                           "strategies.figures", "strategies.change"}
 
 
 def _lint(root: Path) -> subprocess.CompletedProcess:

@@ -7,7 +7,8 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration
-from strategies.change_flow import DESCRIPTOR, DIM, ChangeFlowStrategy, changed_region
+from strategies.change import changed_region
+from strategies.change_flow import DESCRIPTOR, DIM, ChangeFlowStrategy
 
 
 def _table(seed: int) -> np.ndarray:

@@ -8,8 +8,8 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration
-from strategies.change_flow import (DESCRIPTOR, ChangeFlowStrategy, blurred_difference, changed_region,
-                                    tolerant_difference)
+from strategies.change import blurred_difference, changed_region, tolerant_difference
+from strategies.change_flow import DESCRIPTOR, ChangeFlowStrategy
 from strategies.registration import (camera_motion, direct_similarity, flow_similarity, match_colour,
                                      register_direct, register_similarity)
 
@@ -107,12 +107,12 @@ def test_an_object_s_own_motion_is_not_taken_for_the_camera():
 def test_change_flow_keeps_the_registration_that_leaves_less_changed(monkeypatch):
     """When the similarity fit is worse than the shake estimate (here: forced 6 px off), the
     registration that explains more of the scene as unchanged is kept."""
-    import strategies.change_flow as change_flow
+    import strategies.change as change
 
     a = _texture(7)
     b = np.roll(a, 2, axis=1)
     off = np.float32([[1, 0, 6], [0, 1, 0]])
-    monkeypatch.setattr(change_flow, "register_similarity",
+    monkeypatch.setattr(change, "register_similarity",
                         lambda a, b, ga, gb, pixel: cv2.warpAffine(b, off, b.shape[1::-1],
                                                                    flags=cv2.WARP_INVERSE_MAP))
     s = ChangeFlowStrategy(register="similarity")
