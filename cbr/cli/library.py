@@ -118,21 +118,25 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def _add_generate(sub) -> None:
     p = sub.add_parser("generate", help="render a synthetic demonstration library")
-    p.add_argument("kind", choices=["tabletop", "robot-sim"],
+    p.add_argument("kind", choices=["tabletop", "robot-sim", "robot-families"],
                    help="tabletop: procedural renderer; robot-sim: a PyBullet robot arm (the sim "
-                   "extra, docs/robot-sim.md)")
+                   "extra, docs/robot-sim.md); robot-families: the arm through 6 skill families x 4 "
+                   "tasks with articulated objects (the sim extra, docs/robot-families.md)")
     p.add_argument("out")
-    p.add_argument("--seed", type=int, help="default 2015 (tabletop), 2026 (robot-sim)")
-    p.add_argument("--participants", type=int, help="default 9 (tabletop), 6 (robot-sim)")
+    p.add_argument("--seed", type=int, help="default 2015 (tabletop), 2026 (robot-sim), 2027 (robot-families)")
+    p.add_argument("--participants", type=int, help="default 9 (tabletop), 6 (robot-sim), 10 (robot-families)")
     p.add_argument("--orientations", type=int, default=3, help="tabletop")
-    p.add_argument("--repetitions", type=int, default=3, help="robot-sim: start poses per participant, "
-                   "skill and object kind")
+    p.add_argument("--repetitions", type=int, help="robot-sim: start poses per participant, skill and "
+                   "object kind (default 3); robot-families: runs per participant and task (default 1)")
     p.add_argument("--arm-in-view", type=float, default=0.35, help="robot-sim: share of final states "
                    "with the arm left over the table")
-    p.add_argument("--skills", nargs="*", help="subset of skills (default: all)")
+    p.add_argument("--skills", nargs="*", help="subset of skills (robot-families: of skill families; "
+                   "default: all)")
+    p.add_argument("--tasks", nargs="*", help="robot-families: subset of tasks (default: all 24)")
     p.add_argument("--clutter", type=float, default=0.15, help="tabletop: share of states with a hand "
                    "in view")
-    p.add_argument("--quality", type=int, help="JPEG quality (default 75 tabletop, 80 robot-sim)")
+    p.add_argument("--quality", type=int, help="JPEG quality (default 75 tabletop, 80 robot-sim and "
+                   "robot-families)")
     p.add_argument("--jitter", type=float, default=1.0,
                    help="camera shake between S_i and S_f, px (and 0.3 deg of roll per px)")
     p.add_argument("--sheet", help="also write a contact sheet (PNG/JPEG) of the library here")
@@ -144,10 +148,23 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
     given = {k: v for k, v in (("seed", args.seed), ("participants", args.participants),
                                ("quality", args.quality)) if v is not None}
-    if args.kind == "robot-sim":
+    if args.kind == "robot-families":
+        from cbr.datasets import families
+
+        if args.repetitions is not None:
+            given["repetitions"] = args.repetitions
+        tasks = list(args.tasks or [])
+        for family in args.skills or []:     # a family stands for its four tasks
+            if family not in families.FAMILIES:
+                raise InputError(f"unknown skill family {family!r}; valid: {', '.join(families.FAMILIES)}")
+            tasks += [t for t in families.FAMILIES[family] if t not in tasks]
+        root = families.generate_library(args.out, tasks=tasks or None, show_progress=not args.quiet, **given)
+        sheet = (lambda: families.contact_sheet(root, group="f1"))
+    elif args.kind == "robot-sim":
         from cbr.datasets import robot_sim
 
-        root = robot_sim.generate_library(args.out, repetitions=args.repetitions, skills=args.skills,
+        reps = 3 if args.repetitions is None else args.repetitions
+        root = robot_sim.generate_library(args.out, repetitions=reps, skills=args.skills,
                                           arm_in_view=args.arm_in_view,
                                           show_progress=not args.quiet, **given)
         sheet = (lambda: robot_sim.contact_sheet(root, group="r1", repetition=1))
