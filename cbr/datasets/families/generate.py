@@ -212,7 +212,7 @@ def generate_library(out: str | Path, seed: int = 2027, participants: int | Sequ
             tag = "-arm" if arm else ""
             entries.append({"id": f"{rel}{tag}", "label": family, "task": task, "group": group,
                             "initial": f"{rel}-initial.jpg", "final": f"{rel}-{'arm-' if arm else ''}final.jpg",
-                            "trajectory": f"{rel}{tag}-trajectory.csv", "objects": objects,
+                            "trajectory": f"{rel}{tag}-trajectory.csv", "objects": list(objects),
                             "arm_initial": False, "arm_final": arm, "complete": ok,
                             "repetition": r + 1, "split": split_of(i, task)})
     write_manifest(root, "robot-families", entries)
