@@ -114,7 +114,10 @@ def test_the_bench_targets_name_registered_strategies_and_every_default_one():
 
 # -- protocols --------------------------------------------------------------------------------
 def _library_of(protocol: str) -> Path:
-    return REPO / "cases" / ("robot-sim" if protocol.startswith("robot-sim") else "tabletop")
+    for prefix, library in (("robot-sim", "robot-sim"), ("families", "robot-families")):
+        if protocol.startswith(prefix):
+            return REPO / "cases" / library
+    return REPO / "cases" / "tabletop"
 
 
 @pytest.fixture(scope="module")
@@ -134,6 +137,9 @@ DESCRIBED = {
     "dev-p1-p6": (216, 215, 215),
     "loo-p7-p9": (108, 323, 323),
     "robot-sim-analogical": (None, 1, 24),
+    "families-analogical": (72, 55, 55),
+    "families-analogical-arm": (72, 55, 55),
+    "families-loo": (144, 60, 60),
 }
 
 
