@@ -110,16 +110,19 @@ def place(scene: FamilyScene, rig: Rig, rng: np.random.Generator):
 
 
 def finish(scene: FamilyScene, rig: Rig, rec: Recorder, rng: np.random.Generator):
-    """The run's two endings, photographed: (final with the arm hovering over the part it acted
-    on, its trajectory), (final with the arm folded away, its trajectory). Nothing is simulated
+    """The run's two endings, photographed: (final with the arm left in view, withdrawn 10-18 cm
+    from the part it acted on toward its base and 10-16 cm above the work, its trajectory), (final with the arm folded away, its trajectory). Nothing is simulated
     between the two photographs: the arm's joints are set, so nothing in the scene moves."""
     rows, at, yaw = list(rec.rows), rec.at.copy(), rec.yaw
     if rig.joint >= 0:    # between the part held and the mechanism's middle: in view, above the work
         near = 0.5 * (scene.link_pos(rig.body, rig.grip) + scene.pose(rig.body)[0])
     else:
         near = scene.pose(rig.free)[0]
-    rec.move([near[0] - rng.uniform(0.0, 0.05), near[1] + rng.uniform(-0.04, 0.04),
-              scene.height(rig.bodies) + rng.uniform(0.08, 0.14)], steps=6, grip=0.0)
+    # retreated toward its base and raised, as a demonstrator's hand withdraws: the arm is in
+    # view (it reaches in from the robot's side, over part of the scene), the part it acted on
+    # mostly not hidden under it
+    rec.move([near[0] - rng.uniform(0.10, 0.18), near[1] + rng.uniform(-0.05, 0.05),
+              scene.height(rig.bodies) + rng.uniform(0.10, 0.16)], steps=6, grip=0.0)
     with_arm = scene.photograph(), rec.trajectory()
     rec.rows, rec.at, rec.yaw = rows, at, yaw
     rec.move(START, yaw=0.0, steps=8, grip=0.0)
