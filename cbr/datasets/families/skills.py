@@ -12,7 +12,7 @@ import numpy as np
 
 from cbr.datasets.families.scene import FamilyScene
 from cbr.datasets.families.tasks import Rig
-from cbr.datasets.robot_sim import BASE, FOLDED, _Recorder
+from cbr.datasets.robot_sim import BASE, FOLDED, H, W, _Recorder
 
 START = np.array([BASE[0] + 0.25, 0.0, 0.35])       # where the hand comes from (out of view)
 
@@ -121,8 +121,14 @@ def finish(scene: FamilyScene, rig: Rig, rec: Recorder, rng: np.random.Generator
     # retreated toward its base and raised, as a demonstrator's hand withdraws: the arm is in
     # view (it reaches in from the robot's side, over part of the scene), the part it acted on
     # mostly not hidden under it
-    rec.move([near[0] - rng.uniform(0.10, 0.18), near[1] + rng.uniform(-0.05, 0.05),
-              scene.height(rig.bodies) + rng.uniform(0.10, 0.16)], steps=6, grip=0.0)
+    back, side = rng.uniform(0.10, 0.18), rng.uniform(-0.05, 0.05)
+    z = scene.height(rig.bodies) + rng.uniform(0.10, 0.16)
+    while back > 0.0:    # the hand stays in the picture (40 px from its edges) at every placement
+        x, y = scene.to_pixels(np.array([[near[0] - back, near[1] + side, z]]))[0]
+        if 40 <= x <= W - 40 and 40 <= y <= H - 40:
+            break
+        back -= 0.02
+    rec.move([near[0] - max(back, 0.0), near[1] + side, z], steps=6, grip=0.0)
     with_arm = scene.photograph(), rec.trajectory()
     rec.rows, rec.at, rec.yaw = rows, at, yaw
     rec.move(START, yaw=0.0, steps=8, grip=0.0)
