@@ -41,7 +41,7 @@ from filelock import FileLock, Timeout
 
 from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
-from cbr.files import ALLOW_OUTSIDE, within
+from cbr.files import ALLOW_OUTSIDE, under, within
 from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, plain, read_manifest,
                          write_manifest, write_trajectory)
 
@@ -197,17 +197,11 @@ class LibraryWriter:
 
     def _clean_orphans(self, entries: list[Any]) -> None:
         """Under the lock: remove what an interrupted retain left, the folders under
-        ``retained/`` that no manifest entry names, older than ``ORPHAN_AGE`` seconds and holding
+        ``retained/`` that no manifest entry's file reaches (by its resolved path:
+        ``_named_folders``), older than ``ORPHAN_AGE`` seconds and holding
         only what a retain writes (``initial.*``, ``final.*``, ``trajectory.csv``, all regular
         files). Everything by descriptor: nothing outside the library, no symlink followed."""
-        named = set()
-        for entry in entries:
-            for key in ("initial", "final", "trajectory"):
-                value = entry.get(key) if isinstance(entry, dict) else None
-                if isinstance(value, str):
-                    parts = os.path.normpath(value).split(os.sep)
-                    if len(parts) > 2 and parts[0] == RETAINED:
-                        named.add(parts[1])
+        named = self._named_folders(entries)
         now = time.time()
         for tmp in self.root.glob(".cases.*.yaml.tmp"):   # a manifest write killed midway
             try:
@@ -228,6 +222,29 @@ class LibraryWriter:
                     _remove_orphan(fd, name)
                 except OSError as exc:
                     log.info("%s: %s/%s is not removed (%s)", self.root, RETAINED, name, exc)
+
+    def _named_folders(self, entries: list[Any]) -> set[str]:
+        """The folders of ``retained/`` that some entry's file lies in, decided by the resolved
+        path (every symlink followed), not by its text: ``alias/x/initial.jpg`` through a symlink
+        ``alias -> retained`` keeps ``retained/x``. Folders are resolved once per cleaning."""
+        root = os.path.realpath(self.root)
+        base = os.path.realpath(os.path.join(root, RETAINED))
+        folders: dict[str, str] = {}
+        named = set()
+        for entry in entries:
+            for key in ("initial", "final", "trajectory"):
+                value = entry.get(key) if isinstance(entry, dict) else None
+                if not isinstance(value, str) or not value or "\x00" in value:
+                    continue
+                folder, name = os.path.split(os.path.normpath(value))
+                if folder not in folders:
+                    folders[folder] = os.path.realpath(os.path.join(root, folder))
+                path = os.path.join(folders[folder], name)
+                if os.path.islink(path):
+                    path = os.path.realpath(path)
+                if under(path, base) and path != base:
+                    named.add(os.path.relpath(path, base).split(os.sep)[0])
+        return named
 
     def relabel(self, case_id: str, label: str | None = None,
                 metadata: dict | None = None) -> dict[str, Any]:

@@ -206,6 +206,47 @@ def test_orphans_of_interrupted_retains_are_removed_at_the_next_write(toy_librar
     assert len(memory) == 7 and memory.case("kept/1").initial.image.shape == (180, 300, 3)
 
 
+def _alias_folder(lib: Path, entry: dict) -> None:
+    (lib / "alias").symlink_to(RETAINED, target_is_directory=True)
+    for key in ("initial", "final"):
+        entry[key] = entry[key].replace(f"{RETAINED}/", "alias/", 1)
+
+
+def _alias_files(lib: Path, entry: dict) -> None:
+    for key in ("initial", "final"):
+        (lib / f"{key}-link.png").symlink_to(entry[key])
+        entry[key] = f"{key}-link.png"
+
+
+def _dotted(lib: Path, entry: dict) -> None:
+    (lib / "sub").mkdir()
+    for key in ("initial", "final"):
+        entry[key] = f"sub/../{entry[key]}"
+
+
+#: ways a manifest entry can name a retained case's files without its path starting "retained/"
+ALIASES = {"through a symlink to retained/": _alias_folder,
+           "through symlinked image files": _alias_files,
+           "through sub/../retained/": _dotted}
+
+
+@pytest.mark.parametrize("how", list(ALIASES))
+def test_a_folder_an_entry_reaches_by_another_path_is_not_an_orphan(toy_library, how):
+    writer = LibraryWriter(toy_library, "toy")
+    writer.retain(Case(scene(1, 80), scene(2, 90), id="mine", label="x"))
+    doc = _doc(toy_library)
+    entry = next(e for e in doc["cases"] if e["id"] == "mine")
+    ALIASES[how](toy_library, entry)
+    (toy_library / MANIFEST).write_text(yaml.safe_dump(doc, sort_keys=False))
+    assert CaseMemory.open(toy_library, config=TOY).case("mine").initial.image.shape == (180, 300, 3)
+    folder = toy_library / RETAINED / "mine"
+    os.utime(folder, (0, time.time() - 7200))
+    writer.retain(Case(scene(3, 80), scene(4, 90), id="other", label="x"))   # cleans orphans
+    assert (folder / "initial.png").is_file() and (folder / "final.png").is_file(), how
+    memory = CaseMemory.open(toy_library, config=TOY)
+    assert len(memory) == 8 and memory.case("mine").final.image.shape == (180, 300, 3)
+
+
 def test_no_orphan_cleaning_through_a_symlinked_retained_folder(toy_library, tmp_path):
     _orphan(tmp_path, "elsewhere-killed", ["initial.png"], age=120)      # outside the library
     (toy_library / RETAINED).symlink_to(tmp_path / RETAINED, target_is_directory=True)
