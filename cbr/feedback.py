@@ -5,7 +5,10 @@ appended and fsynced one at a time under the library's lock (the writers' lock o
 cbr/retained.py, when one is given), so concurrent writers neither interleave lines nor share
 an id; a line torn by a crash is skipped on reading, so every record written before it
 survives. A record that cannot be written as strict JSON (NaN, objects) is refused before
-anything is appended.
+anything is appended. The log is read and appended to only inside its library folder (the
+log's own folder): a ``feedback.jsonl`` that is a symlink leading out of it (unless into a folder of
+``$VCBR_ALLOW_OUTSIDE``, cbr/files.py) is refused with a ``StoreError``, never followed, even
+when it was swapped in under a running memory.
 
 >>> log = FeedbackLog(None)
 >>> log.add("abc", "box/1", True, "box", {"signals": {}})
@@ -26,7 +29,7 @@ from pathlib import Path
 from typing import Any, Callable, ContextManager
 
 from cbr.errors import InputError, StoreError
-from cbr.files import json_depth, load_json, read_file
+from cbr.files import json_depth, load_json, read_file, resolve_inside, within
 
 log = logging.getLogger(__name__)
 FEEDBACK_NAME = "feedback.jsonl"
@@ -66,7 +69,7 @@ class FeedbackLog:
             entry["id"] = len(self.records()) + 1
             line = json.dumps(entry, allow_nan=False) + "\n"
             try:
-                fd = os.open(self.path, os.O_RDWR | os.O_APPEND | os.O_CREAT | os.O_NONBLOCK, 0o644)
+                fd = self._open_for_append()
                 try:
                     st = os.fstat(fd)
                     if not stat.S_ISREG(st.st_mode):
@@ -82,16 +85,38 @@ class FeedbackLog:
                 raise StoreError(f"cannot append to {self.path}: {exc.strerror or exc}") from None
         return entry["id"]
 
+    def _open_for_append(self) -> int:
+        """A descriptor of the log opened for appending (created if need be), inside its folder:
+        the path resolved and checked first, the resolved path opened with ``O_NOFOLLOW`` (a
+        symlink swapped in between is not followed) and, on Linux, the open file checked again."""
+        assert self.path is not None
+        folder = os.path.realpath(self.path.parent)
+        real = resolve_inside(self.path, folder, "feedback log", StoreError)
+        flags = os.O_RDWR | os.O_APPEND | os.O_CREAT | os.O_NONBLOCK | getattr(os, "O_NOFOLLOW", 0)
+        fd = os.open(real, flags | getattr(os, "O_CLOEXEC", 0), 0o644)
+        try:
+            opened = os.readlink(f"/proc/self/fd/{fd}") if os.path.isdir("/proc/self/fd") else real
+        except OSError:
+            opened = real
+        if not within(opened, folder):
+            os.close(fd)
+            raise StoreError(f"feedback log {self.path}: leaves the library folder (replaced while opened)")
+        return fd
+
     def records(self) -> list[dict[str, Any]]:
         """Every record, in the order written. A line torn by a crash is skipped; so is a line
         that is not a record (nested deeper than ``MAX_RECORD_DEPTH``, longer than
         ``MAX_RECORD_BYTES``), with one warning, so the log stays usable. The log must be a
-        regular file of at most ``MAX_LOG_BYTES`` (cbr/files.py), else a ``StoreError``."""
+        regular file of at most ``MAX_LOG_BYTES`` inside its folder (cbr/files.py), else a
+        ``StoreError``."""
         if self.path is None:
             return [dict(r) for r in self._memory]
-        if not os.path.lexists(self.path):
+        if not os.path.exists(self.path):      # none yet (or a symlink to where it will be)
+            if os.path.lexists(self.path):
+                resolve_inside(self.path, self.path.parent, "feedback log", StoreError)
             return []
-        data = read_file(self.path, MAX_LOG_BYTES, "feedback log", StoreError)
+        data = read_file(self.path, MAX_LOG_BYTES, "feedback log", StoreError,
+                         inside=self.path.parent)    # never through a symlink out of the library
         out, refused = [], 0
         for line in data.decode("utf-8", errors="replace").splitlines():
             if not line.strip():

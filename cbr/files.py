@@ -241,12 +241,14 @@ def sha256(data: Any) -> str:
 
 
 def read_npz(path: Any, max_bytes: int, size: int | None = None, digest: str | None = None,
-             what: str = "saved index file", error: type = StoreError) -> dict[str, np.ndarray]:
+             what: str = "saved index file", error: type = StoreError,
+             inside: Any = None) -> dict[str, np.ndarray]:
     """The arrays of an .npz file, read into process memory (writable, independent of the file
-    from then on), refused unless its size and SHA-256 are ``size`` and ``digest`` when given."""
+    from then on), refused unless its size and SHA-256 are ``size`` and ``digest`` when given
+    (and, with ``inside``, unless it resolves within that folder)."""
     name = os.fspath(path)
     hasher = hashlib.sha256() if digest is not None else None
-    buf = read_buffer(path, max_bytes, what, error, hasher=hasher)
+    buf = read_buffer(path, max_bytes, what, error, inside, hasher=hasher)
     if size is not None and len(buf) != size:
         raise error(f"{what} {name} is {len(buf)} bytes, {size} when it was saved")
     if hasher is not None and hasher.hexdigest() != digest:

@@ -27,6 +27,7 @@ from cbr.caseset import CaseSet
 from cbr.config import Config
 from cbr.errors import ConfigError, InputError, StoreError, UnreadableCase
 from cbr.feedback import FEEDBACK_NAME, FeedbackLog
+from cbr.files import within
 from cbr.library import MANIFEST, load_library, write_manifest
 from cbr.protocols import Encoder, Representation, Reuse, Reuser, Selector, Strategy
 from cbr.representations import TARGET_KEY, LazyRepresentations, RepresentationCache
@@ -353,12 +354,11 @@ def _inside_library(root: Path) -> None:
     """Refuse a library whose cache, index folder or feedback log is a symlink leading out of
     it: what the memory writes there would land outside the library."""
     real = os.path.realpath(root)
-    allowed = [os.path.realpath(p) for p in os.environ.get("VCBR_ALLOW_OUTSIDE", "").split(":") if p]
     for name in (STORE_NAME, INDEX_DIR, FEEDBACK_NAME):
         path = root / name
         if path.is_symlink():
             target = os.path.realpath(path)
-            if not any(os.path.commonpath([target, top]) == top for top in [real, *allowed]):
+            if not within(target, real):       # the library, or a $VCBR_ALLOW_OUTSIDE folder
                 raise StoreError(f"{path} is a symlink leading out of the library ({target}); "
                                  "what the memory writes there would land outside it")
 

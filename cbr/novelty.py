@@ -145,7 +145,8 @@ class Calibration:
         if self.path is None or not os.path.lexists(self.path):
             return
         try:   # a regular file, bounded, its JSON nesting checked first (cbr/files.py)
-            doc = read_json(self.path, MAX_CALIBRATION_BYTES, 8, "calibration", StoreError)
+            doc = read_json(self.path, MAX_CALIBRATION_BYTES, 8, "calibration", StoreError,
+                            inside=self.path.parent.parent)     # the library folder
             if doc.get("format") == CALIBRATION_FORMAT and doc.get("key") == self.key:
                 scores = {str(d): float(s) for d, s in doc["scores"].items()}
                 if not all(math.isfinite(v) for v in scores.values()):

@@ -377,7 +377,8 @@ class StrategyIndex:
             return False
         assert self.folder is not None
         try:
-            doc = read_json(path, MAX_LISTING_BYTES, 8, "index listing", StoreError)
+            doc = read_json(path, MAX_LISTING_BYTES, 8, "index listing", StoreError,
+                            inside=self.folder.parent)
             if not isinstance(doc, dict) or doc.get("format") != LISTING_FORMAT \
                     or doc.get("key") != self.key:
                 raise StoreError(f"index listing {path}: not a listing of this strategy's index")
@@ -400,7 +401,8 @@ class StrategyIndex:
             if not os.path.lexists(file):
                 return False
             try:
-                arrays = read_npz(file, seg.size, seg.size, seg.sha256)
+                arrays = read_npz(file, seg.size, seg.size, seg.sha256,   # inside the library
+                                  inside=self.folder.parent)
             except StoreError as exc:
                 return self._damaged(file, exc)
             try:
@@ -428,7 +430,8 @@ class StrategyIndex:
         named: set[str] = set()
         for listing in self.folder.glob(f"{prefix}*.json"):
             try:
-                doc = read_json(listing, MAX_LISTING_BYTES, 8, "index listing", StoreError)
+                doc = read_json(listing, MAX_LISTING_BYTES, 8, "index listing", StoreError,
+                                inside=self.folder.parent)
                 named.update(str(s["file"]) for s in doc["segments"])
             except (StoreError, KeyError, TypeError):
                 continue

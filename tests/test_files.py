@@ -104,6 +104,10 @@ def _reader_cases(lib: Path) -> dict[str, tuple[Path, object]]:
     }
 
 
+#: the readers of a library's own files, which are read only inside it (/dev/zero is outside)
+INSIDE_READERS = ("image of a case", "feedback log", "calibration")
+
+
 @pytest.mark.parametrize("kind", ["fifo", "dev-zero symlink", "socket"])
 @pytest.mark.parametrize("reader", ["image", "image of a case", "manifest", "trajectory", "config",
                                     "selector model", "feedback log", "calibration"])
@@ -117,13 +121,14 @@ def test_every_reader_refuses_a_special_file_in_time(tmp_path, reader, kind, cap
         if reader == "calibration":       # not precious: a warning, and computed again
             with caplog.at_level(logging.WARNING):
                 assert call().tolist() == [0.5]
-            assert "not a regular file" in caplog.text
+            assert "not a regular file" in caplog.text or (kind == "dev-zero symlink" and
+                                                           "leaves the library folder" in caplog.text)
             return
         with pytest.raises(VCBRError) as err:
             call()
-        text = _one_line(err.value)       # a case's file: outside the library, or not regular
-        assert "not a regular file" in text or (reader == "image of a case" and
-                                                "leaves the library folder" in text)
+        text = _one_line(err.value)       # a library's file: outside the library, or not regular
+        assert "not a regular file" in text or (reader in INSIDE_READERS and kind == "dev-zero symlink"
+                                                and "leaves the library folder" in text)
     finally:
         if sock is not None:
             sock.close()
@@ -383,6 +388,60 @@ def test_a_feedback_record_too_deep_to_read_back_is_refused_before_it_is_written
     with pytest.raises(InputError, match="nested at most 64 deep"):
         log.add("h", "a", True, "x", {"signals": deep})
     assert not (tmp_path / "feedback.jsonl").exists() or log.records() == []
+
+
+FEEDBACK_OUT = ["a symlink to a file outside", "a symlink to a missing file outside",
+                "a symlink to a folder outside, then a name in it"]
+
+
+def _feedback_out(lib: Path, outside: Path, kind: str) -> Path:
+    """Make the library's feedback.jsonl lead outside it; returns the outside file it names."""
+    outside.mkdir(exist_ok=True)
+    log = lib / "feedback.jsonl"
+    log.unlink(missing_ok=True)
+    if kind == "a symlink to a file outside":
+        (outside / "victim.txt").write_text('{"id": 1, "secret": "SECRET-4711"}\n')
+        log.symlink_to(outside / "victim.txt")
+        return outside / "victim.txt"
+    if kind == "a symlink to a missing file outside":
+        log.symlink_to(outside / "created.jsonl")
+        return outside / "created.jsonl"
+    (lib / "logs").symlink_to(outside, target_is_directory=True)
+    (lib / "logs" / "fb.jsonl").write_text('{"id": 1}\n')
+    log.symlink_to("logs/fb.jsonl")
+    return outside / "fb.jsonl"
+
+
+@pytest.mark.parametrize("kind", FEEDBACK_OUT)
+def test_a_feedback_log_leading_out_of_the_library_is_neither_read_nor_appended_to(tmp_path, kind):
+    from cbr import CaseMemory, Config
+    from tests.conftest import toy_target
+
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=Config.from_dict({"strategies": {"test-histogram": {}}}))
+    target = toy_target("dark")
+    retrieval = memory.retrieve(target)
+    victim = _feedback_out(lib, tmp_path / "outside", kind)     # swapped in under the memory
+    before = victim.read_bytes() if victim.exists() else None
+    with pytest.raises(StoreError, match="leaves the library folder") as read:
+        memory.feedback()
+    with pytest.raises(StoreError, match="leaves the library folder") as append:
+        memory.revise(target, retrieval, label="dark")
+    _one_line(read.value), _one_line(append.value)
+    assert (victim.read_bytes() if victim.exists() else None) == before, kind
+
+
+def test_a_feedback_log_symlinked_inside_the_library_is_used(tmp_path, monkeypatch):
+    log = FeedbackLog(tmp_path / "lib" / "feedback.jsonl")
+    (tmp_path / "lib" / "logs").mkdir(parents=True)
+    (tmp_path / "lib" / "feedback.jsonl").symlink_to("logs/fb.jsonl")
+    assert log.add("h1", "a", True, "x", {}) == 1 and log.add("h2", "a", True, "x", {}) == 2
+    assert [r["id"] for r in FeedbackLog(tmp_path / "lib" / "logs" / "fb.jsonl").records()] == [1, 2]
+    (tmp_path / "out").mkdir()
+    (tmp_path / "lib" / "feedback.jsonl").unlink()
+    (tmp_path / "lib" / "feedback.jsonl").symlink_to(tmp_path / "out" / "fb.jsonl")
+    monkeypatch.setenv(ALLOW_OUTSIDE, str(tmp_path / "out"))   # the user's opt-in
+    assert log.add("h3", "a", True, "x", {}) == 1 and (tmp_path / "out" / "fb.jsonl").is_file()
 
 
 def test_info_answers_with_a_deep_feedback_line(tmp_path, capsys):

@@ -372,6 +372,14 @@ def _swap_in_another_librarys(lib: Path) -> None:
     shutil.copyfile(_saved(other, "npz"), _saved(lib, "npz"))
 
 
+def _moved_out(path: Path) -> None:
+    """``path`` moved outside the library, a symlink to it (an intact copy) left in its place."""
+    outside = path.parent.parent.parent / "outside"
+    outside.mkdir(exist_ok=True)
+    shutil.move(path, outside / path.name)
+    path.symlink_to(outside / path.name)
+
+
 INDEX_DAMAGE = {
     "npz truncated": lambda lib: os.truncate(_saved(lib, "npz"), 200),
     "npz one byte flipped in its arrays": lambda lib: _flip(_saved(lib, "npz"), 0.5),
@@ -380,6 +388,8 @@ INDEX_DAMAGE = {
     "npz a symlink to /dev/zero": lambda lib: _special(_saved(lib, "npz"), "dev-zero"),
     "npz a FIFO": lambda lib: _special(_saved(lib, "npz"), "fifo"),
     "npz a folder": lambda lib: _special(_saved(lib, "npz"), "folder"),
+    "npz a symlink to its intact copy outside the library": lambda lib: _moved_out(_saved(lib, "npz")),
+    "listing a symlink to its intact copy outside the library": lambda lib: _moved_out(_saved(lib, "json")),
     "listing [ x 100000": lambda lib: _saved(lib, "json").write_text("[" * 100000),
     "listing not JSON": lambda lib: _saved(lib, "json").write_text("{not json"),
     "listing a FIFO": lambda lib: _special(_saved(lib, "json"), "fifo"),
