@@ -54,6 +54,8 @@ def read_yaml(path: Path, what: str) -> Any:
         raise ConfigError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
     except RecursionError:
         raise ConfigError(f"{path}: nested too deeply to be a {what}") from None
+    except ValueError as exc:      # PyYAML's int() of a number of more than 4300 digits
+        raise ConfigError(f"{path}: not valid YAML: {str(exc).splitlines()[0][:120]}") from None
 
 
 def finite_number(value: Any) -> bool:

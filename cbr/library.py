@@ -231,6 +231,8 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
         raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0]}") from None
     except RecursionError:
         raise InputError(f"{manifest}: nested too deeply") from None
+    except ValueError as exc:      # PyYAML's int() of a number of more than 4300 digits
+        raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0][:120]}") from None
     if doc is None:
         doc = {}
     if not isinstance(doc, dict):

@@ -100,16 +100,33 @@ def test_a_refused_entry_is_removed_by_its_id_from_the_cli(tmp_path, kind):
         assert Path("/etc/passwd").exists()                       # nothing outside deleted
 
 
-def test_a_manifest_that_stops_parsing_keeps_the_cases_until_it_is_mended(tmp_path):
+def _huge_int(good: str) -> str:
+    """The manifest with an integer of 100 000 digits in its first entry (PyYAML's int() of it
+    raises ValueError: more than 4300 digits)."""
+    return good.replace("\n  label:", "\n  orientation: " + "9" * 100_000 + "\n  label:", 1)
+
+
+#: manifests that do not parse at all -> made from the good manifest's text
+UNPARSED = {"an unclosed bracket": lambda good: "cases: [unclosed\n",
+            "an integer of 100,000 digits in an entry": _huge_int}
+
+
+@pytest.mark.parametrize("kind", list(UNPARSED))
+def test_a_manifest_that_stops_parsing_keeps_the_cases_until_it_is_mended(tmp_path, kind):
     lib = write_library(tmp_path / "lib")
     memory = CaseMemory.open(lib, config=TOY)
     good = (lib / "cases.yaml").read_text()
-    (lib / "cases.yaml").write_text("cases: [unclosed\n")
+    bad = UNPARSED[kind](good)
+    assert bad != good
+    (lib / "cases.yaml").write_text(bad)
     assert memory.retrieve(_target("bright")).best.case.label == "bright"
     assert len(memory) == 6 and list(memory.skipped) == ["manifest"]
+    assert "not valid YAML" in memory.skipped["manifest"] and len(memory.skipped["manifest"]) < 1000
     with pytest.raises(InputError, match="not valid YAML"):
         memory.retain(Case(scene(1, 140), scene(2, 60), id="new/1", label="dark"))
-    assert (lib / "cases.yaml").read_text() == "cases: [unclosed\n"   # nothing written over it
+    with pytest.raises(InputError, match="not valid YAML"):
+        CaseMemory.open(lib, config=TOY)
+    assert (lib / "cases.yaml").read_text() == bad   # nothing written over it
     (lib / "cases.yaml").write_text(good)
     assert memory.retrieve(_target("bright")).best.case.label == "bright"
     assert memory.skipped == {} and len(memory) == 6

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from cbr.case import VCBRError
+from cbr.errors import ConfigError
 from cbr.config import CombineSpec, Config
 from cbr.fusion import fuse, normalise, ranks
 from cbr.registry import make_strategy
@@ -52,6 +53,16 @@ def test_config_file_errors(tmp_path):
     unsafe.write_text("strategies: !!python/object/apply:os.system ['true']")
     with pytest.raises(VCBRError):
         Config.load(unsafe)
+
+
+@pytest.mark.parametrize("text", ["change-flow: {diff_threshold: %s}", "strategies: {fractal: {levels: %s}}",
+                                  "strategies: {fractal: {}}\ncombine: {weights: {fractal: -%s}}"])
+def test_an_integer_of_100000_digits_in_a_config_is_one_line(tmp_path, text):
+    path = tmp_path / "huge.yaml"
+    path.write_text(text % ("9" * 100_000))
+    with pytest.raises(ConfigError, match="not valid YAML") as err:
+        Config.load(path)
+    assert "\n" not in str(err.value) and len(str(err.value)) < 400
 
 
 def test_representations_round_trip_without_pickle():
