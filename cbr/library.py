@@ -86,10 +86,16 @@ MAX_METADATA_DEPTH = 32
 def plain(value: Any, where: str, _depth: int = 0, _budget: list[int] | None = None) -> Any:
     """``value`` as plain YAML data (numpy scalars and arrays become Python values), or an
     InputError naming ``where``: NaN, Inf, objects, non-string keys, nesting beyond
-    ``MAX_DEPTH`` and more than 100 000 values are refused.
+    ``MAX_DEPTH`` and more than 100 000 values are refused, and so are strings and keys that
+    are not valid text (a lone surrogate such as ``"\\ud800"``, which JSON can carry but UTF-8
+    cannot: the manifest could not be written).
 
     >>> plain({"w": np.float64(0.5), "n": [np.int64(2)]}, "case x")
     {'w': 0.5, 'n': [2]}
+    >>> plain({"a": "x\\ud800"}, "case x")
+    Traceback (most recent call last):
+    ...
+    cbr.errors.InputError: case x.a: 'x\\ud800' is not valid text (a lone surrogate: not UTF-8)
     """
     budget = [100_000] if _budget is None else _budget
     budget[0] -= 1
@@ -99,7 +105,9 @@ def plain(value: Any, where: str, _depth: int = 0, _budget: list[int] | None = N
         value = value.tolist()
     elif isinstance(value, np.generic):
         value = value.item()
-    if value is None or isinstance(value, (bool, str, int, datetime.date)):
+    if isinstance(value, str):
+        return _text(value, where)
+    if value is None or isinstance(value, (bool, int, datetime.date)):
         return value
     if isinstance(value, float):
         if not math.isfinite(value):
@@ -112,9 +120,20 @@ def plain(value: Any, where: str, _depth: int = 0, _budget: list[int] | None = N
         for k, v in value.items():
             if not isinstance(k, str):
                 raise InputError(f"{where}: key {k!r} must be a string")
+            _text(k, f"{where}: key")
             out[k] = plain(v, f"{where}.{k}", _depth + 1, budget)
         return out
     raise InputError(f"{where}: a {type(value).__name__} cannot be stored in the manifest")
+
+
+def _text(value: str, where: str) -> str:
+    """``value`` when it can be written as UTF-8, else an InputError naming ``where``."""
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise InputError(f"{ascii(where)[1:-1]}: {ascii(value[:60])} is not valid text "
+                         "(a lone surrogate: not UTF-8)") from None
+    return value
 
 
 def write_trajectory(path: Path, traj: np.ndarray, columns: Iterable[str] | None = None) -> None:
@@ -343,6 +362,7 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
             raise InputError(f"{where}: metadata key {k!r} must be a string")
         if k in _RESERVED:
             raise InputError(f"{where}: metadata key {k!r} is a reserved field")
+        _text(k, f"{where}: metadata key")
         if not k.startswith("_"):
             entry[k] = plain(v, f"{where}: field {k!r}")
     return entry

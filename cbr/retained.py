@@ -338,6 +338,7 @@ def _checked_metadata(case_id: str, metadata: dict | None) -> dict:
     for key in metadata:
         if key in RESERVED_KEYS or key.startswith("_"):
             raise InputError(f"case {case_id}: metadata key {key!r} is reserved")
+        plain(key, f"case {case_id}: metadata key")      # valid text (no lone surrogate)
     return {k: None if v is None else plain(v, f"case {case_id}: metadata {k!r}")
             for k, v in metadata.items()}
 

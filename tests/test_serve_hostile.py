@@ -87,6 +87,7 @@ FOREIGN = {
     "Origin: localhost, another port": ({"Origin": "http://localhost:1"}, 403),
     "Origin: rebound name, the service's port": ({"Origin": "http://attacker.example:{port}",
                                                   "Host": "127.0.0.1:{port}"}, 403),
+    "Origin: https, the service's own host and port": ({"Origin": "https://127.0.0.1:{port}"}, 403),
 }
 
 
@@ -191,6 +192,10 @@ BAD_META = {"nested 100,000 deep": "[" * 100_000, "nested 40 deep": '{"a": ' * 4
             "not JSON": "{oops", "a list": "[1]", "a reserved key": '{"label": "x"}',
             "a private key": '{"_x": 1}', "infinite": '{"a": 1e400}', "NaN": '{"a": NaN}',
             "70 kB": '{"a": "' + "x" * 70_000 + '"}', "huge integer": '{"a": ' + "9" * 5000 + "}"}
+#: metadata JSON can carry but UTF-8 (the manifest) cannot: refused as invalid text, 422 exactly
+SURROGATES = {"a lone surrogate value": '{"a": "x\\ud800"}', "a lone surrogate key": '{"\\ud800": 1}',
+              "a lone surrogate deep in a list": '{"a": {"b": [1, "\\udfff"]}}',
+              "a lone surrogate nested key": '{"a": {"\\udc80x": 1}}'}
 
 
 def _png(img) -> bytes:
@@ -235,6 +240,15 @@ def field_cases(ctx) -> dict[str, tuple[str, str, dict, set[int]]]:
     for name, value in BAD_META.items():
         out[f"POST /cases metadata: {name}"] = ("POST", "/cases", {"files": f, "data": {"label": "x", "metadata": value}},
                                                 {400, 422})
+    for name, value in SURROGATES.items():
+        out[f"POST /cases metadata: {name}"] = ("POST", "/cases", {"files": f, "data": {"label": "x", "metadata": value}},
+                                                {422})
+        out[f"PATCH /cases metadata: {name}"] = ("PATCH", f"/cases/{CASE}", {"content": b'{"metadata": ' + value.encode() + b"}",
+                                                 "headers": {"content-type": "application/json"}}, {422})
+    for field in ("initial", "final"):                 # a file field sent twice: never one kept silently
+        twice = [("initial", f["initial"]), ("final", f["final"]), (field, f[field])]
+        out[f"POST /cases {field} sent twice"] = ("POST", "/cases", {"files": twice, "data": {"label": "x"}}, {422})
+        out[f"POST /retrieve {field} sent twice"] = ("POST", "/retrieve", {"files": twice}, {422})
     for name, body in {"metadata nested 100,000 deep": b'{"metadata": {"a": ' + b"[" * 100_000 + b"]" * 100_000 + b"}}",
                        "metadata nested 40 deep": b'{"metadata": ' + b'{"a": ' * 40 + b"1" + b"}" * 41,
                        "metadata infinite": b'{"metadata": {"a": 1e400}}', "label a number": b'{"label": 5}',

@@ -283,3 +283,36 @@ def test_a_manifest_temp_file_left_by_a_killed_write_is_cleaned_by_the_next_writ
     memory = CaseMemory.open(toy_library, config=TOY)
     memory.relabel("dark/000", label="dim")
     assert not stale.exists() and fresh.exists()          # only one older than a minute
+
+
+#: metadata JSON and Python carry but UTF-8 (the manifest) cannot hold: refused as invalid text
+SURROGATE_META = {"a value": {"a": "x\ud800"}, "a key": {"\ud800": 1}, "a value in a list": {"a": [1, "\udfff"]},
+                  "a nested key": {"a": {"\udc80": 1}}}
+
+
+@pytest.mark.parametrize("how", ["relabel", "retain", "vcbr relabel --metadata"])
+@pytest.mark.parametrize("kind", list(SURROGATE_META))
+def test_metadata_that_is_not_valid_text_is_refused_in_one_line(toy_library, tmp_path, capsys, kind, how):
+    import json
+
+    from cbr.cli import main
+
+    meta = SURROGATE_META[kind]
+    before = (toy_library / MANIFEST).read_bytes()
+    if how == "vcbr relabel --metadata":
+        cfg = tmp_path / "toy.yaml"
+        cfg.write_text(yaml.safe_dump(TOY_CONFIG))
+        code = main(["relabel", str(toy_library), "dark/000", "--metadata", json.dumps(meta),
+                     "--config", str(cfg)])
+        err = capsys.readouterr().err.strip()
+        assert code == 2 and err.count("\n") == 0 and "not valid text" in err, (code, err)
+    else:
+        writer = LibraryWriter(toy_library, "toy")
+        with pytest.raises(VCBRError, match="not valid text") as exc:
+            if how == "relabel":
+                writer.relabel("dark/000", metadata=meta)
+            else:
+                writer.retain(Case(scene(1, 80), scene(2, 90), id="s/1", label="x", metadata=meta))
+        assert "\n" not in str(exc.value)
+        str(exc.value).encode("utf-8")          # the error itself is printable text
+    assert (toy_library / MANIFEST).read_bytes() == before

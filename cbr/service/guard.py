@@ -10,8 +10,10 @@ answers both, before any route runs and before the body is read:
   ``localhost``, ``::1``), the address the server binds, and each ``--allow-host``; when it binds
   every address (``0.0.0.0``, ``::``) any IP address is allowed too (an address cannot be
   rebound: only a name can). Otherwise 421, one line.
-- a request with an ``Origin`` header must come from the service's own origin (the scheme-less
-  ``host:port`` of the Origin equals the Host header) or an ``--allow-origin``; otherwise 403.
+- a request with an ``Origin`` header must come from the service's own origin (``http``, and the
+  ``host:port`` of the Origin equal to the Host header: the service speaks plain HTTP, so an
+  ``https://`` Origin is another page's) or an ``--allow-origin`` (of any scheme, such as a TLS
+  proxy's ``https://`` origin); otherwise 403.
   This covers every method: writes (the forged form) and reads. A write without an Origin but
   with ``Sec-Fetch-Site: cross-site`` or ``same-site`` (a browser's own word that another site
   sent it) is refused as well.
@@ -23,6 +25,8 @@ answers both, before any route runs and before the body is read:
 (True, False, False)
 >>> g.origin_allowed("http://127.0.0.1:8000", "127.0.0.1:8000"), g.origin_allowed("http://evil.example", "127.0.0.1:8000")
 (True, False)
+>>> g.origin_allowed("https://127.0.0.1:8000", "127.0.0.1:8000")
+False
 >>> HostGuard(None, bind="0.0.0.0").host_allowed("192.168.1.20")
 True
 """
@@ -140,7 +144,9 @@ class HostGuard:
             return True
         if host is None:
             return False
-        own = split_host(host, _DEFAULT_PORTS[key[0]])
+        if key[0] != "http":        # the service speaks plain HTTP: https://itself is not its page
+            return False
+        own = split_host(host, _DEFAULT_PORTS["http"])
         return own is not None and own == (key[1], key[2])
 
     def refusal(self, scope: Scope) -> tuple[int, str] | None:

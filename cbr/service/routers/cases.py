@@ -11,7 +11,8 @@ from cbr.case import Case, image_size
 from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
-from cbr.service.routers.common import case_out, json_field, read_upload, service, target_from, text_field
+from cbr.service.routers.common import (case_out, json_field, metadata_field, once, read_upload,
+                                        service, target_from, text_field)
 
 router = APIRouter(tags=["cases"])
 
@@ -25,7 +26,8 @@ def list_cases(request: Request, offset: int = Query(0, ge=0), limit: int = Quer
                            cases=[case_out(c) for c in cases[offset:offset + limit]])
 
 
-@router.post("/cases", response_model=CaseOut, status_code=201, summary="Retain a labelled demonstration")
+@router.post("/cases", response_model=CaseOut, status_code=201, summary="Retain a labelled demonstration",
+             dependencies=[once("initial", "final", "label", "id", "group", "metadata")])
 def add_case(request: Request, response: Response,
                    initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
                    final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
@@ -36,9 +38,7 @@ def add_case(request: Request, response: Response,
     state = service(request)
     target = target_from(read_upload(initial, "initial", state),
                          read_upload(final, "final", state), state)
-    meta = json_field(metadata, "metadata") or {}
-    if not isinstance(meta, dict):
-        raise ServiceError(422, "field 'metadata': must be a JSON object")
+    meta = metadata_field(json_field(metadata, "metadata")) or {}
     text_field(label, "label")
     stored = _retain(state, target, label, text_field(id or None, "id", "id"), text_field(group or None, "group"),
                      meta)
@@ -108,6 +108,7 @@ def patch_case(request: Request, case_id: str, patch: CasePatch) -> CaseOut:
     if patch.label is None and patch.metadata is None:
         raise ServiceError(422, "field 'label': give a label and/or metadata")
     text_field(patch.label, "label")
+    metadata_field(patch.metadata)
     with service(request).writing() as memory:
         return case_out(memory.relabel(case_id, label=patch.label, metadata=patch.metadata))
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 from typing import Any
 from urllib.parse import quote
 
-from fastapi import Request
+from fastapi import Depends, Request
 from starlette.datastructures import UploadFile
 
 from cbr.case import MAX_ID, MAX_LABEL, Case, Demonstration, check_text
 from cbr.errors import InputError
 from cbr.files import load_json
-from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON
+from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON, plain
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
@@ -78,3 +78,30 @@ def json_field(text: str | None, field: str) -> Any:
         return load_json(text, MAX_METADATA_JSON, MAX_METADATA_DEPTH, f"field '{field}'", InputError)
     except InputError as exc:
         raise ServiceError(422, str(exc)) from None
+
+
+def metadata_field(value: Any, field: str = "metadata") -> Any:
+    """Metadata as sent (a JSON object), or 422 naming the field when it is not one or holds what
+    the manifest cannot store (cbr/library.py ``plain``: NaN, nesting too deep, a string or key
+    that is not valid text, such as a lone surrogate ``"\\ud800"``)."""
+    if value is None:
+        return None
+    if not isinstance(value, dict):
+        raise ServiceError(422, f"field '{field}': must be a JSON object")
+    try:
+        plain(value, f"field '{field}'")
+    except InputError as exc:
+        raise ServiceError(422, str(exc)) from None
+    return value
+
+
+def once(*names: str) -> Any:
+    """A dependency refusing a form that repeats one of the fields ``names`` (422 naming it): a
+    route taking one ``initial`` must not keep one of two silently."""
+    async def check(request: Request) -> None:
+        form = await request.form()       # parsed once already, for the route: cached
+        for name in names:
+            count = len(form.getlist(name))
+            if count > 1:
+                raise ServiceError(422, f"field '{name}': sent {count} times, once at most")
+    return Depends(check)

@@ -12,7 +12,8 @@ from cbr.service.errors import ServiceError
 from cbr.service.kept import candidate_images
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
                                 ReuseIn, ReuseOut, ReviseIn, ReviseOut)
-from cbr.service.routers.common import case_out, case_url, read_upload, service, target_from, text_field
+from cbr.service.routers.common import (case_out, case_url, once, read_upload, service, target_from,
+                                        text_field)
 from cbr.service.state import Kept, ServiceState
 
 router = APIRouter(tags=["retrievals"])
@@ -58,7 +59,8 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
     return _retrieval_out(state.keep_retrieval(kept), kept)
 
 
-@router.post("/retrieve", response_model=RetrievalOut, summary="The k cases most similar to a demonstration")
+@router.post("/retrieve", response_model=RetrievalOut, summary="The k cases most similar to a demonstration",
+             dependencies=[once("initial", "final", "k", "strategy")])
 def retrieve(request: Request,
              initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
              final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
