@@ -74,6 +74,12 @@ class CaseSet:
             raise InputError(f"no case with id {case_id!r} in {self.name}")
         return self.cases[self._pos[case_id]]
 
+    def held(self, case_id: str) -> Case:
+        """A case by id, a case set aside (``skipped``) included: what remove and relabel take."""
+        if case_id not in self._pos and case_id in self.skipped:
+            return self.skipped[case_id][0]
+        return self.case(case_id)
+
     def index_of(self, case_id: str) -> int:
         self.case(case_id)
         return self._pos[case_id]
@@ -140,7 +146,14 @@ class CaseSet:
             del self.skipped[case.id]               # other files or bytes: another chance
             self._skipped_digest.pop(case.id, None)
             return False
+        self.skipped[case.id] = (case, held[1])     # as its entry says now (a relabel)
         return True
+
+    def _forget_skipped(self, ids: set[str]) -> None:
+        """Cases set aside are forgotten once their ids are gone (removed, by us or by hand)."""
+        for case_id in [c for c in self.skipped if c not in ids]:
+            del self.skipped[case_id]
+            self._skipped_digest.pop(case_id, None)
 
     def stale(self) -> bool:
         """Whether the manifest on disk changed since this set last read or wrote it."""
@@ -169,6 +182,7 @@ class CaseSet:
         refused: dict[str, str] = {}
         cases = parse_cases(self.root, entries, check_images=False, refused=refused)   # type: ignore[arg-type]
         self.refused = refused
+        self._forget_skipped({c.id for c in cases})     # a set-aside entry taken out of the manifest
         return self.replace(cases)
 
     def retain(self, case: Case) -> Mapping:
@@ -179,17 +193,24 @@ class CaseSet:
         return self.write(lambda writer: writer.retain(case))
 
     def remove(self, case_id: str) -> Mapping:
-        """Take a case out; an entry ``refused`` by id can be taken out too (it holds no case)."""
+        """Take a case out, a case set aside (``skipped``) too; an entry ``refused`` by id can be
+        taken out as well (it holds no case)."""
         if case_id not in self.refused or self.writer is None:
-            self.case(case_id)
+            self.held(case_id)
         if self.writer is None:
+            self.skipped.pop(case_id, None)
+            self._skipped_digest.pop(case_id, None)
             return self.replace([c for c in self.cases if c.id != case_id])
         return self.write(lambda writer: writer.remove(case_id))
 
     def relabel(self, case_id: str, label: str | None, metadata: dict | None) -> Mapping:
-        """A case's label and/or metadata changed (``metadata`` merged; a key set to None goes)."""
+        """A case's label and/or metadata changed (``metadata`` merged; a key set to None goes);
+        a case set aside can be relabelled too (it stays aside)."""
         if self.writer is None:
-            new = relabelled(self.case(case_id), label, metadata)
+            new = relabelled(self.held(case_id), label, metadata)
+            if case_id not in self._pos:
+                self.skipped[case_id] = (new, self.skipped[case_id][1])
+                return self.replace(self.cases)
             return self.replace([new if c.id == case_id else c for c in self.cases])
         return self.write(lambda writer: writer.relabel(case_id, label, metadata))
 

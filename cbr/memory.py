@@ -145,7 +145,7 @@ class CaseMemory:
         """The cases set aside because they cannot be encoded, and the manifest entries refused
         because they do not load (an edit under a running memory): id -> why. They stay in the
         manifest; a case whose entry is changed to name other files is tried again, and
-        ``remove`` takes a refused entry out by its id."""
+        ``remove`` (and ``relabel``) take either out by its id."""
         return {**{cid: why for cid, (_, why) in self.caseset.skipped.items()},
                 **self.caseset.refused}
 
@@ -272,11 +272,14 @@ class CaseMemory:
 
     def remove(self, case_id: str) -> Case | None:
         """Remove a case from the manifest under the library's lock, its files under
-        ``retained/`` deleted; its index rows become tombstones. Returns the removed case, or
-        None when ``case_id`` named a manifest entry that was refused (``skipped``), not a case."""
+        ``retained/`` deleted; its index rows become tombstones. A case set aside (``skipped``:
+        its images do not decode) is removed the same way. Returns the removed case (a case set
+        aside too), or None when ``case_id`` named a manifest entry that was refused
+        (``skipped``: it did not load), not a case."""
         self._writable("remove")
         self.refresh()
-        case = self.case(case_id) if case_id in self.caseset else None
+        held = case_id in self.caseset or case_id in self.caseset.skipped
+        case = self.caseset.held(case_id) if held else None
         self.cache.remap(self.caseset.remove(case_id))
         return case
 
@@ -284,14 +287,15 @@ class CaseMemory:
                 metadata: Mapping[str, Any] | None = None) -> Case:
         """Change a case's label and/or metadata (``metadata`` is merged: a key set to None is
         removed), through the library's lock as ``remove`` does. Its representations and index
-        rows stay (the images did not change). Returns the case as stored."""
+        rows stay (the images did not change). A case set aside is relabelled too (and stays
+        aside). Returns the case as stored."""
         self._writable("relabel")
         self.refresh()
-        self.case(case_id)
+        self.caseset.held(case_id)
         if label is None and metadata is None:
             raise InputError("relabel needs a label or metadata")
         self.cache.remap(self.caseset.relabel(case_id, label, metadata))
-        return self.case(case_id)
+        return self.caseset.held(case_id)
 
     def save(self, library_dir: str | Path) -> "CaseMemory":
         """Write this memory's cases as a new library folder (images copied in) and open it."""

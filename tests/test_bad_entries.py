@@ -130,3 +130,68 @@ def test_a_manifest_that_stops_parsing_keeps_the_cases_until_it_is_mended(tmp_pa
     (lib / "cases.yaml").write_text(good)
     assert memory.retrieve(_target("bright")).best.case.label == "bright"
     assert memory.skipped == {} and len(memory) == 6
+
+
+# -- a case set aside (its image does not decode): removable and relabelled by its id ------------
+def _undecodable(lib: Path, entry: dict) -> dict:
+    (lib / "broken.png").write_bytes(b"\x89PNG\r\n\x1a\n" + b"\x00" * 200)
+    return dict(entry, id="aside/1", initial="broken.png")
+
+
+def _cli_run(lib: Path, tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text(yaml.safe_dump(TOY_CONFIG))
+    env = {"PYTHONPATH": f"{REPO}:{PLUGIN_DIR}", "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "cbr.cli", "-q", *args[:1], str(lib), *args[1:],
+                           "--config", str(cfg)], capture_output=True, text=True, timeout=120, env=env,
+                          cwd=REPO)
+
+
+@pytest.mark.parametrize("when", ["at open", "under a running memory"])
+@pytest.mark.parametrize("how", ["remove", "relabel", "vcbr remove", "vcbr relabel"])
+def test_a_case_set_aside_is_removed_or_relabelled_by_its_id(tmp_path, how, when):
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY) if when != "at open" else None
+    if memory is not None:
+        assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    _edit(lib, _undecodable)
+    if memory is None:
+        memory = CaseMemory.open(lib, config=TOY)
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    assert list(memory.skipped) == ["aside/1"] and len(memory) == 6, memory.skipped
+    if how == "remove":
+        removed = memory.remove("aside/1")
+        assert removed is not None and removed.id == "aside/1" and memory.skipped == {}
+    elif how == "relabel":
+        case = memory.relabel("aside/1", label="relabelled", metadata={"note": "fixed later"})
+        assert case.label == "relabelled" and case.metadata["note"] == "fixed later"
+        assert list(memory.skipped) == ["aside/1"] and len(memory) == 6     # still aside
+    else:
+        extra = ["--label", "relabelled"] if how == "vcbr relabel" else []
+        run = _cli_run(lib, tmp_path, how.split()[1], "aside/1", *extra)
+        assert run.returncode == 0, run.stderr
+        assert ("removed aside/1" if how == "vcbr remove" else "relabelled aside/1") in run.stdout
+    entries = {e["id"]: e for e in yaml.safe_load((lib / "cases.yaml").read_text())["cases"]}
+    if "remove" in how:
+        assert "aside/1" not in entries and len(entries) == 6
+    else:
+        assert entries["aside/1"]["label"] == "relabelled" and len(entries) == 7
+    memory.refresh()
+    assert memory.retrieve(_target("bright")).best.case.label == "bright" and len(memory) == 6
+    assert list(memory.skipped) == ([] if "remove" in how else ["aside/1"]), memory.skipped
+
+
+def test_a_case_set_aside_and_then_removed_by_hand_is_no_longer_reported(tmp_path):
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    good = (lib / "cases.yaml").read_text()
+    _edit(lib, _undecodable)
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    assert list(memory.skipped) == ["aside/1"]
+    (lib / "cases.yaml.edit").write_text(good)             # another process takes it out
+    (lib / "cases.yaml.edit").replace(lib / "cases.yaml")
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    assert memory.skipped == {} and len(memory) == 6
+    _edit(lib, _undecodable)                              # and back: set aside again
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    assert list(memory.skipped) == ["aside/1"]

@@ -264,6 +264,25 @@ def test_a_case_that_cannot_be_decoded_is_set_aside_and_reported(serve_template)
         assert health["status"] == "degraded" and health["skipped"] == 1 and health["cases"] == 6
         skipped = httpx.get(f"{server.url}/info").json()["skipped"]
         assert list(skipped) == ["broken/1"] and "\n" not in skipped["broken/1"]
+        # set aside, it can still be relabelled and removed by its id, like a refused entry
+        patched = httpx.patch(f"{server.url}/cases/broken%2F1", json={"label": "box-closing"})
+        assert patched.status_code == 200 and patched.json()["label"] == "box-closing", patched.text
+        assert httpx.get(f"{server.url}/health").json()["skipped"] == 1
+        gone = httpx.delete(f"{server.url}/cases/broken%2F1")
+        assert gone.status_code == 200, gone.text
+        assert gone.json()["removed"]["id"] == "broken/1" and gone.json()["cases"] == 6
+        assert httpx.get(f"{server.url}/health").json() == {"status": "ok", "cases": 6, "skipped": 0}
+        assert "broken/1" not in {e["id"] for e in yaml.safe_load((lib / "cases.yaml").read_text())["cases"]}
+        # set aside again, then taken out of the manifest by another process: no longer reported
+        (lib / "cases.yaml.tmp").write_text(yaml.safe_dump(doc, sort_keys=False))
+        (lib / "cases.yaml.tmp").replace(lib / "cases.yaml")
+        assert httpx.post(f"{server.url}/retrieve", files=_files(si, sf), timeout=120).status_code == 200
+        assert httpx.get(f"{server.url}/health").json()["skipped"] == 1
+        doc["cases"].pop()
+        (lib / "cases.yaml.tmp").write_text(yaml.safe_dump(doc, sort_keys=False))
+        (lib / "cases.yaml.tmp").replace(lib / "cases.yaml")
+        assert httpx.get(f"{server.url}/health").json() == {"status": "ok", "cases": 6, "skipped": 0}
+        assert httpx.get(f"{server.url}/info").json()["skipped"] == {}
 
 
 def test_a_manifest_entry_that_does_not_load_is_reported_removable_and_not_a_wedge(serve_template):
