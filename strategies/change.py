@@ -1,7 +1,12 @@
 """The change between two states, shared by the strategies that describe a change rather than
-objects (change-flow, change-graph): both states at a working size with S_f brought into S_i's
-camera (``registered_states``), and the mask of the pixels that changed (``changed_region``).
-Pure functions of images; no strategy is named here.
+objects (change-flow, change-graph, change-look): both states at a working size with S_f brought into
+S_i's camera (``registered_states``), the mask of the pixels that changed (``changed_region``),
+and the demonstrator's body in S_f (``body_mask``), clutter by construction: a changed region
+that reaches in from the picture's border in S_f only (S_i shows the scene before anyone
+acts). Its colours are sampled where it crosses the border, and it is grown from there through
+the changed pixels of those colours and through the shadow it casts (darker, same chroma); it
+is dilated a little, and is unknown rather than change. Pure functions of images; no strategy
+is named here.
 """
 
 from __future__ import annotations
@@ -99,3 +104,67 @@ def registered_states(demonstration: Demonstration, size: Sequence[int], registe
     if len(candidates) == 1:
         return a, candidates[0]
     return a, min(candidates, key=lambda c: changed_pixels(a, c, threshold, tolerance))
+
+
+# -- the demonstrator's body ----------------------------------------------------------------
+#: CIELAB weights of a colour distance: lightness counts little (a shadow or a shade is not a
+#: new colour)
+LAB_WEIGHTS = np.array([0.3, 1.0, 1.0], np.float32)
+K3, K5 = np.ones((3, 3), np.uint8), np.ones((5, 5), np.uint8)
+
+
+def to_lab(img: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(img.clip(0, 255).astype(np.uint8), cv2.COLOR_BGR2LAB).astype(np.float32)
+
+
+def _touching_border(mask: np.ndarray, margin: int = 3) -> np.ndarray:
+    """The connected parts of ``mask`` that come within ``margin`` px of the picture's border."""
+    h, w = mask.shape
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    x, y = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP]
+    cw, ch = stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]
+    touch = (x <= margin) | (y <= margin) | (x + cw >= w - margin) | (y + ch >= h - margin)
+    touch[0] = False
+    return touch[labels]
+
+
+def palette(lab: np.ndarray, mask: np.ndarray, k: int = 8, sample: int = 2000) -> np.ndarray:
+    """Up to ``k`` CIELAB colours summing up the pixels of ``mask`` (k-means, seeded)."""
+    px = lab[mask]
+    if len(px) <= k:
+        return px.astype(np.float32)
+    if len(px) > sample:
+        px = px[np.linspace(0, len(px) - 1, sample).astype(int)]
+    cv2.setRNGSeed(0)
+    criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.5)
+    _, _, centres = cv2.kmeans(np.ascontiguousarray(px), k, None, criteria, 1, cv2.KMEANS_PP_CENTERS)
+    return centres
+
+
+def far_from(lab_px: np.ndarray, colours: np.ndarray, delta: float) -> np.ndarray:
+    """Per pixel (CIELAB rows), whether it is more than ``delta`` from every colour given."""
+    if len(colours) == 0:
+        return np.ones(len(lab_px), bool)
+    d = np.linalg.norm((lab_px[:, None, :] - colours[None]) * LAB_WEIGHTS, axis=2)
+    return d.min(axis=1) > delta
+
+
+def body_mask(a: np.ndarray, b: np.ndarray, changed: np.ndarray, margin: int = 8,
+              delta: float = 18.0) -> np.ndarray:
+    """The demonstrator's body in S_f (see the module docstring); all False when no changed
+    region reaches the border."""
+    entering = _touching_border(cv2.morphologyEx(changed.astype(np.uint8), cv2.MORPH_CLOSE, K5) > 0)
+    h, w = changed.shape
+    rim = np.zeros((h, w), bool)
+    rim[:margin], rim[-margin:], rim[:, :margin], rim[:, -margin:] = True, True, True, True
+    lb = to_lab(b)
+    sample = entering & rim & changed
+    if sample.sum() < 8:
+        return np.zeros((h, w), bool)
+    colours = palette(lb, sample, k=6, sample=300)
+    like = changed.copy()
+    like[changed] = ~far_from(lb[changed], colours, delta)
+    la = to_lab(a)
+    shadow = (lb[..., 0] < la[..., 0] - 8) & (np.abs(lb[..., 1:] - la[..., 1:]).max(axis=2) < 8)
+    grown = cv2.morphologyEx(((like | shadow) & changed).astype(np.uint8), cv2.MORPH_CLOSE, K3)
+    return cv2.dilate(_touching_border(grown > 0).astype(np.uint8), K5) > 0
