@@ -353,13 +353,21 @@ class Case(Demonstration):
         if not isinstance(self.id, str) or not self.id:
             raise InputError("a case needs a non-empty string id")
         check_text(self.id, "field 'id'", MAX_ID)
+        if not self.id.strip():
+            raise InputError(f"field 'id' must not be blank ({len(self.id)} spaces)")
         if not isinstance(self.label, str) or not self.label:
             raise InputError(f"case {self.id}: a case needs a non-empty string label")
         check_text(self.label, f"case {self.id}: field 'label'", MAX_LABEL)
+        if not self.label.strip():
+            raise InputError(f"case {self.id}: field 'label' must not be blank ({len(self.label)} spaces)")
         if self.group is not None:
             if not isinstance(self.group, str):
                 raise InputError(f"case {self.id}: field 'group' must be a string")
             check_text(self.group, f"case {self.id}: field 'group'", MAX_LABEL)
+        for obj in self.objects:     # named in output and protocols: printable and bounded too
+            if not isinstance(obj, str):
+                raise InputError(f"case {self.id}: field 'objects' must be a list of strings")
+            check_text(obj, f"case {self.id}: field 'objects'", MAX_LABEL)
 
     def attribute(self, name: str) -> Any:
         """A field by name, for protocols: id, label, group, objects, or any metadata key."""

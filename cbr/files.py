@@ -61,8 +61,12 @@ _KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, 
 _PROC_FD = os.path.isdir("/proc/self/fd")
 
 
-def _kind(mode: int) -> str:
+def file_kind(mode: int) -> str:
+    """What a file that is not a regular one is, from its ``st_mode``: "a FIFO", "a folder", ..."""
     return next((name for test, name in _KINDS if test(mode)), "not a plain file")
+
+
+_kind = file_kind
 
 
 @lru_cache(maxsize=8)

@@ -32,7 +32,7 @@ from typing import Any, Iterable
 import numpy as np
 import yaml
 
-from cbr.case import MAX_ID, Case, ImageSource, read_image
+from cbr.case import MAX_ID, Case, ImageSource, check_text, read_image
 from cbr.errors import InputError
 from cbr.files import ALLOW_OUTSIDE, read_file, read_text, within
 
@@ -265,6 +265,8 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
         raise InputError(f"{manifest}: 'cases' must be a list")
     if not isinstance(doc.get("name") or "", str):
         raise InputError(f"{manifest}: 'name' must be a string")
+    if doc.get("name"):      # printed by `vcbr info` and in errors: printable and bounded
+        check_text(doc["name"], f"{manifest}: 'name'", MAX_ID)
     plain(doc.get("description"), f"{manifest}: 'description'")
     return doc
 

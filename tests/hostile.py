@@ -515,6 +515,14 @@ def manifest_cases() -> list[Hostile]:
         "cases a mapping": lambda d: d.update(cases={"a": 1}),
         "unknown top-level key": lambda d: d.update(version=2),
         "name a list": lambda d: d.update(name=[1]),
+        "name an ANSI escape": lambda d: d.update(name="lib\x1b[2Jname"),
+        "name a newline": lambda d: d.update(name="lib\nname"),
+        "name 10,000 characters": lambda d: d.update(name="n" * 10_000),
+        "id of spaces": lambda d: d["cases"][0].update(id="   "),
+        "label of spaces": lambda d: d["cases"][0].update(label="   "),
+        "objects an ANSI escape": lambda d: d["cases"][0].update(objects=["box\x1b[31m"]),
+        "objects a NUL": lambda d: d["cases"][0].update(objects=["a\x00b"]),
+        "objects 10,000 characters": lambda d: d["cases"][0].update(objects=["o" * 10_000]),
     }
     edit_says = {
         "id missing": r"case #1: field 'id' must be a non-empty string",
@@ -542,6 +550,14 @@ def manifest_cases() -> list[Hostile]:
         "cases a mapping": r"cases\.yaml: 'cases' must be a list",
         "unknown top-level key": r"cases\.yaml: unknown key\(s\) \['version'\]; valid: cases",
         "name a list": r"cases\.yaml: 'name' must be a string",
+        "name an ANSI escape": r"cases\.yaml: 'name' must be printable text: 'lib\\x1b\[2Jname' holds",
+        "name a newline": r"cases\.yaml: 'name' must be printable text",
+        "name 10,000 characters": r"cases\.yaml: 'name' is 10000 characters long, 256 at most",
+        "id of spaces": r"field 'id' must not be blank",
+        "label of spaces": r"case dark/000: field 'label' must not be blank",
+        "objects an ANSI escape": r"case dark/000: field 'objects' must be printable text: 'box\\x1b\[31m'",
+        "objects a NUL": r"case dark/000: field 'objects' must be printable text",
+        "objects 10,000 characters": r"case dark/000: field 'objects' is 10000 characters long, 128 at most",
     }
     texts = {
         "not UTF-8": b"name: toy\ncases: []\n# \xff\xfe\n",
@@ -558,7 +574,11 @@ def manifest_cases() -> list[Hostile]:
                                        b"  e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\n"
                                        b"  f: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n"),
     }
+    texts["an integer of 100,000 digits in an entry"] = (
+        b"name: toy\ncases:\n- id: a\n  label: x\n  initial: dark/000/initial.png\n"
+        b"  final: dark/000/final.png\n  orientation: " + b"9" * 100_000 + b"\n")
     text_says = {
+        "an integer of 100,000 digits in an entry": r"cases\.yaml: not valid YAML: Exceeds the limit",
         "not UTF-8": r"cases\.yaml: not UTF-8 text",
         "not YAML": r"cases\.yaml: not valid YAML",
         "a list": r"cases\.yaml: must be a mapping with 'name' and 'cases'",
@@ -713,7 +733,17 @@ def image_cases() -> list[Hostile]:
                              writes=True, says=says))
     cases.append(Hostile("image", "target: a directory", lambda lib, tmp: cli(
         "retrieve", lib, "--initial", tmp, "--final", tmp, "--config", toy_config(tmp)),
-        says=r"--initial: image not found: "))
+        says=r"--initial: \S+ is not a regular file \(a folder\)"))
+    cases.append(Hostile("image", "target: /dev/zero", lambda lib, tmp: cli(
+        "retrieve", lib, "--initial", "/dev/zero", "--final", target_files(tmp)[1], "--config", toy_config(tmp)),
+        says=r"--initial: /dev/zero is not a regular file \(a character device\)"))
+
+    def fifo_target(lib: Path, tmp: Path) -> Result:
+        os.mkfifo(tmp / "pipe.png")
+        return cli("retrieve", lib, "--initial", tmp / "pipe.png", "--final", target_files(tmp)[1],
+                   "--config", toy_config(tmp))
+    cases.append(Hostile("image", "target: a FIFO", fifo_target,
+                         says=r"--initial: \S+pipe\.png is not a regular file \(a FIFO\)"))
     cases.append(Hostile("image", "target: a missing file", lambda lib, tmp: cli(
         "retrieve", lib, "--initial", tmp / "none.png", "--final", tmp / "none.png",
         "--config", toy_config(tmp)), says=r"--initial: image not found: \S+none\.png"))
@@ -1095,6 +1125,12 @@ def cli_cases() -> list[Hostile]:
                                   "--config", "CFG"),
         "retain an empty id": ("retain", "LIB", "--initial", "SI", "--final", "SF", "--label", "x",
                                "--id", "", "--config", "CFG"),
+        "retain an id of spaces": ("retain", "LIB", "--initial", "SI", "--final", "SF", "--label", "x",
+                                   "--id", "   ", "--config", "CFG"),
+        "retain a label of spaces": ("retain", "LIB", "--initial", "SI", "--final", "SF", "--label", "  ",
+                                     "--config", "CFG"),
+        "retain an object with an escape": ("retain", "LIB", "--initial", "SI", "--final", "SF", "--label", "x",
+                                            "--objects", "a\x1b[2Jb", "--config", "CFG"),
         "retain a missing trajectory": ("retain", "LIB", "--initial", "SI", "--final", "SF", "--label", "x",
                                         "--trajectory", "TMP/none.csv", "--config", "CFG"),
         "retain a trajectory that is an image": ("retain", "LIB", "--initial", "SI", "--final", "SF",
@@ -1147,6 +1183,9 @@ def cli_cases() -> list[Hostile]:
         "retain a duplicate id": r"case dark/000: field 'id' is a duplicate",
         "retain an empty label": r"a case needs a non-empty string label",
         "retain an empty id": r"a case needs a non-empty string id",
+        "retain an id of spaces": r"field 'id' must not be blank \(3 spaces\)",
+        "retain a label of spaces": r"field 'label' must not be blank",
+        "retain an object with an escape": r"field 'objects' must be printable text: 'a\\x1b\[2Jb'",
         "retain a missing trajectory": r"trajectory not found: \S*none\.csv",
         "retain a trajectory that is an image": r"trajectory \S+si\.png: not UTF-8 text",
         "evaluate an unknown protocol": r"protocol not found: nope \(built-in: .*loo",

@@ -46,6 +46,8 @@ BAD = {
     "an image symlinked out of the library": (_symlink_out, "bad/1", "symlink"),
     "a FIFO as an image": (_fifo, "bad/1", "not a regular file"),
     "an ANSI escape in the label": (lambda lib, e: dict(e, id="bad/1", label="a\x1b[31mb"), "bad/1", "printable"),
+    "an ANSI escape in an object": (lambda lib, e: dict(e, id="bad/1", objects=["a\x1b[2Jb"]), "bad/1", "printable"),
+    "an id of spaces": (lambda lib, e: dict(e, id="   "), "   ", "blank"),
     "metadata nested 300 deep": (lambda lib, e: dict(e, id="bad/1", extra=_deep(300)), "bad/1", "nested"),
     "a missing image file": (lambda lib, e: dict(e, id="bad/1", initial="nope.png"), "bad/1", "not found"),
     "a label that is not text": (lambda lib, e: dict(e, id="bad/1", label=["x"]), "bad/1", "label"),

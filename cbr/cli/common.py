@@ -9,6 +9,7 @@ from pathlib import Path
 
 from cbr.case import Demonstration, ImageSource
 from cbr.errors import InputError
+from cbr.files import file_kind
 
 
 class Parser(argparse.ArgumentParser):
@@ -35,7 +36,10 @@ def open_memory(args: argparse.Namespace):
 def read_target(args: argparse.Namespace) -> Demonstration:
     """The demonstration of ``--initial`` and ``--final``, loaded."""
     for key in ("initial", "final"):
-        if not Path(getattr(args, key)).is_file():
-            raise InputError(f"--{key}: image not found: {getattr(args, key)}")
+        path = Path(getattr(args, key))
+        if not path.exists():
+            raise InputError(f"--{key}: image not found: {path}")
+        if not path.is_file():      # never opened: a FIFO would block, /dev/zero never end
+            raise InputError(f"--{key}: {path} is not a regular file ({file_kind(path.stat().st_mode)})")
     demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
     return demo.load()
