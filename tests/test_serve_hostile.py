@@ -171,6 +171,8 @@ REFUSED_FLAGS = {
     "--body-timeout -1": (["--body-timeout", "-1"], {}),
     "--idle-timeout 0": (["--idle-timeout", "0"], {}),
     "--max-connections 0": (["--max-connections", "0"], {}),
+    "--min-body-rate -1": (["--min-body-rate", "-1"], {}),
+    "--min-body-rate nan": (["--min-body-rate", "nan"], {}),
 }
 
 

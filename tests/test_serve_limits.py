@@ -120,8 +120,9 @@ def test_reuse_explain_revise_of_a_kept_retrieval_are_those_of_the_decoded_image
 
 
 # -- time: slow, silent and idle clients ---------------------------------------------------------
-def _hold(sockets: dict[int, socket.socket], trickle: set[int], seconds: float) -> dict[int, tuple[float, bytes]]:
-    """Keep the sockets open (those in ``trickle`` sending one more header byte every 0.25 s)
+def _hold(sockets: dict[int, socket.socket], trickle: set[int], seconds: float,
+          every: float = 0.25) -> dict[int, tuple[float, bytes]]:
+    """Keep the sockets open (those in ``trickle`` sending one more byte every ``every`` s)
     for at most ``seconds``; when each was closed by the server, and all it sent."""
     start = time.monotonic()
     got = {i: b"" for i in sockets}
@@ -130,7 +131,7 @@ def _hold(sockets: dict[int, socket.socket], trickle: set[int], seconds: float) 
     while len(closed) < len(sockets) and time.monotonic() - start < seconds:
         send = time.monotonic() >= next_byte
         if send:
-            next_byte += 0.25
+            next_byte += every
         open_ = {sock: i for i, sock in sockets.items() if i not in closed}
         with selectors.DefaultSelector() as sel:       # epoll: no FD_SETSIZE limit
             for sock in open_:
@@ -184,6 +185,58 @@ def test_300_silent_and_slow_header_sockets_are_closed_within_the_header_timeout
             for sock in sockets.values():
                 sock.close()
         assert httpx.get(f"{server.url}/health", timeout=10).status_code == 200
+
+
+def test_260_bodies_a_byte_every_2_5_s_are_cut_by_the_minimum_body_rate(serve_template):
+    lib = serve_template.copy()
+    with Server(lib, "--config", str(serve_template.config), "--max-connections", "256") as server:
+        sockets: dict[int, socket.socket] = {}
+        try:
+            for i in range(260):
+                sock = socket.create_connection(("127.0.0.1", server.port), timeout=5)
+                sock.sendall(b"POST /revise HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                             b"Content-Length: 100000\r\n\r\n{")
+                sockets[i] = sock
+            opened = time.monotonic()
+            closed = _hold(sockets, set(sockets), 20, every=2.5)
+            held = time.monotonic() - opened
+            assert len(closed) == 260, f"{260 - len(closed)} slow bodies still open after {held:.1f} s"
+            late = max(t for t, _ in closed.values())
+            cut = [g for _, g in closed.values() if b" 408 " in g[:20]]
+            refused = [g for _, g in closed.values() if b" 503 " in g[:20]]
+            print(f"260 slow bodies: the last closed after {late:.2f} s; {len(cut)} answered 408, "
+                  f"{len(refused)} 503", flush=True)
+            assert late < 10, f"the last slow body was cut after {late:.1f} s (--body-timeout is 120 s)"
+            assert len(cut) >= 256 - 5 and all(b"min-body-rate" in g for g in cut), cut[:1]
+            health = httpx.get(f"{server.url}/health", timeout=10)   # the others are served again
+            assert health.status_code == 200, health.text
+        finally:
+            for sock in sockets.values():
+                sock.close()
+
+
+def test_a_body_at_the_minimum_rate_is_not_cut_and_one_paused_by_the_server_is_not_either(serve_template):
+    lib = serve_template.copy()
+    body = b'{"retrieval_id": "' + b"r" * 7950 + b'"}'          # 8 kB at 1.6 kB/s: 5 s
+    with Server(lib, "--config", str(serve_template.config), "--min-body-rate", "1024") as server:
+        sock = socket.create_connection(("127.0.0.1", server.port), timeout=15)
+        try:
+            sock.sendall(b"POST /reuse HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                         b"Content-Length: %d\r\n\r\n" % len(body))
+            start = time.monotonic()
+            for i in range(0, len(body), 400):
+                sock.sendall(body[i:i + 400])
+                time.sleep(0.25)
+            got = b""
+            while b"\r\n\r\n" not in got or not got.endswith(b"}"):
+                chunk = sock.recv(65536)
+                if not chunk:
+                    break
+                got += chunk
+        finally:
+            sock.close()
+        assert time.monotonic() - start > 5          # past the grace: the rate was checked
+        assert got.startswith(b"HTTP/1.1 4") and b" 408 " not in got[:20], got[:200]   # the app answered
 
 
 def test_a_slow_body_and_an_idle_connection_are_closed(serve_template):

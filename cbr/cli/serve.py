@@ -45,6 +45,9 @@ def _add_serve(sub) -> None:
                    "request's head (default 5)")
     p.add_argument("--body-timeout", type=float, default=120.0, help="seconds a client has to send a "
                    "request's body (default 120)")
+    p.add_argument("--min-body-rate", type=float, default=1024.0, help="bytes a second a request body "
+                   "must average, checked from 5 s after its head; slower is answered 408 (default "
+                   "1024; 0: no minimum)")
     p.add_argument("--idle-timeout", type=int, default=5, help="seconds a keep-alive connection may stay "
                    "idle (default 5)")
     p.add_argument("--max-connections", type=int, default=256, help="connections open at once; more are "
@@ -69,6 +72,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     if args.keep_mb < args.max_upload_mb:
         raise InputError(f"--keep-mb {args.keep_mb:g} is below --max-upload-mb {args.max_upload_mb:g}: "
                          "a retrieval could not be kept")
+    if not 0 <= args.min_body_rate <= 1 << 30:       # NaN fails this too
+        raise InputError(f"--min-body-rate must be 0..{1 << 30} bytes a second, not {args.min_body_rate:g}")
     if not (0 < args.header_timeout <= 3600 and 0 < args.body_timeout <= 86400 and 0 < args.idle_timeout <= 3600
             and args.max_connections >= 1):
         raise InputError("--header-timeout, --body-timeout, --idle-timeout and --max-connections must be "
@@ -80,7 +85,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
                     keep_bytes=int(args.keep_mb * 1024 * 1024))
     network = Network(allow_hosts=list(args.allow_host), allow_origins=list(args.allow_origin),
                       header_timeout=args.header_timeout, body_timeout=args.body_timeout,
-                      idle_timeout=args.idle_timeout, max_connections=args.max_connections)
+                      idle_timeout=args.idle_timeout, max_connections=args.max_connections,
+                      min_body_rate=args.min_body_rate)
     return serve(args.library, args.config, args.host, args.port, token, limits, args.keep,
                  args.access_log, network)
 

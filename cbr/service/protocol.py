@@ -10,6 +10,11 @@ sockets hold the server's file descriptors and memory. ``protocol_class`` makes 
   (408 with one JSON line when part of a head came, else closed silently);
 - closes a connection whose request body is not complete within ``body_timeout`` seconds of
   its head (a body sent slower than any real upload);
+- answers 408 and closes a connection whose request body, ``body_grace`` seconds after its head
+  and at every second from then on, has come at less than ``min_body_rate`` bytes a second on
+  average (a byte every few seconds would otherwise hold a connection for the whole body
+  timeout, and a few hundred such the connection cap); time in which the server itself stopped
+  reading (uvicorn's flow control, the application not keeping up) is not counted;
 - refuses a connection beyond ``max_connections`` open at once (503, one JSON line, closed)
   instead of holding it;
 - answers a request h11 cannot parse with 400 and one JSON line (uvicorn: plain text).
@@ -44,10 +49,16 @@ class BoundedH11Protocol(H11Protocol):
     header_timeout: float = 5.0
     body_timeout: float = 120.0
     max_connections: int = 256
+    min_body_rate: float = 1024.0       # bytes a second, on average; 0: no minimum
+    body_grace: float = 5.0             # seconds after the head before the rate is checked
 
     def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
         self._timer: asyncio.TimerHandle | None = None
+        self._rate_timer: asyncio.TimerHandle | None = None
         self._waiting: str | None = None
+        self._body_bytes = 0
+        self._body_time = 0.0          # seconds of the body's wait counted so far
+        self._body_checked = 0.0
         super().connection_made(transport)
         if len(self.connections) > self.max_connections:
             self._close_with(503, f"the server holds {self.max_connections} connections already "
@@ -56,6 +67,8 @@ class BoundedH11Protocol(H11Protocol):
         self._follow()
 
     def data_received(self, data: bytes) -> None:
+        if self._waiting == "body":
+            self._body_bytes += len(data)
         super().data_received(data)
         self._follow()
 
@@ -86,12 +99,40 @@ class BoundedH11Protocol(H11Protocol):
             delay = self.header_timeout if waiting == "head" else self.body_timeout
             self._timer = self.loop.call_later(delay, self._expired, waiting)
             self._waiting = waiting
+            if waiting == "body" and self.min_body_rate > 0:
+                self._body_bytes, self._body_time = 0, 0.0
+                self._body_checked = self.loop.time()
+                self._rate_timer = self.loop.call_later(self.body_grace, self._check_rate)
+
+    def _check_rate(self) -> None:
+        """Cut a body coming slower than ``min_body_rate`` on average since its head (408)."""
+        self._rate_timer = None
+        if self._waiting != "body" or self.transport is None or self.transport.is_closing():
+            return
+        now = self.loop.time()
+        if not getattr(getattr(self, "flow", None), "read_paused", False):
+            self._body_time += now - self._body_checked      # paused by us: not the client's time
+        self._body_checked = now
+        if self._body_time >= self.body_grace and self._body_bytes < self.min_body_rate * self._body_time:
+            self._refuse_body(f"the request body came at {self._body_bytes / self._body_time:.0f} bytes/s, "
+                              f"slower than the {self.min_body_rate:g} bytes/s required (--min-body-rate)")
+            return
+        self._rate_timer = self.loop.call_later(1.0, self._check_rate)
+
+    def _refuse_body(self, detail: str) -> None:
+        """408 and closed, unless the application already began its answer (then closed only)."""
+        cycle = getattr(self, "cycle", None)
+        if cycle is not None and getattr(cycle, "response_started", False):
+            self._close()
+        else:
+            self._close_with(408, detail)
 
     def _cancel(self) -> None:
-        timer = getattr(self, "_timer", None)
-        if timer is not None:
-            timer.cancel()
-        self._timer = None
+        for name in ("_timer", "_rate_timer"):
+            timer = getattr(self, name, None)
+            if timer is not None:
+                timer.cancel()
+            setattr(self, name, None)
         self._waiting = None
 
     def _expired(self, waiting: str) -> None:
@@ -121,8 +162,10 @@ class BoundedH11Protocol(H11Protocol):
 
 
 def protocol_class(header_timeout: float = 5.0, body_timeout: float = 120.0,
-                   max_connections: int = 256) -> type[BoundedH11Protocol]:
+                   max_connections: int = 256, min_body_rate: float = 1024.0,
+                   body_grace: float = 5.0) -> type[BoundedH11Protocol]:
     """A ``BoundedH11Protocol`` subclass with these bounds, to pass as uvicorn's ``http``."""
     attrs: dict[str, Any] = {"header_timeout": float(header_timeout), "body_timeout": float(body_timeout),
-                             "max_connections": int(max_connections)}
+                             "max_connections": int(max_connections), "min_body_rate": float(min_body_rate),
+                             "body_grace": float(body_grace)}
     return type("VcbrH11Protocol", (BoundedH11Protocol,), attrs)

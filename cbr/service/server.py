@@ -34,6 +34,7 @@ class Network:
     allow_origins: list[str] = field(default_factory=list)    # besides the service's own origin
     header_timeout: float = 5.0       # s for a request head, from the connection or last response
     body_timeout: float = 120.0       # s for a request body, from its head
+    min_body_rate: float = 1024.0     # bytes/s a body must average, checked from 5 s after its head
     idle_timeout: int = 5             # s a keep-alive connection may stay idle
     max_connections: int = 256
 
@@ -95,7 +96,7 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
         uvicorn.run(app, host=host, port=port, log_level="warning", access_log=access_log,
                     timeout_graceful_shutdown=5, timeout_keep_alive=network.idle_timeout,
                     http=protocol_class(network.header_timeout, network.body_timeout,
-                                        network.max_connections))
+                                        network.max_connections, network.min_body_rate))
     finally:
         state.close()
     return 0
