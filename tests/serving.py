@@ -237,6 +237,29 @@ def big_pair(folder: Path, side: int = 6000) -> tuple[Path, Path]:
     return out[0], out[1]
 
 
+def big_pair_16bit_rgba(folder: Path, side: int = 6300) -> tuple[Path, Path]:
+    """Two ``side`` x ``side`` 16-bit RGBA PNGs of flat shapes (39.7 MP, about 3.5 MB each at
+    6300): 8 bytes a pixel decoded unchanged, where an 8-bit RGB one is 3."""
+    import cv2
+    import numpy as np
+
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for i, name in enumerate(("big16-a.png", "big16-b.png")):
+        path = folder / f"{side}-{name}"
+        if not path.exists():
+            img = np.full((side, side, 4), 30000, np.uint16)
+            img[:, :, 3] = 65535
+            f = side / 6000
+            cv2.rectangle(img, (int((1000 + i * 400) * f), int(1000 * f)),
+                          (int((2500 + i * 400) * f), int(2600 * f)), (8000, 16000, 52000, 65535), -1)
+            cv2.circle(img, (int(4200 * f), int((4000 - i * 300) * f)), int(700 * f), (52000, 46000, 5000, 65535), -1)
+            cv2.imwrite(str(path), img, [cv2.IMWRITE_PNG_COMPRESSION, 1])
+            del img
+        out.append(path)
+    return out[0], out[1]
+
+
 @contextlib.contextmanager
 def small_tmpfs(folder: Path, size_mb: int) -> Iterator[Path | None]:
     """A tmpfs of ``size_mb`` mounted at ``folder`` (None when this machine does not allow it:

@@ -23,7 +23,7 @@ import yaml
 
 from cbr.library import load_library
 from cbr.service.client import Client
-from tests.serving import Server, big_pair, fill, rss_mb, small_tmpfs
+from tests.serving import Server, big_pair, big_pair_16bit_rgba, fill, rss_mb, small_tmpfs
 
 
 def _files(a, b) -> dict[str, bytes]:
@@ -71,6 +71,28 @@ def test_large_uploads_are_kept_as_sent_and_a_batch_decodes_one_pair_at_a_time(s
         after = rss_mb(server.proc.pid) - before
         print(f"after reuse and explain of a big retrieval: grown {after:.1f} MB", flush=True)
         assert after < 200, f"after reuse and explain of a big retrieval the server had grown {after:.0f} MB"
+
+
+def test_16_bit_rgba_uploads_count_8_bytes_a_pixel_in_the_work_budget(serve_template, tmp_path):
+    from concurrent.futures import ThreadPoolExecutor
+
+    si, sf = big_pair_16bit_rgba(tmp_path / "big16")
+    lib = serve_template.copy()
+    with Server(lib, "--config", str(serve_template.config)) as server:
+        small = serve_template.target("pouring")
+        assert httpx.post(f"{server.url}/retrieve", files=_files(*small), timeout=120).status_code == 200
+        work = httpx.get(f"{server.url}/info").json()["limits"]["work_bytes"] / 2 ** 20
+        before = rss_mb(server.proc.pid, "VmHWM")
+
+        def one(_):
+            return httpx.post(f"{server.url}/retrieve", files=_files(si, sf), timeout=600).status_code
+
+        with ThreadPoolExecutor(3) as pool:                 # three at once
+            assert list(pool.map(one, range(3))) == [200] * 3
+        peak = rss_mb(server.proc.pid, "VmHWM") - before
+        print(f"three concurrent retrievals of 16-bit RGBA 6300 x 6300 pairs raised the peak by {peak:.0f} MB "
+              f"(work budget {work:.0f} MB)", flush=True)
+        assert peak < work, f"the decoded images in flight took {peak:.0f} MB, past the {work:.0f} MB budget"
 
 
 def test_kept_retrievals_stay_within_keep_mb_oldest_forgotten_first(serve_template, tmp_path):

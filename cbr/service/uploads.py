@@ -10,6 +10,9 @@ True
 >>> img = check_upload(png, "initial", 1000)
 >>> img.width, img.height, img.decoded_bytes, img.image.shape, img.release(), img._array is None
 (30, 20, 1800, (20, 30, 3), None, True)
+>>> png16 = cv2.imencode(".png", np.zeros((20, 30, 4), np.uint16))[1].tobytes()
+>>> check_upload(png16, "initial", 1000).decoded_bytes          # 16-bit RGBA: 8 bytes a pixel
+4800
 """
 
 from __future__ import annotations
@@ -22,6 +25,25 @@ import numpy as np
 from cbr.case import ImageSource, decode_image
 from cbr.errors import InputError
 from cbr.service.errors import UploadError
+
+
+#: PNG colour type -> channels OpenCV decodes it to unchanged (grey, -, RGB, palette, grey +
+#: alpha, -, RGBA; a palette may carry transparency, so 4)
+_PNG_CHANNELS = {0: 1, 2: 3, 3: 4, 4: 4, 6: 4}
+
+
+def decode_peak(data: bytes, width: int, height: int) -> int:
+    """The decoded size of an upload as decoding it first holds it (cbr/case.py ``decode_image``
+    decodes unchanged, then reduces to 8-bit BGR), from its header: channels x bytes a sample,
+    never less than the 3-channel 8-bit result. A 16-bit RGBA PNG is 8 bytes a pixel, not 3.
+    Measured peaks of a decode (VmHWM, 16 MP) are twice this for every kind (OpenCV copies the
+    decoded buffer): 6 bytes a pixel for 8-bit RGB, 8 RGBA, 12 16-bit RGB, 16 16-bit RGBA; the
+    work budget counts ``WORK_FACTOR`` (2) times it."""
+    per = 3
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= 26:
+        depth, colour = data[24], data[25]
+        per = max(3, _PNG_CHANNELS.get(colour, 4) * (2 if depth == 16 else 1))
+    return width * height * per
 
 
 def png_or_jpeg_size(data: bytes) -> tuple[str, int, int] | None:
@@ -64,7 +86,7 @@ class EncodedImage(ImageSource):
     The content digest is the bytes' SHA-1, as for an image file (cbr/case.py), so the
     representations cached at retrieval are found again by reuse, explain and retain."""
 
-    __slots__ = ("data", "field", "kind", "width", "height")
+    __slots__ = ("data", "field", "kind", "width", "height", "_peak")
 
     def __init__(self, data: bytes, field: str, kind: str, width: int, height: int):
         # not ImageSource.__init__: neither a path nor an array, the pixels come from ``data``;
@@ -73,11 +95,14 @@ class EncodedImage(ImageSource):
             setattr(self, name, None)
         self.data = bytes(data)
         self.field, self.kind, self.width, self.height = field, kind, width, height
+        self._peak = decode_peak(self.data, width, height)
 
     @property
     def decoded_bytes(self) -> int:
-        """What the decoded pixels take (3 channels)."""
-        return self.width * self.height * 3
+        """What decoding the image takes at its peak, from its header's bit depth and channels
+        (``decode_peak``): 3 bytes a pixel for 8-bit RGB, 8 for a 16-bit RGBA PNG. The work
+        budget (cbr/service/kept.py) holds this while the pixels are in use."""
+        return self._peak
 
     @property
     def image(self) -> np.ndarray:
