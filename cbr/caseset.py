@@ -193,10 +193,14 @@ class CaseSet:
         return self.write(lambda writer: writer.retain(case))
 
     def remove(self, case_id: str) -> Mapping:
-        """Take a case out, a case set aside (``skipped``) too; an entry ``refused`` by id can be
-        taken out as well (it holds no case)."""
+        """Take a case out, a case set aside (``skipped``) too; an entry ``refused`` can be taken
+        out as well (it holds no case), by its id or, when it has no usable one, by the ``#N``
+        it is reported under."""
         if case_id not in self.refused or self.writer is None:
             self.held(case_id)
+        elif case_id.startswith("#") and case_id not in self._pos:    # no usable id: by position
+            position = int(case_id[1:]) - 1
+            return self.write(lambda writer: writer.remove_refused(position, case_id))
         if self.writer is None:
             self.skipped.pop(case_id, None)
             self._skipped_digest.pop(case_id, None)

@@ -252,8 +252,9 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
         raise InputError(f"{manifest}: nested too deeply") from None
     except ValueError as exc:      # PyYAML's int() of a number of more than 4300 digits
         raise InputError(f"{manifest}: not valid YAML: {str(exc).splitlines()[0][:120]}") from None
-    if doc is None:
-        doc = {}
+    if doc is None:     # an empty file (or only comments): truncated, not a library of no cases
+        raise InputError(f"{manifest}: is empty; a manifest is a mapping with a 'cases' list "
+                         "('cases: []' is a library of no cases)")
     if not isinstance(doc, dict):
         raise InputError(f"{manifest}: must be a mapping with 'name' and 'cases'")
     unknown = set(doc) - {"name", "cases", "description"}

@@ -42,8 +42,8 @@ from filelock import FileLock, Timeout
 from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
 from cbr.files import ALLOW_OUTSIDE, under, within
-from cbr.library import (MANIFEST, case_from_entry, case_entry, parse_cases, plain, read_manifest,
-                         write_manifest, write_trajectory)
+from cbr.library import (MANIFEST, case_from_entry, case_entry, entry_key, parse_cases, plain,
+                         read_manifest, write_manifest, write_trajectory)
 
 log = logging.getLogger(__name__)
 LOCK_NAME = ".vcbr.lock"
@@ -87,6 +87,9 @@ class LibraryWriter:
         self.lock = FileLock(str(self.root / LOCK_NAME), timeout=LOCK_TIMEOUT)
         #: (os.stat of the manifest, its entries) as this writer last wrote them
         self.written: tuple[os.stat_result, list[dict[str, Any]]] | None = None
+        #: whether this library had a manifest when the writer was made (or has been written):
+        #: one missing later was moved or deleted, and is not started again from nothing
+        self.had_manifest = os.path.lexists(self.root / MANIFEST)
 
     @contextmanager
     def locked(self) -> Iterator[None]:
@@ -111,8 +114,12 @@ class LibraryWriter:
         written atomically. An exception leaves the manifest as it was. Only new or edited
         entries are checked again: the others were checked when they were written."""
         with self.locked():
-            if (self.root / MANIFEST).is_file():
-                doc = read_manifest(self.root)
+            if os.path.lexists(self.root / MANIFEST):
+                doc = read_manifest(self.root)     # a FIFO, a folder, an empty file: refused
+            elif self.had_manifest or self._holds_retained():
+                raise StoreError(f"{self.root}: {MANIFEST} is missing (moved or deleted?); nothing "
+                                 "is written: a new manifest would leave out every case of the "
+                                 "library (put it back, or remove the folder's retained/ cases)")
             else:
                 doc = {"name": self.name, "cases": []}
             manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
@@ -127,6 +134,7 @@ class LibraryWriter:
             parse_cases(self.root, changed, check_images=False)
             write_manifest(self.root, manifest.name, manifest.entries, manifest.description)
             self.written = ((self.root / MANIFEST).stat(), manifest.entries)
+            self.had_manifest = True
 
     def retain(self, case: Case) -> Case:
         """Write ``case``'s files and add it to the manifest; returns the case as stored. A
@@ -178,6 +186,31 @@ class LibraryWriter:
                 else:        # by descriptor, never following a symlink out of the library
                     shutil.rmtree(folder.name, ignore_errors=True, dir_fd=fd)
         return entry
+
+    def _holds_retained(self) -> bool:
+        """Whether ``retained/`` holds any case folder (the library has had cases written)."""
+        with self._retained_fd() as fd:
+            if fd is None:
+                return os.path.lexists(self.root / RETAINED)
+            with os.scandir(fd) as found:
+                return any(True for _ in found)
+
+    def remove_refused(self, position: int, key: str) -> dict[str, Any]:
+        """Take out the manifest entry at ``position`` (0-based), refused as ``key`` (``#N``: it
+        has no usable id), provided it is still that entry; its files stay (an orphan folder is
+        cleaned at a later write)."""
+        with self.transaction() as manifest:
+            entries = manifest.entries
+            entry = entries[position] if 0 <= position < len(entries) else None
+            earlier = {e["id"] for e in entries[:max(position, 0)]
+                       if isinstance(e, dict) and isinstance(e.get("id"), str)}
+            repeated = isinstance(entry, dict) and isinstance(entry.get("id"), str) and \
+                entry["id"] in earlier                                      # a duplicate id
+            if entry is None or (entry_key(entry, position) != key and not repeated):
+                raise InputError(f"manifest entry {key} is no longer the refused one (the manifest "
+                                 "changed); see the memory's skipped entries again")
+            manifest.entries = entries[:position] + entries[position + 1:]
+        return entry if isinstance(entry, dict) else {"entry": entry}
 
     @contextmanager
     def _retained_fd(self) -> Iterator[int | None]:

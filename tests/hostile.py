@@ -639,9 +639,13 @@ def manifest_cases() -> list[Hostile]:
                              says=r"case dark/000: field 'trajectory': .*" + says))
     empty = lambda lib, tmp: (lib / "cases.yaml").write_text("")  # noqa: E731
     one = lambda lib, tmp: edit_manifest(lib, lambda d: d.update(cases=d["cases"][:1]))  # noqa: E731
+    none = lambda lib, tmp: (lib / "cases.yaml").write_text("name: lib\ncases: []\n")  # noqa: E731
+    for which, says in (("retrieve", r"cases.yaml: is empty"), ("evaluate", r"cases.yaml: is empty"),
+                        ("meta fit", r"cases.yaml: is empty")):
+        cases.append(Hostile("manifest", f"an empty manifest file ({which})", command(which), setup=empty, says=says))
     for which, says in (("retrieve", r"the case memory lib is empty"), ("evaluate", r"the library lib is empty"),
                         ("meta fit", r"the library lib has 0 case\(s\); fitting the selector needs \d+ at least")):
-        cases.append(Hostile("manifest", f"an empty manifest ({which})", command(which), setup=empty, says=says))
+        cases.append(Hostile("manifest", f"a manifest of no cases ({which})", command(which), setup=none, says=says))
     cases.append(Hostile("manifest", "one case (meta fit)", command("meta fit"), setup=one,
                          says=r"the library toy has 1 case\(s\); fitting the selector needs \d+ at least"))
     cases.append(Hostile("manifest", "one case (evaluate)", command("evaluate"), setup=one, expect="either"))

@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from cbr import CaseMemory, Config
-from cbr.case import Case
+from cbr.case import Case, VCBRError
 from cbr.errors import InputError
 from tests.conftest import PLUGIN_DIR, REPO, TOY_CONFIG, scene, write_library
 from tests.conftest import toy_target as _target
@@ -197,3 +197,50 @@ def test_a_case_set_aside_and_then_removed_by_hand_is_no_longer_reported(tmp_pat
     _edit(lib, _undecodable)                              # and back: set aside again
     assert memory.retrieve(_target("dark")).best.case.label == "dark"
     assert list(memory.skipped) == ["aside/1"]
+
+
+def _move_away(lib: Path) -> None:
+    (lib / "cases.yaml").rename(lib / "cases.yaml.away")
+
+
+def _truncate(lib: Path) -> None:
+    (lib / "cases.yaml").rename(lib / "cases.yaml.away")
+    (lib / "cases.yaml").write_text("")
+
+
+def _fifo_manifest(lib: Path) -> None:
+    (lib / "cases.yaml").rename(lib / "cases.yaml.away")
+    os.mkfifo(lib / "cases.yaml")
+
+
+@pytest.mark.parametrize("gone", [_move_away, _truncate, _fifo_manifest], ids=["missing", "empty", "a FIFO"])
+def test_a_write_while_the_manifest_is_gone_writes_nothing_and_loses_no_case(tmp_path, gone):
+    """A write must not start a new manifest from nothing: the orphan cleaner would then take
+    every retained case's folder as an orphan."""
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    memory.retain(Case(scene(1, 140), scene(2, 60), id="kept/1", label="dark"))
+    folder = next((lib / "retained").iterdir())
+    os.utime(folder, (1, 1))                                      # old enough to look orphaned
+    gone(lib)
+    with pytest.raises(VCBRError, match="missing|is empty|not a regular file"):
+        memory.retain(Case(scene(3, 140), scene(4, 60), id="new/1", label="dark"))
+    assert folder.is_dir() and any(folder.iterdir())
+    assert len(memory) == 7 and memory.retrieve(_target("dark")).best.case.label == "dark"
+    (lib / "cases.yaml").unlink(missing_ok=True)
+    (lib / "cases.yaml.away").rename(lib / "cases.yaml")
+    assert len(CaseMemory.open(lib, config=TOY)) == 7
+
+
+@pytest.mark.parametrize("bad_id", ["h/8\x1b", 12345, ["a"]], ids=["escape", "an int", "a list"])
+def test_an_entry_without_a_usable_id_is_removed_by_the_position_it_is_reported_under(tmp_path, bad_id):
+    lib = write_library(tmp_path / "lib")
+    memory = CaseMemory.open(lib, config=TOY)
+    _edit(lib, lambda lib, e: dict(e, id=bad_id))
+    assert memory.retrieve(_target("dark")).best.case.label == "dark"
+    assert list(memory.skipped) == ["#7"]
+    assert memory.remove("#7") is None
+    assert memory.skipped == {} and len(memory) == 6
+    assert len(yaml.safe_load((lib / "cases.yaml").read_text())["cases"]) == 6
+    with pytest.raises(InputError, match="no case with id '#7'"):
+        memory.remove("#7")                                       # gone: not the next entry

@@ -239,6 +239,11 @@ def field_cases(ctx) -> dict[str, tuple[str, str, dict, set[int]]]:
                                                    {422})
         if len(value) < 1000:        # a longer path: BROKEN_HTTP (httpx refuses to send it)
             out[f"GET /cases/{{id}}: {name}"] = ("GET", f"/cases/{quote(value, safe='')}", {}, {404})
+    for tail in ("images/initial", "images/final", "images/final/"):   # its URL: another's image
+        out[f"POST /cases id: ending {tail}"] = ("POST", "/cases", {"files": f, "data": {"label": "x", "id": f"q/{tail}"}},
+                                                  {422})
+        body = {"retrieval_id": rid, "label": "pouring", "retain_as": f"q/{tail}"}
+        out[f"POST /revise retain_as: ending {tail}"] = ("POST", "/revise", {"json": body}, {422})
     for name, value in BAD_META.items():
         out[f"POST /cases metadata: {name}"] = ("POST", "/cases", {"files": f, "data": {"label": "x", "metadata": value}},
                                                 {400, 422})

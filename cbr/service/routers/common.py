@@ -54,6 +54,10 @@ def target_from(initial: bytes, final: bytes, state: ServiceState,
                          check_upload(final, names[1], state.limits.max_pixels))
 
 
+#: a case id ending so would have the URL of another case's image (GET /cases/{id}/images/{which})
+IMAGE_ROUTE_TAILS = ("/images/initial", "/images/final")
+
+
 def text_field(value: str | None, field: str, kind: str = "label") -> str | None:
     """A case id (``kind="id"``), label or group as sent, or 422 naming the field when it is
     blank, longer than the library allows or not printable (cbr/case.py ``check_text``)."""
@@ -65,6 +69,9 @@ def text_field(value: str | None, field: str, kind: str = "label") -> str | None
         check_text(value, f"field '{field}'", MAX_ID if kind == "id" else MAX_LABEL)
     except InputError as exc:
         raise ServiceError(422, str(exc)) from None
+    if kind == "id" and value.rstrip("/").endswith(IMAGE_ROUTE_TAILS):
+        raise ServiceError(422, f"field '{field}': an id may not end in /images/initial or "
+                           "/images/final: its URL would be its own image's")
     return value
 
 
