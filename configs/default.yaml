@@ -1,5 +1,6 @@
-# The default configuration: the paper's three strategies and change-flow (a representation of
-# the change, not the objects: docs/change-flow.md), combined by the learned meta-selector
+# The default configuration: the paper's three strategies, change-flow (a representation of
+# the change, not the objects: docs/change-flow.md), change-graph and change-look
+# (docs/change-graph.md), combined by the learned meta-selector
 # (measured best, docs/meta.md). Every key is documented in docs/configuration.md; which split
 # each default was chosen on: docs/results.md, "Transfer".
 strategies:
@@ -7,6 +8,11 @@ strategies:
   sift-matching: {sigma: 2.0, normalise: meanstd}   # camera-robust, chosen on the development splits (docs/camera.md)
   sift-transformation: {}
   change-flow: {colour: match, register: direct}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
+  # how the scene changed, as a graph, and what the changed region looks like, the demonstrator's
+  # body left out (docs/change-graph.md); added on the development splits of all three libraries
+  # (robot-families f1-f4, robot-sim r1-r3, tabletop p1-p6: docs/results.md, "Analogy across tasks")
+  change-graph: {}
+  change-look: {}
 combine:
   method: selector
   normalise: zscore    # re-chosen on the development splits (docs/results.md); was rank
