@@ -9,4 +9,6 @@ query_ms:               # one target against --cases encoded cases (up to 10,000
   sift-matching: 100
   sift-transformation: 100
   change-flow: 100
+  change-graph: 100
+  change-look: 100
 rss_mb: 2048            # peak resident memory of the process holding every index of --cases cases

@@ -1,12 +1,14 @@
 # The learned meta-selector in pick mode: per target, the strategy most likely to be right
-# decides alone (docs/meta.md). Otherwise as configs/default.yaml: the same four strategies and
-# parameters, z-scored scores, the same model (fitted for those four strategies), the same reuse
+# decides alone (docs/meta.md). Otherwise as configs/default.yaml: the same six strategies and
+# parameters, z-scored scores, the same model (fitted for those six strategies), the same reuse
 # step and abstention (tests/test_shipped_configs.py checks that it stays so).
 strategies:
   fractal: {register: dominant}
   sift-matching: {sigma: 2.0, normalise: meanstd}
   sift-transformation: {}
   change-flow: {colour: match, register: direct}
+  change-graph: {}
+  change-look: {}
 combine:
   method: selector
   normalise: zscore
