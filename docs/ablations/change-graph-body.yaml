@@ -1,0 +1,3 @@
+strategies:
+  change-graph: {body: keep}
+combine: {method: weighted, normalise: zscore}

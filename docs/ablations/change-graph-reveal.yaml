@@ -1,0 +1,3 @@
+strategies:
+  change-graph: {w_reveal: 0}
+combine: {method: weighted, normalise: zscore}

@@ -1,0 +1,3 @@
+strategies:
+  change-look: {body: keep}
+combine: {method: weighted, normalise: zscore}
