@@ -35,10 +35,12 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
         print(f"abstained: {retrieval.abstain_reason}")
         print("nearest cases (not an answer):")
     names = [args.strategy] if args.strategy else list(memory.strategies)
-    print(f"{'rank':>4}  {'case':<24} {'label':<16} {'score':>8}  " +
+    wid = max([24, *(len(c.case.id) for c in retrieval.candidates)])    # columns stay aligned
+    wlab = max([16, *(len(c.case.label) for c in retrieval.candidates)])
+    print(f"{'rank':>4}  {'case':<{wid}} {'label':<{wlab}} {'score':>8}  " +
           "  ".join(f"{n:>19}" for n in names))
     for c in retrieval.candidates:
-        print(f"{c.rank:>4}  {c.case.id:<24} {c.case.label:<16} {c.score:8.3f}  " +
+        print(f"{c.rank:>4}  {c.case.id:<{wid}} {c.case.label:<{wlab}} {c.score:8.3f}  " +
               "  ".join(f"{c.scores[n]:19.3f}" for n in names))
     return 0
 
