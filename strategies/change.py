@@ -168,3 +168,23 @@ def body_mask(a: np.ndarray, b: np.ndarray, changed: np.ndarray, margin: int = 8
     shadow = (lb[..., 0] < la[..., 0] - 8) & (np.abs(lb[..., 1:] - la[..., 1:]).max(axis=2) < 8)
     grown = cv2.morphologyEx(((like | shadow) & changed).astype(np.uint8), cv2.MORPH_CLOSE, K3)
     return cv2.dilate(_touching_border(grown > 0).astype(np.uint8), K5) > 0
+
+
+# -- masks kept in a representation, for its explanation figures -------------------------------
+#: masks kept for the explanation figures: at this fraction of the working size, bits packed
+MASK_SCALE = 4
+
+
+def pack_mask(mask: np.ndarray) -> np.ndarray:
+    """``mask`` at 1 / MASK_SCALE of its size, as packed bits (what an explanation draws)."""
+    h, w = mask.shape
+    small = cv2.resize(mask.astype(np.uint8), (w // MASK_SCALE, h // MASK_SCALE),
+                       interpolation=cv2.INTER_AREA) > 0
+    return np.packbits(small.ravel())
+
+
+def unpack_mask(bits: np.ndarray, size) -> np.ndarray:
+    """The mask of ``pack_mask`` back at the working ``size`` (w, h)."""
+    w, h = int(size[0]), int(size[1])
+    small = np.unpackbits(bits)[: (w // MASK_SCALE) * (h // MASK_SCALE)].reshape(h // MASK_SCALE, w // MASK_SCALE)
+    return cv2.resize(small, (w, h), interpolation=cv2.INTER_NEAREST) > 0

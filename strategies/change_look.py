@@ -31,12 +31,10 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.change import body_mask, changed_region, registered_states, to_lab
+from strategies.change import body_mask, changed_region, pack_mask, registered_states, to_lab, unpack_mask
 from strategies.figures import as_bgr, banner, side_by_side
 
 OUTLINE = 5
-
-
 def _histogram(lab: np.ndarray, mask: np.ndarray, bins: int, bins_ab: int) -> np.ndarray:
     if not mask.any():
         return np.zeros(bins * bins_ab * bins_ab, np.float32)
@@ -72,7 +70,7 @@ class ChangeLookStrategy(StrategyBase):
     parameter (this module's docstring, docs/change-graph.md)."""
 
     name: ClassVar[str] = "change-look"
-    version: ClassVar[str] = "1"
+    version: ClassVar[str] = "2"
     score_params: ClassVar[tuple[str, ...]] = ("w_colour", "w_shape")
     working_size: list = ranged([320, 240], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
@@ -91,7 +89,7 @@ class ChangeLookStrategy(StrategyBase):
     def layout(self) -> Layout:
         n = int(self.bins) * int(self.bins_ab) ** 2
         return {"before": Field("float32", (n,)), "after": Field("float32", (n,)),
-                "outline": Field("float32", (OUTLINE,))}
+                "outline": Field("float32", (OUTLINE,)), "region": Field("uint8", (None,))}
 
     def region(self, demonstration: Demonstration) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(S_i, S_f registered, the changed region without the body, the body)."""
@@ -109,12 +107,12 @@ class ChangeLookStrategy(StrategyBase):
         a, b, region, _ = self.region(demonstration)
         return {"before": _histogram(to_lab(a), region, self.bins, self.bins_ab),
                 "after": _histogram(to_lab(b), region, self.bins, self.bins_ab),
-                "outline": outline(region)}
+                "outline": outline(region), "region": pack_mask(region)}
 
     def prepare(self, case_reprs: Sequence[Representation]) -> dict[str, np.ndarray]:
         layout = self.layout()
         return {k: (np.stack([r[k] for r in case_reprs]).astype(np.float32) if case_reprs
-                    else np.zeros((0, *layout[k].shape), np.float32)) for k in layout}
+                    else np.zeros((0, *layout[k].shape), np.float32)) for k in layout if k != "region"}
 
     def similarity(self, target_repr: Representation, prepared: dict[str, np.ndarray]) -> np.ndarray:
         colour = 0.5 * (chi2(target_repr["before"], prepared["before"])
@@ -129,12 +127,12 @@ class ChangeLookStrategy(StrategyBase):
 
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case) -> list[Figure]:
-        """Each demonstration's changed region cut out of S_i and of S_f."""
+        """Each demonstration's changed region (as encoded) cut out of S_i and of S_f."""
         panels, counts = [], {}
-        for who, demo in (("target", target), (f"case {case.id}", case)):
-            a, b, region, _ = self.region(demo)
-            for state, img in (("S_i", a), ("S_f", b)):
-                cut = as_bgr(img.clip(0, 255).astype(np.uint8), self.working_size)
+        for who, rep, demo in (("target", target_repr, target), (f"case {case.id}", case_repr, case)):
+            region = unpack_mask(rep["region"], self.working_size)
+            for state, img in (("S_i", demo.initial.image), ("S_f", demo.final.image)):
+                cut = as_bgr(img, self.working_size)
                 cut[~region] = (255, 255, 255)
                 panels.append(banner(cut, f"{who} {state}"))
             counts["target_pixels" if who == "target" else "case_pixels"] = int(region.sum())

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cbr import Config
 from cbr.case import VCBRError
 from cbr.evaluation import (Outcome, Protocol, StrategyResult, rank_outcome,
                             wilson)
@@ -128,7 +129,7 @@ def test_evaluate_cli_json_and_report(tmp_path):
     assert set(doc) >= {"library", "protocol", "results", "retrievals"}
     assert doc["protocol"]["library"]["differ"] == ["group"]
     strategies = {r["strategy"] for r in doc["results"]}
-    assert strategies == {"fractal", "sift-matching", "sift-transformation", "change-flow", "ensemble", "oracle"}
+    assert strategies == {*Config.default().strategies, "ensemble", "oracle"}
     for r in doc["results"]:
         assert set(r) >= {"strategy", "accuracy", "correct", "targets", "top3", "mrr", "per_label", "confusion"}
         assert r["targets"] == 24 and 0 <= r["accuracy"] <= 1
@@ -194,9 +195,8 @@ def test_compare_adds_another_configs_combination_as_a_column(tmp_path):
     results = evaluate_memory(memory, protocols, matrices=matrices)
     compare_combinations(memory, results, {"equal": equal}, matrices=matrices)
     columns = [(r.strategy, r.kind) for r in results[0].results]
-    assert columns == [("fractal", "strategy"), ("sift-matching", "strategy"), ("sift-transformation", "strategy"),
-                       ("change-flow", "strategy"), ("ensemble", "ensemble"), ("equal", "ensemble"),
-                       ("oracle", "oracle")]
+    assert columns == [*((name, "strategy") for name in memory.strategies), ("ensemble", "ensemble"),
+                       ("equal", "ensemble"), ("oracle", "oracle")]
     alone = evaluate_memory(equal, protocols)[0]
     mine = next(r for r in results[0].results if r.strategy == "equal").outcomes
     theirs = next(r for r in alone.results if r.strategy == "ensemble").outcomes

@@ -98,7 +98,7 @@ def test_the_gallery_shows_the_target_what_it_retrieved_its_score_and_own_figure
     memory = CaseMemory.open(small)
     galleries = sorted(rep.glob("failures-loo-*.html"))
     strategies = {g.stem.removeprefix("failures-loo-") for g in galleries}
-    assert strategies <= {"fractal", "sift-matching", "sift-transformation", "change-flow", "ensemble"}
+    assert strategies <= {*memory.strategies, "ensemble"}
     assert {"fractal", "ensemble"} <= strategies                    # (12 targets: some are wrong)
     for gallery in galleries:
         strategy = gallery.stem.removeprefix("failures-loo-")

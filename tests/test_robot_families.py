@@ -141,7 +141,8 @@ def test_the_bundled_library_is_the_design_with_the_fixed_split(bundled):
         for key in ("initial", "final", "trajectory"):
             assert (BUNDLED / e[key]).is_file(), (e["id"], key)
     assert Counter(e["split"] for e in bundled) == {"dev": 96, "test": 144, "none": 240}
-    assert sum(f.stat().st_size for f in BUNDLED.rglob("*") if f.is_file()) < 10 << 20
+    named = {BUNDLED / e[key] for e in bundled for key in ("initial", "final", "trajectory")}
+    assert sum(f.stat().st_size for f in named) < 10 << 20     # the library, not a cache beside it
 
 
 def test_every_bundled_task_changes_the_scene_visibly(bundled):

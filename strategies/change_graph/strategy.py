@@ -12,7 +12,7 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.change import body_mask, changed_region, registered_states
+from strategies.change import body_mask, changed_region, pack_mask, registered_states, unpack_mask
 from strategies.change_graph.graph import MAX_NODES, NODE, D, build, match
 from strategies.change_graph.parse import occupied
 from strategies.figures import as_bgr, banner, side_by_side, text
@@ -30,7 +30,7 @@ class ChangeGraphStrategy(StrategyBase):
     (docs/change-graph.md)."""
 
     name: ClassVar[str] = "change-graph"
-    version: ClassVar[str] = "1"
+    version: ClassVar[str] = "2"
     score_params: ClassVar[tuple[str, ...]] = ("w_how", "w_extent", "w_reveal", "w_turn", "w_move",
                                                "w_edge", "unmatched")
     working_size: list = ranged([320, 240], 32, 2048, length=(2, 2))
@@ -56,7 +56,8 @@ class ChangeGraphStrategy(StrategyBase):
 
     def layout(self) -> Layout:
         return {"nodes": Field("float32", (MAX_NODES, D)), "mass": Field("float32", (MAX_NODES,)),
-                "edges": Field("float32", (MAX_NODES, MAX_NODES)), "body": Field("float32", (1,))}
+                "edges": Field("float32", (MAX_NODES, MAX_NODES)), "body": Field("float32", (1,)),
+                "changed_mask": Field("uint8", (None,)), "body_mask": Field("uint8", (None,))}
 
     # -- encoding --------------------------------------------------------------------------------
     def parse(self, demonstration: Demonstration) -> dict[str, np.ndarray]:
@@ -74,7 +75,8 @@ class ChangeGraphStrategy(StrategyBase):
         p = self.parse(demonstration)
         nodes, mass, edges = build(p["a"], p["b"], p["na"], p["nb"], p["changed"], ~p["body"])
         return {"nodes": nodes, "mass": mass, "edges": edges,
-                "body": np.array([p["body"].mean()], np.float32)}
+                "body": np.array([p["body"].mean()], np.float32),
+                "changed_mask": pack_mask(p["changed"] & ~p["body"]), "body_mask": pack_mask(p["body"])}
 
     # -- comparison ------------------------------------------------------------------------------
     def weights(self) -> np.ndarray:
@@ -120,13 +122,13 @@ class ChangeGraphStrategy(StrategyBase):
         dist, assignment = self.distances(target_repr, one)
         order = assignment[0]
         panels = []
-        for who, rep, demo, numbering in (("target", target_repr, target, range(MAX_NODES)),
-                                          (f"case {case.id}", case_repr, case, order)):
-            p = self.parse(demo)
-            img = as_bgr(p["b"].clip(0, 255).astype(np.uint8), self.working_size)
-            img[p["body"]] = (0.5 * img[p["body"]] + (90, 0, 90)).astype(np.uint8)
-            edge = cv2.morphologyEx(p["changed"].astype(np.uint8), cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8))
-            img[(edge > 0) & ~p["body"]] = (40, 39, 214)
+        for who, rep, demo in (("target", target_repr, target), (f"case {case.id}", case_repr, case)):
+            img = as_bgr(demo.final.image, self.working_size)       # the masks as encoded
+            body = unpack_mask(rep["body_mask"], self.working_size)
+            changed = unpack_mask(rep["changed_mask"], self.working_size)
+            img[body] = (0.5 * img[body] + (90, 0, 90)).astype(np.uint8)
+            edge = cv2.morphologyEx(changed.astype(np.uint8), cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8))
+            img[edge > 0] = (40, 39, 214)
             n_nodes = int((rep["mass"] > 0).sum())
             panels.append(banner(img, f"{who}: {n_nodes} changed things"))
         gaps = []
