@@ -113,6 +113,16 @@ def loads_representation(blob: bytes) -> Representation:
     return out
 
 
+def _decoded(work: Callable[[], Any]) -> Any:
+    """``work()``, a UnicodeDecodeError turned into the damage it is: SQLite's message about a
+    damaged file may quote bytes of it that are not UTF-8, and Python fails to decode the
+    message itself."""
+    try:
+        return work()
+    except UnicodeDecodeError as exc:
+        raise sqlite3.DatabaseError(f"malformed file (an error that is not UTF-8 at byte {exc.start})") from None
+
+
 def _damage(exc: sqlite3.Error) -> bool:
     """Whether an SQLite error says the file itself is bad (not busy, locked or read-only)."""
     if not isinstance(exc, sqlite3.OperationalError):
@@ -141,7 +151,7 @@ class Store:
             uri = f"file:{urllib.parse.quote(os.path.abspath(self.path))}?mode=ro&immutable=1"
             try:
                 db = sqlite3.connect(uri, uri=True, check_same_thread=False)
-                self._check_schema(db)
+                _decoded(lambda: self._check_schema(db))
                 return db
             except sqlite3.Error as exc:
                 self._warn(f"the representation cache {self.path} cannot be read ({exc}); "
@@ -165,17 +175,20 @@ class Store:
     def _open_writable(self) -> sqlite3.Connection:
         db = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
         try:
-            if self.path != ":memory:":
-                db.execute("PRAGMA journal_mode=WAL")
-            db.execute("PRAGMA synchronous=NORMAL")
-            with db:
-                db.executescript(_SCHEMA)
-                db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
-            self._check_schema(db)
+            _decoded(lambda: self._initialise(db))
         except BaseException:
             db.close()
             raise
         return db
+
+    def _initialise(self, db: sqlite3.Connection) -> None:
+        if self.path != ":memory:":
+            db.execute("PRAGMA journal_mode=WAL")
+        db.execute("PRAGMA synchronous=NORMAL")
+        with db:
+            db.executescript(_SCHEMA)
+            db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
+        self._check_schema(db)
 
     @staticmethod
     def _check_schema(db: sqlite3.Connection) -> None:
@@ -211,7 +224,7 @@ class Store:
         if self.db is None:
             return default
         try:
-            return work(self.db)
+            return _decoded(lambda: work(self.db))
         except sqlite3.Error as exc:
             if self.read_only or not _damage(exc):
                 self._warn(f"the representation cache {self.path} is not usable now ({exc}); "

@@ -24,7 +24,7 @@ import cv2
 import numpy as np
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from cbr import CaseMemory, Config, Demonstration
@@ -229,6 +229,7 @@ def test_fuzzed_blobs_decode_or_are_a_miss(edits, cut):
 
 @settings(FUZZ, max_examples=25)
 @given(EDITS)
+@example(edits=[(0, 32438, 128)])    # found 2026-12-17: a pragma's answer that is not UTF-8
 def test_fuzzed_cache_files_never_crash_a_retrieval_nor_touch_feedback(edits):
     lib = _fresh()
     cache = lib / STORE_NAME
