@@ -20,12 +20,13 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from cbr.case import to_grey as _luminance
 from strategies.change import far_from
 
 
-
 def to_grey(img: np.ndarray) -> np.ndarray:
-    return cv2.cvtColor(img.clip(0, 255).astype(np.uint8), cv2.COLOR_BGR2GRAY).astype(np.float32)
+    """A float BGR state's luminance as float32 (cbr.case.to_grey of it clipped to bytes)."""
+    return _luminance(img.clip(0, 255).astype(np.uint8)).astype(np.float32)
 
 
 def occupied(img: np.ndarray, table: np.ndarray, threshold: float) -> np.ndarray:
