@@ -6,7 +6,8 @@ the case model (case), libraries on disk (library), the representation cache (st
 feedback log (feedback), retained-case persistence (retained), configuration (config), plugin
 interfaces and their registry (protocols, registry), score fusion (fusion), per-strategy indexes
 (segments), the memory (memory) and errors (errors). They know no dataset, label or strategy by
-name. Above them, in sub-packages: evaluation/, visualisation/, datasets/, bench/, cli/.
+name. Above them, in sub-packages: strategies/ (the plugins), meta/ (the meta-selector), configs/
+(shipped configs, package data), evaluation/, visualisation/, datasets/, bench/, service/, cli/.
 
 Example::
 

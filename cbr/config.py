@@ -36,7 +36,7 @@ MAX_CONFIG_BYTES = 1 << 20
 
 def shipped(*parts: str) -> Path:
     """A file shipped in the ``configs`` package (e.g. ``shipped("protocols", "loo.yaml")``)."""
-    return Path(str(files("configs").joinpath(*parts)))
+    return Path(str(files("cbr.configs").joinpath(*parts)))
 
 
 def read_yaml(path: Path, what: str) -> Any:

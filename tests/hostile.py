@@ -885,8 +885,8 @@ def cache_cases() -> list[Hostile]:
 
 # -- selector model files ----------------------------------------------------------------------
 def _model_doc() -> dict:
-    from meta.learn import fit_selector
-    from meta.selectors import learned_features
+    from cbr.meta.learn import fit_selector
+    from cbr.meta.selectors import learned_features
 
     names = ["test-histogram"]
     nf = len(learned_features(names))

@@ -2,7 +2,7 @@
 
 import-linter reads the contracts in pyproject.toml (layers, the core's forbidden imports, no
 cycles between cbr's sub-packages, strategy plugins independent of each other, meta importing no
-plugin, no cycles inside meta or strategies); copies of the tree with one violating import show
+plugin, no cycles inside any of cbr's packages); copies of the tree with one violating import show
 the checks can fail. And the flat core modules name no registered plugin, no dataset generator
 and no label of the bundled library outside comments.
 """
@@ -27,9 +27,9 @@ LINT = Path(sys.executable).with_name("lint-imports")
 # the sub-packages of cbr above the core (the layers contract orders them) and the strategy
 # modules that the plugins share (the only ones a plugin or meta may import)
 ABOVE_CORE = {"cbr.cli", "cbr.service", "cbr.bench", "cbr.visualisation", "cbr.evaluation",
-              "cbr.datasets"}
-SHARED_STRATEGY_MODULES = {"strategies.sift", "strategies.registration", "strategies.photometric",
-                           "strategies.figures", "strategies.change"}
+              "cbr.datasets", "cbr.meta", "cbr.strategies", "cbr.configs"}
+SHARED_STRATEGY_MODULES = {"cbr.strategies.sift", "cbr.strategies.registration", "cbr.strategies.photometric",
+                           "cbr.strategies.figures", "cbr.strategies.change"}
 
 
 def _lint(root: Path) -> subprocess.CompletedProcess:
@@ -45,8 +45,7 @@ def test_the_import_contracts_hold():
 
 def _lint_with(tmp_path: Path, module: str, line: str) -> subprocess.CompletedProcess:
     """lint-imports on a copy of the tree whose ``module`` (a path) ends with ``line``."""
-    for part in ("cbr", "strategies", "meta", "configs"):
-        shutil.copytree(REPO / part, tmp_path / part, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(REPO / "cbr", tmp_path / "cbr", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copy(REPO / "pyproject.toml", tmp_path)
     path = tmp_path / module
     path.write_text(path.read_text() + f"\n{line}  # noqa\n")
@@ -54,18 +53,18 @@ def _lint_with(tmp_path: Path, module: str, line: str) -> subprocess.CompletedPr
 
 
 def test_a_core_module_importing_a_strategy_breaks_the_contracts(tmp_path):
-    out = _lint_with(tmp_path, "cbr/fusion.py", "import strategies.fractal")
+    out = _lint_with(tmp_path, "cbr/fusion.py", "import cbr.strategies.fractal")
     assert out.returncode != 0 and "BROKEN" in out.stdout
-    assert "cbr.fusion -> strategies.fractal" in out.stdout
+    assert "cbr.fusion -> cbr.strategies.fractal" in out.stdout
 
 
 @pytest.mark.parametrize("module, line, contract, shown", [
-    ("strategies/change_flow.py", "from strategies.fractal import register_translation",
-     "The strategy plugins are independent of each other", "strategies.change_flow -> strategies.fractal"),
-    ("meta/signals.py", "from strategies.sift_matching import SiftMatchingStrategy",
-     "meta imports no strategy plugin", "meta.signals -> strategies.sift_matching"),
-    ("meta/learn.py", "from meta.selectors import LearnedSelector",
-     "No import cycles between the modules of meta, nor of strategies", "are allowed in meta."),
+    ("cbr/strategies/change_flow.py", "from cbr.strategies.fractal import register_translation",
+     "The strategy plugins are independent of each other", "cbr.strategies.change_flow -> cbr.strategies.fractal"),
+    ("cbr/meta/signals.py", "from cbr.strategies.sift_matching import SiftMatchingStrategy",
+     "meta imports no strategy plugin", "cbr.meta.signals -> cbr.strategies.sift_matching"),
+    ("cbr/meta/learn.py", "from cbr.meta.selectors import LearnedSelector",
+     "No import cycles in cbr, between or inside its packages", "allowed in cbr.meta."),
 ], ids=["plugin-imports-plugin", "meta-imports-plugin", "meta-cycle"])
 def test_a_plugin_or_meta_import_that_couples_them_breaks_its_contract(tmp_path, module, line,
                                                                          contract, shown):
@@ -99,7 +98,7 @@ def test_the_core_imports_no_plugin_package():
         for node in ast.walk(ast.parse(f.read_text())):
             mods = [a.name for a in node.names] if isinstance(node, ast.Import) else \
                 [node.module] if isinstance(node, ast.ImportFrom) and node.module else []
-            assert not [m for m in mods if m.split(".")[0] in ("strategies", "meta")], f
+            assert not [m for m in mods if m.split(".")[1:2] in (["strategies"], ["meta"])], f
 
 
 def _contract(name_start: str) -> dict:
@@ -116,9 +115,9 @@ def test_the_contracts_name_every_module_they_should():
     assert set(_contract("The core imports no plugin")["source_modules"]) == core
     doc = tomllib.loads((REPO / "pyproject.toml").read_text())
     targets = [v.split(":")[0] for group in doc["project"]["entry-points"].values() for v in group.values()]
-    plugins = {t for t in targets if t.startswith("strategies.")}
+    plugins = {t for t in targets if t.startswith("cbr.strategies.")}
     assert set(_contract("The strategy plugins are independent")["modules"]) == plugins
     assert set(_contract("meta imports no strategy plugin")["forbidden_modules"]) == plugins
-    modules = {f"strategies.{p.stem}" for p in (REPO / "strategies").glob("*.py") if p.stem != "__init__"}
-    modules |= {f"strategies.{p.parent.name}" for p in (REPO / "strategies").glob("*/__init__.py")}
+    modules = {f"cbr.strategies.{p.stem}" for p in (REPO / "cbr" / "strategies").glob("*.py") if p.stem != "__init__"}
+    modules |= {f"cbr.strategies.{p.parent.name}" for p in (REPO / "cbr" / "strategies").glob("*/__init__.py")}
     assert modules - plugins == SHARED_STRATEGY_MODULES

@@ -1,4 +1,4 @@
-"""The change-flow strategy (strategies/change_flow.py): it describes what changed, so a
+"""The change-flow strategy (cbr/strategies/change_flow.py): it describes what changed, so a
 transformation done on another object is closer than another transformation on the same one."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration
-from strategies.change import changed_region
-from strategies.change_flow import DESCRIPTOR, DIM, ChangeFlowStrategy
+from cbr.strategies.change import changed_region
+from cbr.strategies.change_flow import DESCRIPTOR, DIM, ChangeFlowStrategy
 
 
 def _table(seed: int) -> np.ndarray:

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
-from strategies.change import body_mask, changed_region, registered_states
-from strategies.change_graph import ChangeGraphStrategy
-from strategies.change_graph.graph import MAX_NODES, NODE, match
-from strategies.change_look import ChangeLookStrategy
+from cbr.strategies.change import body_mask, changed_region, registered_states
+from cbr.strategies.change_graph import ChangeGraphStrategy
+from cbr.strategies.change_graph.graph import MAX_NODES, NODE, match
+from cbr.strategies.change_look import ChangeLookStrategy
 
 TABLE = (150, 160, 165)
 ATTR = {n: i for i, n in enumerate(NODE)}

@@ -31,7 +31,7 @@ NAMES = sorted(available(STRATEGIES))
 FAST = {"fractal": {"levels": 3, "min_block": 20}, "sift-transformation": {"blur_levels": 3}}
 # what the battery finds and is not fixed yet: (strategy, check) -> why (an xfail, not strict).
 # Empty: fractal's thread_safe failure (its block search rounded as two BLAS threads do on any
-# thread but the first, strategies/fractal/search.py) is fixed.
+# thread but the first, cbr/strategies/fractal/search.py) is fixed.
 KNOWN: dict[tuple[str, str], str] = {}
 
 def test_the_battery_covers_built_ins_and_an_entry_point_plugin():

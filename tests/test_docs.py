@@ -29,7 +29,7 @@ def section(text: str, heading: str) -> str:
 
 
 def _strategies_docstring() -> str:
-    import strategies
+    import cbr.strategies as strategies
 
     return strategies.__doc__ or ""
 
@@ -38,7 +38,7 @@ def _strategies_docstring() -> str:
 LISTS = {
     "docs/architecture.md": lambda: (REPO / "docs" / "architecture.md").read_text(),
     "README.md (Documentation)": lambda: section((REPO / "README.md").read_text(), "## Documentation"),
-    "strategies/__init__.py (docstring)": _strategies_docstring,
+    "cbr/strategies/__init__.py (docstring)": _strategies_docstring,
     "docs/configuration.md (strategies)": lambda: section((REPO / "docs" / "configuration.md").read_text(),
                                                           "## `strategies`"),
 }

@@ -26,7 +26,7 @@ from cbr.files import (ALLOW_OUTSIDE, json_depth, load_json, read_file, read_jso
                        set_aside, sha256)
 from cbr.library import load_library, read_manifest, read_trajectory
 from cbr.novelty import Calibration
-from meta.model import LearnedSelector
+from cbr.meta.model import LearnedSelector
 from tests.conftest import write_library
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
-from strategies.fractal import (FractalStrategy, code_features, derive_block_sizes,
+from cbr.strategies.fractal import (FractalStrategy, code_features, derive_block_sizes,
                                 feature_subsets, search_level)
 
 
@@ -137,7 +137,7 @@ def test_search_level_matches_a_brute_force_search():
     rng = np.random.default_rng(7)
     src = rng.random((1, 24, 36)).astype(np.float32) * 255
     dst = rng.random((1, 24, 36)).astype(np.float32) * 255
-    from strategies.fractal.search import _grid_blocks, dihedral
+    from cbr.strategies.fractal.search import _grid_blocks, dihedral
     codes = search_level(src, dst, 6, range(8), tie_weight=0.0)
     sb, sp = _grid_blocks(src, 6)
     db, dp = _grid_blocks(dst, 6)
@@ -149,7 +149,7 @@ def test_search_level_matches_a_brute_force_search():
 
 
 def test_shake_estimate_ignores_the_moved_object():
-    from strategies.registration import dominant_shift, shake_shift
+    from cbr.strategies.registration import dominant_shift, shake_shift
 
     bg = texture(30, lo=90, hi=130).astype(np.float32)
     shaken = cv2.warpAffine(bg, np.float32([[1, 0, 1.4], [0, 1, -0.8]]), bg.shape[::-1],

@@ -242,8 +242,8 @@ def test_fuzzed_cache_files_never_crash_a_retrieval_nor_touch_feedback(edits):
 
 # -- selector model files ------------------------------------------------------------------------
 def _model() -> dict:
-    from meta.learn import fit_selector
-    from meta.selectors import learned_features
+    from cbr.meta.learn import fit_selector
+    from cbr.meta.selectors import learned_features
 
     names = ["test-histogram"]
     x = np.random.default_rng(0).normal(size=(20, len(learned_features(names))))
@@ -259,7 +259,7 @@ PATHS = st.lists(st.sampled_from(["payload", "models", "test-histogram", "coef",
 @FUZZ
 @given(st.lists(st.tuples(PATHS, VALUES), min_size=1, max_size=3), st.booleans())
 def test_fuzzed_model_files_load_with_finite_weights_or_refuse(edits, resign):
-    from meta.selectors import LearnedSelector
+    from cbr.meta.selectors import LearnedSelector
 
     doc = json.loads(json.dumps(SEED_MODEL))
     for path, value in edits:

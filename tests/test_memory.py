@@ -193,7 +193,7 @@ def test_retain_killed_midway_leaves_an_openable_memory(toy_library, tmp_path):
 
 def test_score_only_parameters_keep_the_cache():
     from cbr.registry import params_hash
-    from strategies.fractal import FractalStrategy
+    from cbr.strategies.fractal import FractalStrategy
 
     assert params_hash(FractalStrategy(alpha=0.5, combine_levels="max")) == params_hash(FractalStrategy())
     assert params_hash(FractalStrategy(levels=3)) != params_hash(FractalStrategy())

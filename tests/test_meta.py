@@ -10,9 +10,9 @@ import pytest
 
 from cbr import CaseMemory, Config, Demonstration
 from cbr.case import VCBRError
-from meta.learn import OutcomeTable, best_two, fit_selector
-from meta.selectors import LearnedSelector, RulesSelector, validate_selector_spec
-from meta.signals import SIGNALS, SignalExtractor
+from cbr.meta.learn import OutcomeTable, best_two, fit_selector
+from cbr.meta.selectors import LearnedSelector, RulesSelector, validate_selector_spec
+from cbr.meta.signals import SIGNALS, SignalExtractor
 from tests.conftest import TOY_CONFIG, scene
 
 STRATS = ["fractal", "sift-matching", "sift-transformation"]
@@ -136,7 +136,7 @@ def test_best_two_and_nested_outcomes_never_see_the_target():
 
 
 def _model():
-    from meta.selectors import learned_features
+    from cbr.meta.selectors import learned_features
 
     rng = np.random.default_rng(1)
     x = rng.random((40, len(learned_features(STRATS))))
@@ -176,7 +176,7 @@ def test_corrupted_model_files_are_rejected(tmp_path):
 
 
 def test_revise_feedback_becomes_training_data(toy_library):
-    from meta.evaluation import fit_from_library
+    from cbr.meta.evaluation import fit_from_library
 
     # the selector decides what a feedback record keeps for training: its signals
     memory = CaseMemory.open(toy_library, config=Config.from_dict(
@@ -202,7 +202,7 @@ def test_selector_weights_reach_retrieval(toy_library, tmp_path):
 
 
 def test_ranking_signals_and_their_nested_recomputation():
-    from meta.ranking import RankingTable, ranking_signals
+    from cbr.meta.ranking import RankingTable, ranking_signals
 
     labels = np.array(["a", "a", "b", "b", "a", "b", "a", "b"], dtype=object)
     scores = np.array([0.0, 9.0, 8.0, 1.0, 7.0, 2.0, 6.0, 3.0])
@@ -222,7 +222,7 @@ def test_ranking_signals_and_their_nested_recomputation():
 
 def test_signals_reuse_the_cached_sift_features_with_identical_results(tmp_path):
     from cbr.datasets.tabletop import generate_library
-    from meta.signals import _extractor_for, signal_matrix
+    from cbr.meta.signals import _extractor_for, signal_matrix
 
     lib = generate_library(tmp_path / "lib", participants=1, orientations=1, skills=["pouring"],
                            show_progress=False)
@@ -237,7 +237,7 @@ def test_signals_reuse_the_cached_sift_features_with_identical_results(tmp_path)
 
 def test_nested_selector_with_too_few_training_targets_weights_equally(toy_library, caplog):
     from cbr.evaluation import Protocol, evaluate, score_matrices
-    from meta.evaluation import selector_weights_fn
+    from cbr.meta.evaluation import selector_weights_fn
 
     config = Config.from_dict({"strategies": {"test-histogram": {}}})
     memory = CaseMemory.open(toy_library, config=config)

@@ -65,8 +65,8 @@ def test_out_of_range_values_name_parameter_value_and_range(name, params, messag
 
 
 def test_the_range_holds_for_plugins_built_in_python_too():
-    from strategies.fractal import FractalStrategy
-    from strategies.reuse import SiftSimilarityReuse
+    from cbr.strategies.fractal import FractalStrategy
+    from cbr.strategies.reuse import SiftSimilarityReuse
 
     with pytest.raises(ConfigError, match="FractalStrategy: parameter 'levels' = 0"):
         FractalStrategy(levels=0)

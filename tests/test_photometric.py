@@ -1,5 +1,5 @@
-"""Camera-robust preprocessing (strategies/photometric.py), the strategies' parameters that use
-it, and the selector's camera signals (meta/signals.py)."""
+"""Camera-robust preprocessing (cbr/strategies/photometric.py), the strategies' parameters that use
+it, and the selector's camera signals (cbr/meta/signals.py)."""
 
 from __future__ import annotations
 
@@ -12,11 +12,11 @@ import pytest
 from cbr.case import Demonstration
 from cbr.errors import ConfigError
 from cbr.evaluation.camera import Camera, defocus, exposure
-from meta.selectors import LearnedSelector
-from meta.signals import SIGNALS, SignalExtractor
-from strategies.fractal import FractalStrategy
-from strategies.photometric import normalise, prefilter
-from strategies.sift_matching import SiftMatchingStrategy
+from cbr.meta.selectors import LearnedSelector
+from cbr.meta.signals import SIGNALS, SignalExtractor
+from cbr.strategies.fractal import FractalStrategy
+from cbr.strategies.photometric import normalise, prefilter
+from cbr.strategies.sift_matching import SiftMatchingStrategy
 from tests.imaging import block_scene, laplacian_variance
 
 

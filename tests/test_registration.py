@@ -1,4 +1,4 @@
-"""Bringing S_f into S_i's camera (strategies/registration.py) and change-flow's use of it: a
+"""Bringing S_f into S_i's camera (cbr/strategies/registration.py) and change-flow's use of it: a
 camera's exposure and bump between the two states are undone, a moved object is not mistaken
 for the camera, and a residual misregistration of a pixel is not a change."""
 
@@ -8,9 +8,9 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration
-from strategies.change import blurred_difference, changed_region, tolerant_difference
-from strategies.change_flow import DESCRIPTOR, ChangeFlowStrategy
-from strategies.registration import (camera_motion, direct_similarity, flow_similarity, match_colour,
+from cbr.strategies.change import blurred_difference, changed_region, tolerant_difference
+from cbr.strategies.change_flow import DESCRIPTOR, ChangeFlowStrategy
+from cbr.strategies.registration import (camera_motion, direct_similarity, flow_similarity, match_colour,
                                      register_direct, register_similarity)
 
 
@@ -107,7 +107,7 @@ def test_an_object_s_own_motion_is_not_taken_for_the_camera():
 def test_change_flow_keeps_the_registration_that_leaves_less_changed(monkeypatch):
     """When the similarity fit is worse than the shake estimate (here: forced 6 px off), the
     registration that explains more of the scene as unchanged is kept."""
-    import strategies.change as change
+    import cbr.strategies.change as change
 
     a = _texture(7)
     b = np.roll(a, 2, axis=1)

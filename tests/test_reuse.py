@@ -14,7 +14,7 @@ import pytest
 from cbr import CaseMemory, Config, Demonstration
 from cbr.case import Case
 from cbr.memory import Candidate, Retrieval
-from strategies.reuse import SiftSimilarityReuse, within
+from cbr.strategies.reuse import SiftSimilarityReuse, within
 from tests.conftest import TOY_CONFIG
 
 CONFIG = Config.from_dict({**TOY_CONFIG, "reuse": {"method": "sift-similarity"}})
@@ -44,7 +44,7 @@ def test_untrusted_transforms_are_refused_with_the_reason(monkeypatch, matrix, r
 
     def fake(src, dst, **kw):
         return matrix, np.ones((len(src), 1), np.uint8)
-    monkeypatch.setattr("strategies.reuse.cv2.estimateAffinePartial2D", fake)
+    monkeypatch.setattr("cbr.strategies.reuse.cv2.estimateAffinePartial2D", fake)
     out = SiftSimilarityReuse().reuse(case, Demonstration(base, base))
     assert not out.estimated and reason in out.reason
     np.testing.assert_array_equal(out.transform, np.eye(2, 3))

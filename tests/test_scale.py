@@ -11,9 +11,9 @@ from cbr import CaseMemory, Config
 from cbr.errors import ConfigError
 from cbr.segments import StrategyIndex
 from cbr.datasets.tabletop import generate_library
-from strategies.fractal import (FractalStrategy, build_index, dense_sums, feature_ids, intersections,
+from cbr.strategies.fractal import (FractalStrategy, build_index, dense_sums, feature_ids, intersections,
                                 sampled)
-from strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
+from cbr.strategies.sift_matching import DescriptorFile, SiftMatchingStrategy, have_faiss
 
 
 def _features(rng, n_cases):

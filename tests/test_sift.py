@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from cbr.case import Demonstration
-from strategies.sift import SiftFeatures, match_pair, match_segments
-from strategies.sift_matching import SiftMatchingStrategy
-from strategies.sift_transformation import SiftTransformationStrategy
+from cbr.strategies.sift import SiftFeatures, match_pair, match_segments
+from cbr.strategies.sift_matching import SiftMatchingStrategy
+from cbr.strategies.sift_transformation import SiftTransformationStrategy
 
 
 def blobs(seed: int, shape=(360, 600)) -> np.ndarray:
@@ -153,7 +153,7 @@ def test_retrieval_carries_the_diagnostics():
 def test_segment_matches_equal_a_float64_brute_force(chunk, monkeypatch):
     """The one-product distances are exact for uint8 descriptors, extreme values included, in
     one chunk or in many (2000 entries: a segment or two a chunk)."""
-    import strategies.sift as sift
+    import cbr.strategies.sift as sift
 
     monkeypatch.setattr(sift, "_CHUNK", chunk)
     rng = np.random.default_rng(3)

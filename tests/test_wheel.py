@@ -48,7 +48,7 @@ def test_the_installed_wheel_generates_evaluates_and_opens_from_elsewhere(tmp_pa
             "print(len(m.cases), m.config.source, sorted(m.strategies), type(m.selector).__name__)"
             % str(lib))
     out = _run([str(bin_ / "python"), "-c", code], elsewhere).stdout.split()
-    assert out[0] == "12" and "site-packages/configs/default.yaml" in out[1]
+    assert out[0] == "12" and "site-packages/cbr/configs/default.yaml" in out[1]
     assert out[-1] == "BoundSelector"         # the shipped selector model was found and loaded
     site = next((tmp_path / "venv" / "lib").glob("python*/site-packages"))
     assert not list(site.glob("*.pth")) or REPO.as_posix() not in "".join(

@@ -25,13 +25,13 @@ def _add_meta(sub) -> None:
 
 
 def cmd_meta(args: argparse.Namespace) -> int:
-    from meta.selectors import LearnedSelector
+    from cbr.meta.selectors import LearnedSelector
 
     if args.meta_command == "show":
         print(LearnedSelector.load(args.model).describe())
         return 0
     from cbr.evaluation import Protocol
-    from meta.evaluation import fit_from_library
+    from cbr.meta.evaluation import fit_from_library
 
     Protocol.load(args.protocol or "loo")             # a bad protocol or output: before any work
     if not Path(args.output).resolve().parent.is_dir():

@@ -1,4 +1,4 @@
-"""How well each camera fit of strategies/registration.py recovers the camera between S_i and S_f
+"""How well each camera fit of cbr/strategies/registration.py recovers the camera between S_i and S_f
 (docs/camera.md, "Registration beyond translation"): every demonstration of the given groups is
 seen through the camera model (cbr/evaluation/camera.py, `pose` and the other default kinds),
 whose true poses give the true transform between the two states; each fit is run as change-flow
@@ -20,8 +20,8 @@ import yaml
 
 from cbr.case import to_grey, to_working_size
 from cbr.evaluation.camera import Camera
-from strategies.fractal import register_translation
-from strategies.registration import apply_lines, colour_lines, direct_similarity, flow_similarity
+from cbr.strategies.fractal import register_translation
+from cbr.strategies.registration import apply_lines, colour_lines, direct_similarity, flow_similarity
 
 FITS = {"flow": flow_similarity, "direct": direct_similarity}
 

@@ -21,18 +21,18 @@ One module per job:
 - ``strategy``: ``FractalStrategy``, its parameters, encoding, similarity and explanation.
 
 The camera registration of S_f onto S_i is shared with other strategies
-(strategies/registration.py). See docs/fractal.md for each choice where the paper is silent.
+(cbr/strategies/registration.py). See docs/fractal.md for each choice where the paper is silent.
 """
 
-from strategies.fractal.features import FIELDS, code_features, feature_subsets
-from strategies.fractal.index import (CANDIDATE_CASES, IGNORED, FractalIndex, HashTable,
+from cbr.strategies.fractal.features import FIELDS, code_features, feature_subsets
+from cbr.strategies.fractal.index import (CANDIDATE_CASES, IGNORED, FractalIndex, HashTable,
                                       build_index, sampled)
-from strategies.fractal.query import (TargetFeatures, dense_sums, feature_ids, frequent_part,
+from cbr.strategies.fractal.query import (TargetFeatures, dense_sums, feature_ids, frequent_part,
                                       intersections, rare_part, target_features)
-from strategies.fractal.search import (INVERSE, TRANSFORM_NAMES, TRANSFORM_SETS, derive_block_sizes,
+from cbr.strategies.fractal.search import (INVERSE, TRANSFORM_NAMES, TRANSFORM_SETS, derive_block_sizes,
                                        dihedral, one_blas_thread, search_level)
-from strategies.fractal.strategy import FractalStrategy
-from strategies.registration import register_translation   # where it was before the package
+from cbr.strategies.fractal.strategy import FractalStrategy
+from cbr.strategies.registration import register_translation   # where it was before the package
 
 __all__ = ["CANDIDATE_CASES", "FIELDS", "IGNORED", "INVERSE", "TRANSFORM_NAMES", "TRANSFORM_SETS",
            "FractalIndex", "FractalStrategy", "HashTable", "TargetFeatures", "build_index",

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from strategies.fractal.index import IGNORED, FractalIndex, sampled
+from cbr.strategies.fractal.index import IGNORED, FractalIndex, sampled
 
 def dense_sums(dense: np.ndarray, rows: np.ndarray, counts: np.ndarray, step: int = 32,
                cases: np.ndarray | None = None) -> np.ndarray:

@@ -3,7 +3,7 @@
 The appearance strategies compare whole pictures, so a library whose scenes hold other things
 in other places (distractors, another table) drowns the skill in them; change-graph describes
 how a scene changed and deliberately not what changed. This strategy is the other half: the
-colours and the outline of *the changed region* (strategies/change.py: S_f brought into S_i's
+colours and the outline of *the changed region* (cbr/strategies/change.py: S_f brought into S_i's
 camera, the pixels that changed, the demonstrator's body left out), so the same task done by
 another participant in another scene finds its like. Per demonstration, at the working size:
 
@@ -31,8 +31,8 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.change import body_mask, changed_region, pack_mask, registered_states, to_lab, unpack_mask
-from strategies.figures import as_bgr, banner, side_by_side
+from cbr.strategies.change import body_mask, changed_region, pack_mask, registered_states, to_lab, unpack_mask
+from cbr.strategies.figures import as_bgr, banner, side_by_side
 
 OUTLINE = 5
 def _histogram(lab: np.ndarray, mask: np.ndarray, bins: int, bins_ab: int) -> np.ndarray:

@@ -19,9 +19,9 @@ import numpy as np
 
 from cbr.errors import ConfigError
 from cbr.files import load_json, read_file
-from meta.ranking import ranking_names
-from meta.rules import output_weights
-from meta.signals import SIGNALS
+from cbr.meta.ranking import ranking_names
+from cbr.meta.rules import output_weights
+from cbr.meta.signals import SIGNALS
 
 MODEL_FORMAT = "visual-cbr/learned-selector"
 MAX_MODEL_BYTES = 1 << 22

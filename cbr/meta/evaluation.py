@@ -9,11 +9,11 @@ import numpy as np
 
 from cbr.errors import InputError
 from cbr.evaluation import Protocol, score_matrices
-from meta.learn import MIN_TRAINING, OutcomeTable, fit_selector
-from meta.model import learned_features
-from meta.ranking import ranking_signals
-from meta.rules import RulesSelector
-from meta.signals import SIGNALS, signal_matrix
+from cbr.meta.learn import MIN_TRAINING, OutcomeTable, fit_selector
+from cbr.meta.model import learned_features
+from cbr.meta.ranking import ranking_signals
+from cbr.meta.rules import RulesSelector
+from cbr.meta.signals import SIGNALS, signal_matrix
 
 log = logging.getLogger(__name__)
 

@@ -32,9 +32,9 @@ import numpy as np
 
 from cbr.case import to_grey, to_working_size
 from cbr.registry import choice, ranged
-from strategies.photometric import NORMALISE
-from strategies.photometric import normalise as normalise_image
-from strategies.photometric import prefilter as prefilter_image
+from cbr.strategies.photometric import NORMALISE
+from cbr.strategies.photometric import normalise as normalise_image
+from cbr.strategies.photometric import prefilter as prefilter_image
 
 MODES = ("paper", "ratio", "verified")
 #: OpenCV's SIFT defaults (``cv2.SIFT_create``): the SIFT strategies' parameter defaults, and the
@@ -66,7 +66,7 @@ def extract(sift: cv2.SIFT, img: np.ndarray, working_size: Sequence[int] | None,
     """SIFT keypoints and descriptors of an image brought to ``working_size`` (w, h; None: its
     own size), grey.
 
-    ``normalise`` and ``prefilter`` (strategies/photometric.py) then normalise its intensities
+    ``normalise`` and ``prefilter`` (cbr/strategies/photometric.py) then normalise its intensities
     and blur it by a Gaussian of that sigma; ``blur`` > 1 then applies a normalised box filter of
     that kernel size (cv2.blur).
     """
@@ -128,7 +128,7 @@ class SiftParamsMixin:
     ratio: float = ranged(0.8, 0.01, 1.0)
     ransac_threshold: float = ranged(8.0, 0.1, 1000.0)
     min_verify: int = ranged(4, 2, 1000)
-    #: camera robustness (strategies/photometric.py, docs/camera.md): intensity normalisation and
+    #: camera robustness (cbr/strategies/photometric.py, docs/camera.md): intensity normalisation and
     #: a Gaussian pre-filter (sigma px at the working size) before SIFT, library and target alike
     normalise: str = choice("none", NORMALISE)
     prefilter: float = ranged(0.0, 0.0, 8.0)

@@ -1,5 +1,5 @@
 """The change-graph Strategy: encode a demonstration as the graph of its change
-(strategies/change_graph/graph.py), compare graphs by their exact node assignment."""
+(cbr/strategies/change_graph/graph.py), compare graphs by their exact node assignment."""
 
 from __future__ import annotations
 
@@ -12,10 +12,10 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.change import body_mask, changed_region, pack_mask, registered_states, unpack_mask
-from strategies.change_graph.graph import MAX_NODES, NODE, D, build, match
-from strategies.change_graph.parse import occupied
-from strategies.figures import as_bgr, banner, side_by_side, text
+from cbr.strategies.change import body_mask, changed_region, pack_mask, registered_states, unpack_mask
+from cbr.strategies.change_graph.graph import MAX_NODES, NODE, D, build, match
+from cbr.strategies.change_graph.parse import occupied
+from cbr.strategies.figures import as_bgr, banner, side_by_side, text
 
 #: which weight each node attribute is compared under
 GROUPS = {"departure": "how", "arrival": "how", "recolour": "how", "extent": "extent",

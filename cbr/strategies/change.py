@@ -17,7 +17,7 @@ import cv2
 import numpy as np
 
 from cbr.case import Demonstration, to_grey, to_working_size
-from strategies.registration import (apply_lines, colour_lines, match_colour, register_direct,
+from cbr.strategies.registration import (apply_lines, colour_lines, match_colour, register_direct,
                                      register_similarity, register_translation)
 
 

@@ -13,8 +13,8 @@ from typing import Any, Mapping, Sequence
 
 from cbr.config import finite_number
 from cbr.errors import ConfigError
-from meta.ranking import ranking_names
-from meta.signals import SIGNALS
+from cbr.meta.ranking import ranking_names
+from cbr.meta.signals import SIGNALS
 
 
 def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], source: str) -> None:

@@ -1,7 +1,7 @@
 """The reuse step: a retrieved case's action model brought into the target's frame.
 
 ``sift-similarity`` estimates the 2-D similarity transform (rotation, uniform scale, translation)
-from the case's initial image to the target's with the shared SIFT layer (strategies/sift.py:
+from the case's initial image to the target's with the shared SIFT layer (cbr/strategies/sift.py:
 the same extraction and Lowe ratio test as the strategies, at the images' own resolution up to
 ``max_side`` px, since trajectories are in their pixel frame) and RANSAC
 (``cv2.estimateAffinePartial2D``), and applies it to the trajectory's x, y columns (the first
@@ -24,7 +24,7 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Reuse
 from cbr.registry import check_params, ranged
-from strategies.sift import (CONTRAST_THRESHOLD, EDGE_THRESHOLD, N_OCTAVE_LAYERS, SIGMA, extract,
+from cbr.strategies.sift import (CONTRAST_THRESHOLD, EDGE_THRESHOLD, N_OCTAVE_LAYERS, SIGMA, extract,
                              make_sift, match_pair)
 
 IDENTITY = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])

@@ -2,7 +2,7 @@
 ratio-model similarity over the index, with the explanation figure.
 
 Encoding: the prepared (working-size, grey or BGR, normalised) S_f is registered onto S_i
-(``register``: strategies/registration.py), each level's codes found (strategies.fractal.search)
+(``register``: cbr/strategies/registration.py), each level's codes found (strategies.fractal.search)
 and hashed into features (strategies.fractal.features). Similarity: per level,
 f(X & Y) / (f(X & Y) + alpha f(X - Y) + beta f(Y - X)) against every case at once
 (strategies.fractal.index and .query), summed (or max) over levels. docs/fractal.md.
@@ -20,14 +20,14 @@ import numpy as np
 from cbr.case import Case, Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.figures import as_bgr, draw_arrows, side_by_side
-from strategies.fractal.features import code_features, feature_subsets
-from strategies.fractal.index import CANDIDATE_CASES, FractalIndex, HashTable, build_index, sampled
-from strategies.fractal.query import TargetFeatures, frequent_part, rare_part, target_features
-from strategies.fractal.search import TRANSFORM_SETS, derive_block_sizes, search_level
-from strategies.photometric import NORMALISE
-from strategies.photometric import normalise as normalise_image
-from strategies.registration import register_translation
+from cbr.strategies.figures import as_bgr, draw_arrows, side_by_side
+from cbr.strategies.fractal.features import code_features, feature_subsets
+from cbr.strategies.fractal.index import CANDIDATE_CASES, FractalIndex, HashTable, build_index, sampled
+from cbr.strategies.fractal.query import TargetFeatures, frequent_part, rare_part, target_features
+from cbr.strategies.fractal.search import TRANSFORM_SETS, derive_block_sizes, search_level
+from cbr.strategies.photometric import NORMALISE
+from cbr.strategies.photometric import normalise as normalise_image
+from cbr.strategies.registration import register_translation
 
 
 @dataclass
@@ -73,7 +73,7 @@ class FractalStrategy(StrategyBase):
     shortlist_levels: int = ranged(4, 0, 12)
     register: str = choice("none", ("none", "shake", "dominant"))
     max_shake: float = ranged(2.0, 0.0, 32.0)
-    #: camera robustness (strategies/photometric.py, docs/camera.md): each image's intensities
+    #: camera robustness (cbr/strategies/photometric.py, docs/camera.md): each image's intensities
     #: normalised (per channel) before blocks and colour shifts are coded
     normalise: str = choice("none", NORMALISE)
 

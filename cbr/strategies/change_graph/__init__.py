@@ -10,6 +10,6 @@ matching (docs/change-graph.md).
 - ``strategy``: the Strategy (encode, prepare, similarity, diagnose, explain).
 """
 
-from strategies.change_graph.strategy import ChangeGraphStrategy
+from cbr.strategies.change_graph.strategy import ChangeGraphStrategy
 
 __all__ = ["ChangeGraphStrategy"]

@@ -26,10 +26,10 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from cbr.protocols import SignalSource
-from meta.model import LearnedSelector, learned_features, load_learned, logit
-from meta.ranking import ranking_signals
-from meta.rules import Rule, RulesSelector, output_weights, validate_selector_spec
-from meta.signals import signals_of
+from cbr.meta.model import LearnedSelector, learned_features, load_learned, logit
+from cbr.meta.ranking import ranking_signals
+from cbr.meta.rules import Rule, RulesSelector, output_weights, validate_selector_spec
+from cbr.meta.signals import signals_of
 
 __all__ = ["BoundSelector", "Factory", "LEARNED", "LearnedSelector", "RULES", "Rule", "RulesSelector",
            "learned_features", "load_learned", "logit", "output_weights", "validate_selector_spec"]
@@ -58,7 +58,7 @@ class BoundSelector:
         return self.inner.weights_from_signals(signals), signals
 
     def evaluation_weights(self, memory, matrices: Mapping[str, np.ndarray], names: Sequence[str]):
-        from meta.evaluation import selector_weights_fn
+        from cbr.meta.evaluation import selector_weights_fn
 
         return selector_weights_fn(memory, dict(matrices), names, self.spec)
 

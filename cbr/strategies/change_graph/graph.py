@@ -36,8 +36,8 @@ import math
 import cv2
 import numpy as np
 
-from strategies.change import LAB_WEIGHTS, palette, to_lab
-from strategies.change_graph.parse import kinds, rotation_gain, to_grey, unseen_share
+from cbr.strategies.change import LAB_WEIGHTS, palette, to_lab
+from cbr.strategies.change_graph.parse import kinds, rotation_gain, to_grey, unseen_share
 
 NODE = ("departure", "arrival", "recolour", "extent", "grow", "reveal", "hide", "static", "turn",
         "moved_out", "moved_in", "distance")

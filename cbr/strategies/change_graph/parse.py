@@ -21,7 +21,7 @@ import cv2
 import numpy as np
 
 from cbr.case import to_grey as _luminance
-from strategies.change import far_from
+from cbr.strategies.change import far_from
 
 
 def to_grey(img: np.ndarray) -> np.ndarray:

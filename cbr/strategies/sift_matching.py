@@ -2,7 +2,7 @@
 
 The score of a case is |(U_i & C_i) | (U_f & C_f)|: the target's initial-state features matched
 in the case's initial image plus its final-state features matched in the case's final image,
-under the matcher mode of strategies/sift.py. ``score: normalised`` divides that count by
+under the matcher mode of cbr/strategies/sift.py. ``score: normalised`` divides that count by
 sqrt(|U| |C|) (U, C all features of target and case), since a raw count favours busy images.
 
 Exact scoring compares the target's descriptors with every case's: linear in the library. With
@@ -29,8 +29,8 @@ from cbr.case import Case, Demonstration
 from cbr.errors import ConfigError
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.figures import as_bgr, draw_matches
-from strategies.sift import (STATES, SiftFeatures, SiftParamsMixin, match_segments, state_features,
+from cbr.strategies.figures import as_bgr, draw_matches
+from cbr.strategies.sift import (STATES, SiftFeatures, SiftParamsMixin, match_segments, state_features,
                              verify)
 
 log = logging.getLogger(__name__)

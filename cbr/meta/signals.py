@@ -13,7 +13,7 @@
 | `sharpness` | log(1 + variance of the Laplacian), mean of S_i and S_f | defocus, blur (docs/camera.md) |
 | `brightness` | mean grey level / 255, mean of S_i and S_f | under- or over-exposure |
 | `clipping` | share of pixels at 0-2 or 253-255 grey levels, mean of S_i and S_f | clipped exposure |
-| `pose_change` | the camera's rotation (degrees) plus 100 x abs(log scale) between S_i and S_f (strategies/registration.py; 0 without a reliable fit) | the camera bumped between the states |
+| `pose_change` | the camera's rotation (degrees) plus 100 x abs(log scale) between S_i and S_f (cbr/strategies/registration.py; 0 without a reliable fit) | the camera bumped between the states |
 | `exposure_change` | abs(log ratio) of the two states' mean grey levels plus that of their standard deviations | the exposure changed between the states |
 """
 
@@ -27,8 +27,8 @@ import numpy as np
 
 from cbr.case import Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Layout, Representation, SignalSource
-from strategies.registration import camera_motion, flow_similarity, register_translation
-from strategies.sift import (SiftSettings, extract, match_pair, nearest_collapse, state_features,
+from cbr.strategies.registration import camera_motion, flow_similarity, register_translation
+from cbr.strategies.sift import (SiftSettings, extract, match_pair, nearest_collapse, state_features,
                              stored_state_settings, verify)
 
 SIGNALS = ("features_initial", "features_final", "ratio_share", "collapse", "inlier_share",
@@ -74,7 +74,7 @@ class SignalExtractor:
         if self.feature_source is not None:
             fi, ff = self.feature_source(demonstration)
         else:
-            sift = self.sift_settings().sift()         # OpenCV's defaults (strategies/sift.py)
+            sift = self.sift_settings().sift()         # OpenCV's defaults (cbr/strategies/sift.py)
             fi = extract(sift, demonstration.initial.image, size)
             ff = extract(sift, demonstration.final.image, size)
         qi, bj = match_pair(fi, ff, "ratio", self.ratio, 8.0, 4)
@@ -134,7 +134,7 @@ class SignalExtractor:
 
 def _extractor_for(source: SignalSource, extractor: SignalExtractor | None) -> SignalExtractor:
     """The signal extractor, fed the SIFT features a configured strategy already cached when it
-    stores them with the extractor's settings (strategies/sift.py: same features, extracted
+    stores them with the extractor's settings (cbr/strategies/sift.py: same features, extracted
     once)."""
     extractor = extractor or SignalExtractor()
     wanted = extractor.sift_settings()

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from cbr.errors import ConfigError
-from meta.ranking import RankingTable
-from meta.model import LearnedSelector, learned_features, logit
+from cbr.meta.ranking import RankingTable
+from cbr.meta.model import LearnedSelector, learned_features, logit
 
 
 MIN_TRAINING = 4   # outcomes a selector is fitted on, at least

@@ -4,7 +4,7 @@ The paper's three strategies compare appearance (fractal codes, SIFT descriptors
 displacements tied to appearance. This one describes the transformation alone, so two
 demonstrations of one skill with different objects can look alike. Per demonstration:
 
-1. S_f is brought into S_i's camera (strategies/registration.py): with ``colour: match`` its
+1. S_f is brought into S_i's camera (cbr/strategies/registration.py): with ``colour: match`` its
    colours are fitted onto S_i's per channel (another exposure or white balance); it is shifted
    back by the camera shake (phase correlation, as the fractal strategy does), or with
    ``register: similarity`` warped by the camera's rotation, scale and shift estimated from
@@ -45,8 +45,8 @@ import numpy as np
 from cbr.case import Case, Demonstration, to_grey
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.change import changed_pixels, changed_region, registered_states
-from strategies.figures import as_bgr, banner, draw_arrows, side_by_side
+from cbr.strategies.change import changed_pixels, changed_region, registered_states
+from cbr.strategies.figures import as_bgr, banner, draw_arrows, side_by_side
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (

@@ -1,7 +1,7 @@
 """SIFT feature transformation (paper section 4.3): compare how features move from S_i to S_f.
 
 Each demonstration's S_i features are matched to its own S_f features (the matcher of
-strategies/sift.py); a match is a transformation <<sx, sy>, theta, l>: start position, angle
+cbr/strategies/sift.py); a match is a transformation <<sx, sy>, theta, l>: start position, angle
 and length of the displacement. Two transformations differ by
 
     diff = w_loc * |start_u - start_c| + w_ang * angle(theta_u, theta_c) + w_len * |l_u - l_c|
@@ -27,8 +27,8 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
-from strategies.sift import SiftParamsMixin, nearest_collapse
+from cbr.strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
+from cbr.strategies.sift import SiftParamsMixin, nearest_collapse
 
 _CHUNK = 1 << 22
 
