@@ -51,7 +51,7 @@ def test_retrieve_retain_encode_info(toy_library, tmp_path):
     assert out.returncode == 0, out.stderr
     out = vcbr("retrieve", toy_library, "--initial", si, "--final", sf, "-k", "2", "--config", cfg, "--json")
     assert out.returncode == 0, out.stderr
-    doc = json.loads(out.stdout)
+    doc = json.loads(out.stdout)["results"][0]
     assert [c["label"] for c in doc["candidates"]] == ["dark", "dark"]
     out = vcbr("retain", toy_library, "--initial", si, "--final", sf, "--label", "dark",
                "--id", "dark/cli", "--config", cfg)
@@ -96,7 +96,7 @@ def test_evaluate_camera_flag_gives_one_protocol_per_value(toy_library, tmp_path
     out = vcbr("evaluate", toy_library, "--config", cfg, "--protocol", "loo", "--camera", "clean",
                "all", "defocus+pose", "--camera-seed", "3", "--json", tmp_path / "r.json")
     assert out.returncode == 0, out.stderr
-    doc = json.loads((tmp_path / "r.json").read_text())
+    doc = json.loads((tmp_path / "r.json").read_text())["results"]
     assert [r["protocol"]["name"] for r in doc] == ["loo", "loo+camera:all", "loo+camera:defocus+pose"]
     assert "camera" not in doc[0]["protocol"]
     assert doc[2]["protocol"]["camera"] == {"kinds": ["defocus", "pose"], "strength": 1.0, "seed": 3,

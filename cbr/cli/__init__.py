@@ -37,9 +37,20 @@ COMMANDS = {"init": library, "import": library, "validate": library,
 
 INTERNAL_ERROR = 70  # EX_SOFTWARE
 
+#: ``vcbr --help``'s epilog: the exit statuses (docs/cli.md has them with examples)
+EXIT_STATUSES = """exit status:
+  0    done
+  1    done, and it found a problem it reports: a missed target (bench --check), a damaged
+       cache (cache verify), bad entries left out (import)
+  2    bad input: a usage error, or a library, image, config or argument that cannot be used
+       (one line on stderr; nothing changed)
+  70   internal error, a bug: one line on stderr (-vv prints the traceback); please report it
+  130  interrupted (Ctrl-C)"""
+
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="vcbr", description="Visual case-based reasoning over skill demonstrations.")
+    parser = Parser(prog="vcbr", description="Visual case-based reasoning over skill demonstrations.",
+                    epilog=EXIT_STATUSES, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"vcbr (visual-cbr) {__version__}")
     parser.add_argument("-v", "--verbose", action="count", default=0, help="more diagnostics (-vv: debug)")
     parser.add_argument("-q", "--quiet", action="store_true", help="errors only")

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from cbr.cli.common import add_config_arg, open_memory
+from cbr.cli.retrieval import json_document
 
 
 def _add_evaluate(sub) -> None:
@@ -21,8 +22,9 @@ def _add_evaluate(sub) -> None:
     p.add_argument("--label-field", help="field that counts as correct (builds a protocol)")
     p.add_argument("--same", action="extend", nargs="+", default=[], help="fields a candidate must share")
     p.add_argument("--differ", action="extend", nargs="+", default=[], help="fields a candidate must differ on")
-    p.add_argument("--json", dest="json_out", help="write results as JSON (a list, one item per "
-                   "protocol) to this file")
+    p.add_argument("--json", dest="json_out", metavar="FILE", help="write the results as JSON to "
+                   'this file (- : to stdout, instead of the tables): {"provenance", "config", '
+                   '"results": [one item per protocol]} (docs/cli.md)')
     p.add_argument("--markdown", action="store_true", help="print the tables as Markdown")
     p.add_argument("--table", action="extend", nargs="+", metavar="TABLE",
                    help="which tables to print: top1, top3, paper, agreement, cost, chance (default: "
@@ -62,10 +64,17 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
                                  camera_strength=args.camera_strength, camera_seed=args.camera_seed)
     others = {Path(c).stem: CaseMemory.open(args.library, config=c) for c in args.compare}
     results = run_suite(memory, protocols, names, ensemble=not args.no_ensemble, compare=others)
-    print(format_table(results, markdown=args.markdown, tables=tables))
     if args.json_out:
-        Path(args.json_out).write_text(json.dumps([r.to_dict() for r in results], indent=1))
-        print(f"wrote {args.json_out}", file=sys.stderr)
+        doc = json.dumps(json_document(memory.config, args.config, [r.to_dict() for r in results]),
+                         indent=1)
+        if args.json_out == "-":
+            print(doc)
+        else:
+            print(format_table(results, markdown=args.markdown, tables=tables))
+            Path(args.json_out).write_text(doc)
+            print(f"wrote {args.json_out}", file=sys.stderr)
+    else:
+        print(format_table(results, markdown=args.markdown, tables=tables))
     if args.report:
         from cbr.visualisation.report import write_report
 

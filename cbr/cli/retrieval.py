@@ -1,5 +1,6 @@
 """``vcbr retrieve`` and ``vcbr explain``: the cases most similar to a demonstration, as a table
-or JSON, and figures of why a case was retrieved."""
+or JSON, and figures of why a case was retrieved. ``json_document`` is the one shape of the
+command line's JSON outputs (``retrieve --json``, ``evaluate --json``)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,8 @@ def _add_retrieve(sub) -> None:
     p.add_argument("-k", type=int, default=1, help="how many cases (default 1)")
     p.add_argument("--strategy", help="rank by this configured strategy alone")
     add_config_arg(p)
-    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table: "
+                   '{"provenance", "config", "results": [the retrieval]} (docs/cli.md)')
     p.set_defaults(handler=cmd_retrieve)
 
 
@@ -29,7 +31,7 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
     for note in retrieval.diagnostics:
         print(f"note: {note}", file=sys.stderr)
     if args.json:
-        print(json.dumps(retrieval.to_dict(), indent=2))
+        print(json.dumps(json_document(memory.config, args.config, [retrieval.to_dict()]), indent=2))
         return 0
     if retrieval.abstained:
         print(f"abstained: {retrieval.abstain_reason}")
@@ -43,6 +45,15 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
         print(f"{c.rank:>4}  {c.case.id:<{wid}} {c.case.label:<{wlab}} {c.score:8.3f}  " +
               "  ".join(f"{c.scores[n]:19.3f}" for n in names))
     return 0
+
+
+def json_document(config, config_arg: str | None, results: list) -> dict:
+    """What every ``--json`` of the command line writes, one shape: the provenance of the
+    results (versions and the config's digest, cbr/provenance.py), the config as given on the
+    command line (its path, or "default" for the shipped one) and the results, a list."""
+    from cbr.provenance import provenance
+
+    return {"provenance": provenance(config), "config": config_arg or "default", "results": results}
 
 
 def _add_explain(sub) -> None:
