@@ -194,7 +194,7 @@ def cmd_import(args: argparse.Namespace) -> int:
         print(f"would import {len(good)} case(s) from {args.source}; "
               f"{len(problems)} bad entr{'y' if len(problems) == 1 else 'ies'}")
         return 1 if problems else 0
-    report = Report(problems=problems)
+    report = Report(problems=dict(problems))
     with tqdm(total=len(good), desc="2/2 copy", unit="demo", disable=quiet, leave=False) as bar:
         import_items(root, good, report, bar.update)
     late = {w: r for w, r in report.problems.items() if w not in problems}
