@@ -13,6 +13,8 @@ loader itself (cbr/library.py), entry by entry, so one bad case does not hide th
 "cases[0]: field 'initial' is missing"
 >>> errors[-1]
 "cases[0].label: '' is shorter than 1 character(s)"
+>>> list(check_schema({"name": 3}))
+['name: 3 is not a string or null']
 """
 
 from __future__ import annotations
@@ -43,6 +45,10 @@ _TYPES: dict[str, Callable[[Any], bool]] = {
 }
 
 
+_NAMES = {"object": "a mapping", "array": "a list", "string": "a string", "integer": "an integer",
+          "number": "a number", "boolean": "a boolean", "null": "null"}
+
+
 @lru_cache(maxsize=1)
 def schema() -> dict[str, Any]:
     """The JSON Schema of ``cases.yaml`` shipped with the package."""
@@ -64,7 +70,7 @@ def check_schema(doc: Any, node: dict[str, Any] | None = None, where: str = "") 
     if types is not None:
         names = [types] if isinstance(types, str) else list(types)
         if not any(_TYPES[t](doc) for t in names):
-            yield f"{here}: {_show(doc)} is not {' or '.join(names)}"
+            yield f"{here}: {_show(doc)} is not {' or '.join(_NAMES[t] for t in names)}"
             return
     if isinstance(doc, str):
         if "minLength" in node and len(doc) < node["minLength"]:
@@ -112,8 +118,11 @@ def validate_library(library_dir: str | Path, progress: Callable[[Any], Any] | N
     entries = doc["cases"]
     flagged: dict[int, list[str]] = {}
     for line in check_schema({"cases": entries}):
-        if line.startswith("cases["):
-            flagged.setdefault(int(line[6:line.index("]")]), []).append(line)
+        if line.startswith("cases["):       # cases[3].label: ... -> field 'label': ...
+            close = line.index("]")
+            place, _, why = line[close + 1:].partition(": ")
+            field = f"field {place.lstrip('.')!r}: " if place else ""
+            flagged.setdefault(int(line[6:close]), []).append(field + why)
     seen: dict[str, int] = {}
     real: dict[str, str] = {}
     for i, entry in enumerate(progress(entries) if progress else entries):
