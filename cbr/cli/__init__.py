@@ -4,7 +4,8 @@ every command calls library functions with typed arguments.
 This module assembles the parser (the global flags, then each command from the module of its
 group, which adds its arguments beside its handler) and runs a command:
 
-- library.py: init, import, validate, info, retain, remove, relabel, generate;
+- importing.py: init, import, validate;
+- library.py: info, retain, remove, relabel, generate;
 - cache.py: encode, cache verify / clear;
 - retrieval.py: retrieve, explain;
 - evaluation.py: evaluate (the protocols and the run: cbr/evaluation/suite.py);
@@ -25,12 +26,12 @@ import sys
 from typing import Sequence
 
 from cbr import __version__
-from cbr.cli import bench, cache, evaluation, library, meta, retrieval, serve
+from cbr.cli import bench, cache, evaluation, importing, library, meta, retrieval, serve
 from cbr.cli.common import Parser
 from cbr.errors import VCBRError
 
 #: Each command and the module that registers and runs it, in the order ``vcbr --help`` lists them.
-COMMANDS = {"init": library, "import": library, "validate": library,
+COMMANDS = {"init": importing, "import": importing, "validate": importing,
             "retrieve": retrieval, "retain": library, "remove": library, "relabel": library,
             "encode": cache, "info": library, "cache": cache, "evaluate": evaluation,
             "generate": library, "bench": bench, "serve": serve, "explain": retrieval, "meta": meta}
