@@ -125,11 +125,9 @@ def _folder_items(src: Path) -> tuple[list[Item], dict[str, str]]:
     for label_dir in labels:
         for demo in (p for p in _visible(label_dir) if p.is_dir()):
             found: dict[str, Any] = {}
-            for state in ("initial", "final"):
-                paths = [demo / f"{state}{ext}" for ext in IMAGE_SUFFIXES
-                         if (demo / f"{state}{ext}").exists()]
-                paths += [p for p in demo.iterdir() if p.stem == state and p not in paths
-                          and p.suffix.lower() in IMAGE_SUFFIXES]      # INITIAL.JPG, final.Png
+            held = list(demo.iterdir())
+            for state in ("initial", "final"):       # initial.jpg, initial.PNG, final.jpeg
+                paths = [p for p in held if p.stem == state and p.suffix.lower() in IMAGE_SUFFIXES]
                 if len(paths) != 1:
                     what = "is missing" if not paths else \
                         f"is ambiguous ({', '.join(sorted(p.name for p in paths))})"

@@ -386,3 +386,14 @@ def test_the_library_format_examples_run_as_written(tmp_path):
         outputs.append(done.stdout)
     assert outputs[0].startswith("5 ['close', 'pour', 'stack']\n")
     assert outputs[1] == "['final', 'id', 'initial', 'label']\n"
+
+
+def test_the_image_suffix_may_be_in_any_letter_case(tmp_path):
+    src = tmp_path / "src"
+    image(src / "pour" / "a" / "initial.JPG", 1)
+    image(src / "pour" / "a" / "final.Jpeg", 2)
+    lib = tmp_path / "lib"
+    run("init", str(lib))
+    assert run("import", str(lib), "--from", str(src)) == 0
+    entry = manifest(lib)[0]
+    assert entry["initial"].endswith("/initial.jpg") and entry["final"].endswith("/final.jpeg")
