@@ -123,7 +123,9 @@ def test_evaluate_cli_json_and_report(tmp_path):
                          capture_output=True, text=True, cwd=REPO)
     assert out.returncode == 0, out.stderr
     assert "custom" in out.stdout and "ensemble" in out.stdout
-    docs = json.loads((tmp_path / "r.json").read_text())
+    top = json.loads((tmp_path / "r.json").read_text())
+    assert set(top) == {"provenance", "config", "results"} and top["config"] == "default"
+    docs = top["results"]
     assert isinstance(docs, list) and len(docs) == 1           # always a list, one per protocol
     doc = docs[0]
     assert set(doc) >= {"library", "protocol", "results", "retrievals"}
