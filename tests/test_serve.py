@@ -215,12 +215,12 @@ def test_abstains_on_blank_noise_and_unrelated_images(served):
             assert r["abstained"] is False and r["label"] == skill, (skill, kind, r["abstain_reason"])
 
 
-def test_token_is_required_everywhere_but_the_page(serve_template):
+def test_token_is_required_everywhere_but_the_page_and_health(serve_template):
     lib = serve_template.copy()
     with Server(lib, "--config", str(serve_template.config), env={"VCBR_TOKEN": "s3cret"}) as server:
         si, sf = serve_template.target("pouring")
         files = {"initial": si.read_bytes(), "final": sf.read_bytes()}
-        calls = [("GET", "/health", {}), ("GET", "/info", {}), ("GET", "/cases", {}),
+        calls = [("GET", "/info", {}), ("GET", "/cases", {}),
                  ("GET", "/cases/pouring%2Fp1%2Fa-1/images/initial", {}), ("POST", "/retrieve", {"files": files}),
                  ("POST", "/cases", {"files": files, "data": {"label": "x"}}),
                  ("DELETE", "/cases/pouring%2Fp1%2Fa-1", {}), ("POST", "/revise", {"json": {"retrieval_id": "x"}})]
@@ -229,6 +229,7 @@ def test_token_is_required_everywhere_but_the_page(serve_template):
                 response = httpx.request(method, server.url + path, headers=headers, **kw)
                 assert response.status_code == 401, (method, path, headers, response.text)
                 assert "token" in _one_line(response)
+        assert httpx.get(f"{server.url}/health").json() == {"status": "ok", "cases": 6}   # no more
         assert httpx.get(f"{server.url}/").status_code == 200                     # the page shell
         assert httpx.get(f"{server.url}/static/app.js").status_code == 200
         with Client(server.url, token="s3cret") as client:

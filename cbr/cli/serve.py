@@ -1,6 +1,10 @@
 """``vcbr serve``: a library over HTTP (retrieve, retain, explain, a page) within the limits its
 flags set; the app is cbr/service/. Without the serve extra, or with a flag out of range or an
-empty token: one line, exit status 2."""
+empty token: one line, exit status 2.
+
+The token comes from ``--token-file PATH``, ``$VCBR_TOKEN`` or ``--token T``; the last is in the
+process's command line, which every user of the machine can read (``ps``), so it is kept for
+scripts but warned about."""
 
 from __future__ import annotations
 
@@ -27,8 +31,12 @@ def _add_serve(sub) -> None:
     add_config_arg(p)
     p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--token", help="require 'Authorization: Bearer TOKEN' on every request "
-                   "(default: $VCBR_TOKEN; neither set: no token; an empty one is refused)")
+    token = p.add_mutually_exclusive_group()
+    token.add_argument("--token-file", metavar="PATH", help="require 'Authorization: Bearer TOKEN' on "
+                       "every request for data, TOKEN being the file's first line (default: $VCBR_TOKEN; "
+                       "neither set: no token; an empty one is refused)")
+    token.add_argument("--token", help="the same with TOKEN on the command line, where other users of "
+                       "the machine can read it (ps): prefer --token-file or $VCBR_TOKEN")
     p.add_argument("--max-upload-mb", type=float, default=32.0, help="largest request body (default 32)")
     p.add_argument("--max-pixels", type=int, default=40_000_000, help="largest image (default 40 MP)")
     p.add_argument("--keep", type=int, default=128, help="recent retrievals kept for reuse, revise and "
@@ -79,16 +87,67 @@ def cmd_serve(args: argparse.Namespace) -> int:
         raise InputError("--header-timeout, --body-timeout, --idle-timeout and --max-connections must be "
                          "positive (timeouts at most an hour, a day for the body)")
     check_allowed(args.host, args.allow_host, args.allow_origin)
-    token = args.token if args.token is not None else os.environ.get("VCBR_TOKEN")
-    check_token(token, "--token" if args.token is not None else "VCBR_TOKEN")
+    token, where = token_from(args.token, args.token_file, os.environ.get("VCBR_TOKEN"))
+    check_token(token, where)
     limits = Limits(max_body=int(args.max_upload_mb * 1024 * 1024), max_pixels=args.max_pixels,
                     keep_bytes=int(args.keep_mb * 1024 * 1024))
     network = Network(allow_hosts=list(args.allow_host), allow_origins=list(args.allow_origin),
                       header_timeout=args.header_timeout, body_timeout=args.body_timeout,
                       idle_timeout=args.idle_timeout, max_connections=args.max_connections,
                       min_body_rate=args.min_body_rate)
+    for warning in token_warnings(where, args.token_file):
+        print(warning, file=sys.stderr)
     return serve(args.library, args.config, args.host, args.port, token, limits, args.keep,
                  args.access_log, network)
+
+
+TOKEN_WARNING = ("vcbr serve: warning: --token is visible to other users of this machine (ps); "
+                 "use --token-file PATH or VCBR_TOKEN instead")
+#: a token file larger than this is not a token file (a path given by mistake)
+MAX_TOKEN_FILE = 4096
+
+
+def token_from(flag: str | None, path: str | None, env: str | None) -> tuple[str | None, str]:
+    """(the token, where it came from): ``--token``, else the one line of ``--token-file`` (its
+    line ending and surrounding blanks dropped), else ``$VCBR_TOKEN``; (None, "") when none is
+    set. A file that cannot be read, is large or holds more than one line is one line's error."""
+    if flag is not None:
+        return flag, "--token"
+    if path is not None:
+        where = f"--token-file {path}"
+        try:
+            with open(path, "rb") as f:
+                data = f.read(MAX_TOKEN_FILE + 1)
+        except OSError as exc:
+            raise InputError(f"{where}: cannot be read: {exc.strerror or exc}") from None
+        if len(data) > MAX_TOKEN_FILE:
+            raise InputError(f"{where}: over {MAX_TOKEN_FILE} bytes; it should hold the token alone")
+        lines = [line.strip() for line in data.decode("latin-1").splitlines() if line.strip()]
+        if len(lines) > 1:
+            raise InputError(f"{where}: holds {len(lines)} lines; it should hold the token alone")
+        return (lines[0] if lines else ""), where
+    if env is not None:
+        return env, "VCBR_TOKEN"
+    return None, ""
+
+
+def token_warnings(where: str, path: str | None) -> list[str]:
+    """One line for each way the token given is readable by others: on the command line, or in
+    a file other users may read."""
+    import os
+    import stat
+
+    if where == "--token":
+        return [TOKEN_WARNING]
+    if path is not None:
+        try:
+            mode = os.stat(path).st_mode
+        except OSError:
+            return []
+        if mode & (stat.S_IRGRP | stat.S_IROTH):
+            return [f"vcbr serve: warning: --token-file {path} is readable by other users of this "
+                    f"machine: chmod 600 {path}"]
+    return []
 
 
 def check_token(token: str | None, where: str) -> None:

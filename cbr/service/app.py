@@ -2,8 +2,8 @@
 
 Every error is a JSON ``{"detail": "<one line>"}``: a missing or malformed field (422), not an
 image (415), too large (413), an unknown case or retrieval (404), a duplicate id (409), a bad
-token (401), a request from another site's page (403) or for another host name (421,
-cbr/service/guard.py), anything else the memory refuses (400); the disk full or the library
+token (401; ``/health``, the page shell and the API docs answer without one), a request from
+another site's page (403) or for another host name (421, cbr/service/guard.py), anything else the memory refuses (400); the disk full or the library
 not writable or readable now (503: ``answer`` maps every ``OSError``, and every error caused by
 one, in this one place, whichever route raised it). Only a bug answers 500, also with one
 line, and like every other error it keeps the connection open (``CatchAll``).
@@ -21,6 +21,7 @@ from fastapi import Depends, FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+from fastapi.security.utils import get_authorization_scheme_param
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -208,20 +209,36 @@ def create_app(state: ServiceState, bind: str = "127.0.0.1", allow_hosts: Iterab
 
     HostGuard(None, bind=bind, hosts=list(allow_hosts), origins=list(allow_origins))   # checked now
 
-    async def authorise(creds: HTTPAuthorizationCredentials | None = Depends(_bearer)) -> None:
-        if state.token is None:
-            return
+    def check(creds: HTTPAuthorizationCredentials | None) -> None:
+        """401 unless the bearer token sent is the service's."""
         if creds is None or creds.scheme.lower() != "bearer" or \
-                not secrets.compare_digest(creds.credentials.encode(), state.token.encode()):
+                not secrets.compare_digest(creds.credentials.encode(), str(state.token).encode()):
             raise StarletteHTTPException(401, "a bearer token is required: Authorization: Bearer <token>"
                                          if creds is None else "the bearer token is wrong",
                                          headers={"WWW-Authenticate": "Bearer"})
+
+    async def authorise(creds: HTTPAuthorizationCredentials | None = Depends(_bearer)) -> None:
+        if state.token is not None:
+            check(creds)
+
+    async def public(request: Request) -> None:
+        """/health answers without a token (``request.state.authorised`` says whether one was
+        sent and right); a wrong one is still 401, so a client can check its token there. The
+        header is read here rather than by a security scheme, so /docs shows the route open."""
+        request.state.authorised = state.token is None
+        header = request.headers.get("authorization")
+        if state.token is not None and header is not None:
+            scheme, credentials = get_authorization_scheme_param(header)
+            check(HTTPAuthorizationCredentials(scheme=scheme, credentials=credentials)
+                  if scheme.lower() == "bearer" and credentials else None)
+            request.state.authorised = True
 
     app = FastAPI(title="visual-cbr", version=__version__,
                   description="Retrieve, retain and explain skill demonstrations by visual similarity "
                               "(docs/serve.md). Images are multipart file fields `initial` and `final`.")
     app.state.service = state
     guarded = [Depends(authorise)]
+    app.include_router(info.public, dependencies=[Depends(public)], responses=ERRORS)
     app.include_router(info.router, dependencies=guarded, responses=ERRORS)
     app.include_router(cases.router, dependencies=guarded, responses=ERRORS)
     app.include_router(retrievals.router, dependencies=guarded, responses=ERRORS)

@@ -80,6 +80,8 @@ class Client:
 
     # -- info ---------------------------------------------------------------------------------
     def health(self) -> dict[str, Any]:
+        """Status and case count; answered without a token (then without ``skipped``), but a
+        wrong token raises ``ServiceError`` 401, so this checks one."""
         return self._json("GET", "/health")
 
     def info(self) -> dict[str, Any]:

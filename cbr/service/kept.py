@@ -47,6 +47,8 @@ class Kept:
     k: int
     strategy: str | None
     created: float = field(default_factory=time.time)
+    #: per strategy: its weight and its own top case with its score (routers/retrievals.py)
+    strategies: list[dict[str, Any]] = field(default_factory=list)
 
     @property
     def nbytes(self) -> int:

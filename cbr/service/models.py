@@ -12,10 +12,13 @@ class ErrorOut(BaseModel):
 
 
 class HealthOut(BaseModel):
+    """Answered without the token: nothing here names a path, a case or a label."""
+
     status: Literal["ok", "degraded"] = Field("ok", description="degraded: some cases are set aside "
                                               "(GET /info lists them and why); retrievals go on without them")
     cases: int = Field(description="Cases in the memory (those set aside not counted)")
-    skipped: int = Field(0, description="Cases of the manifest set aside: they cannot be read or encoded")
+    skipped: int | None = Field(None, description="Cases of the manifest set aside: they cannot be read or "
+                                "encoded (left out when the service needs a token and none was sent)")
 
 
 class IndexInfo(BaseModel):
@@ -135,6 +138,23 @@ class CandidateOut(BaseModel):
     images: ImagesOut
 
 
+class StrategyBestOut(BaseModel):
+    id: str
+    label: str
+    score: float = Field(description="The strategy's own raw score of this case")
+    rank: int | None = Field(description="Its rank in the combined answer; null when it is not among the k")
+    url: str = Field(description="URL of the case")
+    images: ImagesOut
+
+
+class StrategyOut(BaseModel):
+    name: str
+    weight: float | None = Field(description="Its weight in the combination for this target (the "
+                                 "selector's, or the config's); null when the fusion gave it none")
+    best: StrategyBestOut | None = Field(description="Its own top case, by its score alone; null when it "
+                                         "scored no case")
+
+
 class RetrievalOut(BaseModel):
     retrieval_id: str = Field(description="Refers to this retrieval in /reuse, /revise, /retrievals/{id}/explain")
     label: str | None = Field(description="The answer: the best case's label, null when abstained")
@@ -145,8 +165,12 @@ class RetrievalOut(BaseModel):
     k: int
     strategy: str | None = Field(description="The one strategy ranked by, when asked for")
     candidates: list[CandidateOut] = Field(description="Best first")
-    strategy_best: dict[str, str] = Field(description="Each strategy's own top-1 case id")
-    weights: dict[str, float] = Field(description="Strategy weights fusion used")
+    confidence: float | None = Field(None, description="How likely the answer is right, in [0, 1]; null when "
+                                     "the memory gives none")
+    strategies: list[StrategyOut] = Field(description="Per strategy, in the config's order: its weight in the "
+                                          "combination and its own top case with its score")
+    strategy_best: dict[str, str] = Field(description="Each strategy's own top-1 case id (also in strategies)")
+    weights: dict[str, float] = Field(description="Strategy weights fusion used (also in strategies)")
     signals: dict[str, float] = Field(description="The meta-selector's signals of the target")
     diagnostics: list[str] = Field(description="Strategies' notes on the target")
 

@@ -1,4 +1,5 @@
-"""GET /health and GET /info."""
+"""GET /health (``public``: answered without the token, and then only the status and the case
+count) and GET /info."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from cbr.service.models import (AbstainInfo, CacheInfo, ConfigInfo, HealthOut, I
 from cbr.service.routers.common import service
 
 router = APIRouter(tags=["info"])
+public = APIRouter(tags=["info"])
 
 
 def skipped(memory) -> dict[str, str]:
@@ -22,11 +24,14 @@ def skipped(memory) -> dict[str, str]:
     return {str(k): " ".join(str(v).split()) for k, v in dict(found).items()}
 
 
-@router.get("/health", response_model=HealthOut, summary="Alive, how many cases, and any set aside")
+@public.get("/health", response_model=HealthOut, response_model_exclude_none=True,
+            summary="Alive, how many cases, and (with the token, or none needed) how many are set aside")
 def health(request: Request) -> HealthOut:
     with service(request).reading() as memory:
         bad = skipped(memory)
-        return HealthOut(status="degraded" if bad else "ok", cases=len(memory), skipped=len(bad))
+        told = getattr(request.state, "authorised", True)
+        return HealthOut(status="degraded" if bad else "ok", cases=len(memory),
+                         skipped=len(bad) if told else None)
 
 
 @router.get("/info", response_model=InfoOut, summary="The library, its strategies, config and cache")

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 from fastapi import APIRouter, File, Form, Request, UploadFile
 from fastapi.responses import FileResponse
 
 from cbr.service.errors import ServiceError
 from cbr.service.kept import candidate_images
+from cbr.fusion import weights_used
+from cbr.memory import Retrieval
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
-                                ReuseIn, ReuseOut, ReviseIn, ReviseOut)
+                                ReuseIn, ReuseOut, ReviseIn, ReviseOut, StrategyBestOut, StrategyOut)
 from cbr.service.routers.common import (case_out, case_url, once, read_upload, service, target_from,
                                         text_field)
 from cbr.service.state import Kept, ServiceState
@@ -27,17 +30,65 @@ def _check_k(state: ServiceState, k: int) -> None:
         raise ServiceError(422, f"field 'k': must be between 1 and {state.limits.max_k}, not {k}")
 
 
+def _images(url: str) -> ImagesOut:
+    return ImagesOut(initial=f"{url}/images/initial", final=f"{url}/images/final")
+
+
+def per_strategy(memory, retrieval: Retrieval, strategy: str | None) -> list[dict[str, Any]]:
+    """Per strategy that took part, in the config's order: its weight in the combination and its
+    own top case with its raw score. The score is the candidate's when that case is among the k;
+    otherwise it is scored again, against that one case, from the target's representation (run
+    under the read lock, before the service drops the representations). A flat combination's
+    weights are those fusion used (cbr/fusion.py ``weights_used``: 1 for a strategy the
+    config's weights do not name, which ``Retrieval.weights`` leaves out)."""
+    ranked = {c.case.id: c for c in retrieval.candidates}
+    names = [n for n in memory.strategies if n in retrieval.strategy_best or n in retrieval.weights]
+    weights = dict(retrieval.weights)
+    if strategy is None and memory.config.pipeline is None and names:
+        weights = weights_used(names, memory.config.combine, retrieval.weights or None)
+    out = []
+    for name in names:
+        best_id = retrieval.strategy_best.get(name)
+        best = None
+        if best_id is not None:
+            cand = ranked.get(best_id)
+            if cand is not None and name in cand.scores:
+                score = float(cand.scores[name])
+            else:
+                rep = retrieval.target_representations[name]
+                score = float(memory.retriever.similarity_at(name, rep, [memory.index_of(best_id)])[0][0])
+            case = memory.case(best_id)
+            best = {"id": case.id, "label": case.label, "score": score,
+                    "rank": cand.rank if cand is not None else None, "url": case_url(case.id)}
+        weight = weights.get(name)
+        out.append({"name": name, "weight": None if weight is None else float(weight), "best": best})
+    return out
+
+
+def confidence_of(retrieval: Retrieval) -> float | None:
+    """The retrieval's confidence in [0, 1], or None.
+
+    ISSUE 27 (confidence): ``Retrieval.confidence`` is being added by another change; until a
+    ``Retrieval`` has it this is None, and the answer's ``confidence`` is null."""
+    value = getattr(retrieval, "confidence", None)
+    return None if value is None else float(value)
+
+
 def _retrieval_out(rid: str, kept: Kept) -> RetrievalOut:
     r = kept.retrieval
     cands = []
     for c in r.candidates:
         url = case_url(c.case.id)
         cands.append(CandidateOut(rank=c.rank, id=c.case.id, label=c.case.label, score=c.score,
-                                  scores=c.scores, url=url,
-                                  images=ImagesOut(initial=f"{url}/images/initial", final=f"{url}/images/final")))
+                                  scores=c.scores, url=url, images=_images(url)))
+    strategies = [StrategyOut(name=s["name"], weight=s["weight"],
+                              best=None if s["best"] is None else
+                              StrategyBestOut(**s["best"], images=_images(s["best"]["url"])))
+                  for s in kept.strategies]
     return RetrievalOut(retrieval_id=rid, label=r.label, abstained=r.abstained,
                         abstain_reason=r.abstain_reason, novelty=r.novelty, k=kept.k,
-                        strategy=kept.strategy, candidates=cands, strategy_best=r.strategy_best,
+                        strategy=kept.strategy, candidates=cands, confidence=confidence_of(r),
+                        strategies=strategies, strategy_best=r.strategy_best,
                         weights=r.weights, signals=r.signals, diagnostics=r.diagnostics)
 
 
@@ -51,11 +102,12 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
                 raise ServiceError(422, f"field 'strategy': {ascii(strategy[:80])} is not configured; configured: "
                                         f"{', '.join(memory.strategies)}")
             retrieval = memory.retrieve(target, k=k, strategy=strategy)
+            strategies = per_strategy(memory, retrieval, strategy)
     # kept: the candidates and the uploaded bytes (the pixels were released above); the target's
     # representations (~1 MB each) are in the store if explain needs them
     retrieval.target_representations = {}
     retrieval.target = target
-    kept = Kept(target, retrieval, k, strategy)
+    kept = Kept(target, retrieval, k, strategy, strategies=strategies)
     return _retrieval_out(state.keep_retrieval(kept), kept)
 
 

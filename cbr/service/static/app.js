@@ -9,17 +9,39 @@ function token() {
   return $("token").value || localStorage.getItem("vcbr-token") || "";
 }
 
+const needsToken = document.body.dataset.auth === "yes";
+
+// Thrown on a 401: the page asks for the token (askToken) rather than showing an error.
+class TokenNeeded extends Error {}
+
 async function api(path, options = {}) {
   const headers = Object.assign({}, options.headers || {});
   const t = token();
   if (t) headers["Authorization"] = "Bearer " + t;
   const response = await fetch(path, Object.assign({}, options, { headers }));
+  if (response.status === 401) throw new TokenNeeded(t ? "wrong" : "missing");
   if (!response.ok) {
     let detail = response.statusText;
     try { detail = (await response.json()).detail; } catch (e) { /* not JSON */ }
     throw new Error(`${response.status}: ${detail}`);
   }
   return response;
+}
+
+// Ask for the token: "missing" before anyone typed one, "wrong" when the server refused it.
+function askToken(why) {
+  const ask = $("token-needed");
+  ask.hidden = false;
+  ask.textContent = why === "wrong"
+    ? "The server refused this token: type the right one in the token field above."
+    : "This server needs a token: type it in the token field above (it is kept in this browser).";
+  $("library").textContent = "token needed";
+  $("token").focus();
+}
+
+// An error of a call: the token prompt for a 401, else the one line in the status.
+function failed(e) {
+  if (e instanceof TokenNeeded) { askToken(e.message); status(""); } else status(e.message, true);
 }
 
 async function blobUrl(path) {
@@ -61,7 +83,7 @@ $("pick").addEventListener("change", async () => {
       preview(which, await (await api(`${url}/images/${which}`)).blob());
     }
     status("the images of " + $("pick").selectedOptions[0].textContent);
-  } catch (e) { status(e.message, true); }
+  } catch (e) { failed(e); }
 });
 
 $("token").addEventListener("change", () => {
@@ -70,8 +92,10 @@ $("token").addEventListener("change", () => {
 });
 
 async function load() {
+  if (needsToken && !token()) { askToken("missing"); return; }
   try {
     const info = await (await api("/info")).json();
+    $("token-needed").hidden = true;
     $("library").textContent = `${info.library}: ${info.cases} cases`;
     const strategy = $("strategy");
     strategy.length = 1;
@@ -83,7 +107,7 @@ async function load() {
     pick.length = 1;
     for (const c of cases.cases) pick.append(el("option", { value: c.url }, `${c.id} (${c.label})`));
     status("");
-  } catch (e) { status(e.message, true); }
+  } catch (e) { failed(e); }
 }
 
 function fmt(x) { return Number(x).toFixed(3); }
@@ -92,6 +116,9 @@ async function show(r) {
   state.retrieval = r;
   $("result").hidden = false;
   $("result-label").textContent = r.abstained ? "abstained" : r.label;
+  // confidence: null until the memory gives one (Retrieval.confidence, issue 27)
+  $("confidence").hidden = r.confidence === null || r.confidence === undefined;
+  $("confidence").textContent = $("confidence").hidden ? "" : `confidence ${fmt(r.confidence)}`;
   $("abstained").hidden = !r.abstained;
   $("abstained").textContent = r.abstained ? r.abstain_reason + " (the rows below are the nearest cases, not an answer)" : "";
   const names = r.candidates.length ? Object.keys(r.candidates[0].scores) : [];
@@ -115,9 +142,25 @@ async function show(r) {
     }
     body.append(row);
   }
+  showStrategies(r);
   $("notes").textContent = r.diagnostics.join(" ");
   $("figures").replaceChildren();
   if (!$("retain-label").value && r.label) $("retain-label").value = r.label;
+}
+
+// Per strategy: its weight in the combination and its own top case, with its score and its
+// rank in the combined answer ("-" when it is not among the k).
+function showStrategies(r) {
+  const body = $("strategies").tBodies[0];
+  body.replaceChildren();
+  for (const s of r.strategies) {
+    const b = s.best;
+    const row = el("tr", { "data-strategy": s.name, "data-best": b ? b.id : "" });
+    row.append(el("td", { class: "text" }, s.name), el("td", { class: "weight" }, s.weight === null ? "-" : fmt(s.weight)),
+      el("td", { class: "text best" }, b ? b.id : "-"), el("td", { class: "text label" }, b ? b.label : "-"),
+      el("td", { class: "score" }, b ? fmt(b.score) : "-"), el("td", { class: "rank" }, b && b.rank !== null ? b.rank : "-"));
+    body.append(row);
+  }
 }
 
 $("retrieve").addEventListener("click", async () => {
@@ -132,7 +175,7 @@ $("retrieve").addEventListener("click", async () => {
     const r = await (await api("/retrieve", { method: "POST", body: form })).json();
     await show(r);
     status(`retrieval ${r.retrieval_id}`);
-  } catch (e) { status(e.message, true); }
+  } catch (e) { failed(e); }
 });
 
 $("explain").addEventListener("click", async () => {
@@ -150,7 +193,7 @@ $("explain").addEventListener("click", async () => {
       img.src = await blobUrl(f.url);
     }
     status(`why ${ex.case_id}: ${ex.figures.length} figures`);
-  } catch (e) { status(e.message, true); }
+  } catch (e) { failed(e); }
 });
 
 $("retain").addEventListener("click", async () => {
@@ -165,7 +208,7 @@ $("retain").addEventListener("click", async () => {
     })).json();
     status(`retained ${out.retained.id} (${out.retained.label}); the retrieval was ${out.correct ? "right" : "wrong"}`);
     load();
-  } catch (e) { status(e.message, true); }
+  } catch (e) { failed(e); }
 });
 
 if (localStorage.getItem("vcbr-token")) $("token").value = localStorage.getItem("vcbr-token");
