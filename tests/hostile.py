@@ -262,7 +262,7 @@ def retrieve(lib: Path, tmp: Path, *extra: Any, config: Path | None = None) -> R
 
 def top_is_dark(res: Result) -> bool:
     try:
-        return json.loads(res.out)["candidates"][0]["label"] == "dark"
+        return json.loads(res.out)["results"][0]["candidates"][0]["label"] == "dark"
     except (ValueError, KeyError, IndexError):
         return False
 

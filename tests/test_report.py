@@ -94,7 +94,7 @@ def test_the_gallery_shows_the_target_what_it_retrieved_its_score_and_own_figure
     run, out = cli_report
     assert run.returncode == 0, run.stderr
     rep = out / "rep"
-    docs = {d["protocol"]["name"]: d for d in json.loads((out / "r.json").read_text())}
+    docs = {d["protocol"]["name"]: d for d in json.loads((out / "r.json").read_text())["results"]}
     memory = CaseMemory.open(small)
     galleries = sorted(rep.glob("failures-loo-*.html"))
     strategies = {g.stem.removeprefix("failures-loo-") for g in galleries}
