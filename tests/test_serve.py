@@ -420,9 +420,9 @@ def test_api_and_cli_abstain_on_a_blank_target_and_answer_a_real_one(serve_templ
             "--config", str(serve_template.config), "-k", "2")
     table = _cli(*args)
     assert table.returncode == 0 and table.stdout.splitlines()[0].startswith("abstained: too far from every case")
-    doc = json.loads(_cli(*args, "--json").stdout)
+    doc = json.loads(_cli(*args, "--json").stdout)["results"][0]
     assert doc["abstained"] is True and doc["label"] is None and len(doc["candidates"]) == 2
     si, sf = serve_template.target("pouring", "b")
     ok = json.loads(_cli("retrieve", str(lib), "--initial", str(si), "--final", str(sf), "--config",
-                         str(serve_template.config), "--json").stdout)
+                         str(serve_template.config), "--json").stdout)["results"][0]
     assert ok["abstained"] is False and ok["label"] == "pouring"
