@@ -112,7 +112,7 @@ def test_import_of_a_folder_through_the_installed_command(tmp_path):
                           capture_output=True, text=True, timeout=300)
     assert info.returncode == 0, info.stderr
     doc = json.loads(info.stdout)
-    assert doc["cases"] == 12
+    assert doc["cases"] == 12 and doc["config"] == "default"
     assert doc["labels"] == {"close": 3, "pour": 3, "sort": 3, "stack": 3}
     assert {"visual_cbr", "opencv", "numpy", "config_digest"} <= set(doc["provenance"])
     assert doc["provenance"]["config_digest"]
@@ -360,6 +360,7 @@ def test_info_json_counts_cases_labels_and_groups(tmp_path, capsys):
     doc = json.loads(capsys.readouterr().out)
     assert doc["cases"] == 6 and doc["labels"] == {"close": 2, "pour": 2, "stack": 2}
     assert doc["groups"] == {} and doc["cached"] == {"test-histogram": 0}
+    assert doc["config"] == str(toy_config(tmp_path))
     assert doc["provenance"]["visual_cbr"] and doc["provenance"]["opencv"] == cv2.__version__
 
 

@@ -113,7 +113,7 @@ def cmd_info(args: argparse.Namespace) -> int:
 
         print(json.dumps({"library": memory.name, "root": str(memory.root), "cases": len(memory),
                           "labels": labels, "groups": groups, "skipped": dict(memory.skipped),
-                          "config": memory.config.source,
+                          "config": args.config or "default",     # as docs/cli.md says
                           "combine": memory.config.combine.method,
                           "cached": cached, "feedback": len(memory.feedback()),
                           "provenance": provenance(memory.config)}, indent=2))
