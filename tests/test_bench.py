@@ -16,7 +16,7 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     out_json = tmp_path / "figures.json"
     assert run_bench(n_cases=20, repeat=2, json_path=str(out_json)) == 0
     out = capsys.readouterr().out
-    verdicts = re.findall(r"target <= [0-9.]+ (?:x|ms|MB): (met|MISSED)", out)
+    verdicts = re.findall(r"; target at most [0-9.]+ (?:times|ms|MB): (met|NOT met)\n", out)
     assert len(verdicts) == 2 + len(Config.default().strategies)   # encode ratio, each strategy, memory
     figures = json.loads(out_json.read_text())
     assert figures["cases"] == 20 and figures["rss_mb"] > 50
@@ -28,13 +28,17 @@ def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch,
     assert not list(Path(figures["library"]).glob(".bench-index-*"))   # the saved indexes go
     assert figures["strategies"]["fractal"]["index_mb"] > 0 and figures["strategies"]["fractal"]["query_ms_p50"] > 0
     for name in Config.default().strategies:
-        assert re.search(rf"{name}: one target against 20 cases +[0-9.]+ ms", out)
+        assert re.search(rf"  {name}, one target compared with 20 cases \(median\): [0-9.]+ ms; ", out)
+    assert re.search(r"encoding one demonstration with fractal, as a multiple of the time OpenCV SIFT "
+                     r"detectAndCompute takes on its two images: [0-9.]+ times; target at most 3 times: ", out)
+    assert re.search(rf"\n{sum(v == 'met' for v in verdicts)} of {len(verdicts)} targets met ", out)
     impossible = read_yaml(shipped("bench.yaml"), "bench")
     impossible["query_ms"]["fractal"] = 1e-9
     assert run_bench(n_cases=20, repeat=2, targets=impossible) == 0        # reported, not checked
-    assert "MISSED" in capsys.readouterr().out
+    assert "target at most 1e-09 ms: NOT met" in capsys.readouterr().out
     assert run_bench(n_cases=20, repeat=2, targets=impossible, check=True, markdown=True) == 1
     out = capsys.readouterr().out
-    assert "| fractal: one target against 20 cases |" in out
+    assert re.search(r"\| fractal, one target compared with 20 cases \(median\) \| [0-9.]+ ms \| "
+                     r"at most 1e-09 ms \| \*\*no\*\* \|", out)
     # Markdown all through (docs/performance.md pastes it): list items, then the table
     assert all(line.startswith(("- ", "| ", "|---")) for line in out.splitlines() if line), out

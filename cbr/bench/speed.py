@@ -31,9 +31,14 @@ from cbr.library import load_library
 from cbr.registry import make_strategy
 
 
+#: how a unit reads in a sentence
+UNIT_WORDS = {"x": "times", "ms": "ms", "MB": "MB"}
+
+
 @dataclass
 class Check:
-    """One measured figure against its target."""
+    """One measured figure against its target (an upper bound): ``what`` says in words what was
+    measured, ``sentence`` the figure, the target and whether it was met."""
 
     what: str
     value: float
@@ -43,6 +48,21 @@ class Check:
     @property
     def met(self) -> bool:
         return self.value <= self.target
+
+    @property
+    def verdict(self) -> str:
+        return "met" if self.met else "NOT met"
+
+    def measured(self) -> str:
+        return f"{self.value:.2f} {UNIT_WORDS.get(self.unit, self.unit)}"
+
+    def bound(self) -> str:
+        return f"at most {self.target:g} {UNIT_WORDS.get(self.unit, self.unit)}"
+
+    def sentence(self) -> str:
+        """E.g. 'fractal, one target compared with 1000 cases: 39.50 ms; target at most 100 ms:
+        met'."""
+        return f"{self.what}: {self.measured()}; target {self.bound()}: {self.verdict}"
 
 
 def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
@@ -80,7 +100,8 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
         print("bench: encoding the library failed", file=sys.stderr)
         return 1
     enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
-    checks = [Check(f"encode {targets['encode']['strategy']} / SIFT detectAndCompute (S_i + S_f)",
+    checks = [Check(f"encoding one demonstration with {targets['encode']['strategy']}, as a multiple "
+                    "of the time OpenCV SIFT detectAndCompute takes on its two images",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
     growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path)
     growth["config"] = config_path or "default"
@@ -89,27 +110,31 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
              for name, s in growth["strategies"].items()}
     for name, t in times.items():
         if name in targets["query_ms"]:
-            checks.append(Check(f"{name}: one target against {n_cases} cases", t["ms"],
+            checks.append(Check(f"{name}, one target compared with {n_cases} cases (median)", t["ms"],
                                 float(targets["query_ms"][name]), "ms"))
-    checks.append(Check(f"peak resident memory with every index of {n_cases} cases",
+    checks.append(Check(f"peak memory of the process holding every index of {n_cases} cases",
                         growth["rss_mb"], float(targets["rss_mb"]), "MB"))
     if json_path:
         Path(json_path).write_text(json.dumps(growth, indent=2) + "\n")
     w, h = enc["size"]
     item, indent = ("- ", "- ") if markdown else ("", "  ")   # Markdown: a list, then the table
-    print(f"{item}encode one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating "
-          f"runs: {targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, SIFT {enc['sift_ms']:.1f} ms")
+    print(f"{item}encoding one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating "
+          f"runs: {targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, OpenCV SIFT on its two "
+          f"images {enc['sift_ms']:.1f} ms")
     for name, t in times.items():
-        print(f"{indent}{name:<22} index build {t['prepare_s']:.1f} s, {t['index_mb']:.0f} MB"
-              if not markdown else f"{indent}{name}: index build {t['prepare_s']:.1f} s, "
+        print(f"{indent}{name}: its index of {n_cases} cases built in {t['prepare_s']:.1f} s, "
               f"{t['index_mb']:.0f} MB")
+    met = sum(c.met for c in checks)
+    summary = (f"{met} of {len(checks)} targets met (the project's own speed targets, "
+               "configs/bench.yaml; `vcbr bench --check` exits 1 when one is not met)")
     if markdown:
-        print("\n| figure | measured | target | met |\n|---|---|---|---|")
+        print(f"- {summary}")
+        print("\n| what was measured | measured | target | met |\n|---|---|---|---|")
         for c in checks:
-            print(f"| {c.what} | {c.value:.2f} {c.unit} | <= {c.target:g} {c.unit} | "
-                  f"{'yes' if c.met else '**no**'} |")
+            print(f"| {c.what} | {c.measured()} | {c.bound()} | {'yes' if c.met else '**no**'} |")
     else:
+        print("against the targets:")
         for c in checks:
-            print(f"{c.what:<62} {c.value:9.2f} {c.unit:<2}  target <= {c.target:g} {c.unit}: "
-                  f"{'met' if c.met else 'MISSED'}")
+            print(f"  {c.sentence()}")
+        print(summary)
     return 1 if check and not all(c.met for c in checks) else 0
