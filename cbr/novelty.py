@@ -2,18 +2,26 @@
 
 For each voting strategy the target's best raw score over the candidates is compared with a
 *calibration* of that strategy on the library itself: every case's own nearest-other-case score
-(its best score against the rest of the library, itself left out). If the target's best score is
-below the k-th lowest of those n scores, the strategy finds it novel, with
+(its best score against the rest of the library, itself left out). The strategies' verdicts are
+combined into *one* conformal test, so that m strategies do not multiply the error rate:
 
-    k = max(1, floor(alpha / m * (n + 1)))
+- per strategy, a score is put on the scale of the calibration's own spread,
+  u = (score - lower quartile) / (interquartile range);
+- a demonstration's statistic is its lowest u over the voting strategies (the strategy that
+  finds it least typical decides, so a blank image that only one strategy sees through still
+  counts), computed alike for the target and for each of the n calibration cases;
+- the target's p-value is p = (1 + #{cases whose statistic <= the target's}) / (n + 1), and the
+  memory abstains when p <= ``alpha``, or when a strategy's best score is under its
+  ``min_similarity`` (a raw floor per strategy, off by default).
 
-(m voting strategies). The memory abstains when any voting strategy finds the target novel, or
-when a strategy's best score is under its ``min_similarity`` (a raw floor per strategy, off by
-default). ``alpha`` is a rate chosen beforehand, not a threshold fitted to data: if a target is
-exchangeable with the library's cases, P(one strategy finds it novel) <= k / (n + 1), so the
-false-abstention rate is at most max(alpha, m / (n + 1)) (the union bound over the strategies;
-a library of six cases cannot do better than 1 / 7 per strategy). docs/serve.md reports the rate
-measured on demonstrations the calibration never saw, and on blank, noise and unrelated images.
+``alpha`` is a rate chosen beforehand, not a threshold fitted to data: if a target is
+exchangeable with the library's cases, P(abstain) <= alpha, whatever the number of strategies.
+The smallest p the test can give is 1 / (n + 1), so it rests on at least ceil(1 / alpha) - 1
+cases (99 at the default 0.01): **a smaller library never abstains by its calibration** (only its
+``min_similarity`` floors apply), and says so once in the log and in every verdict's ``note``;
+raise ``alpha`` to abstain on a small library (with 12 cases the rate can be no lower than 1/13).
+docs/serve.md reports the rate measured on demonstrations the calibration never saw, and on
+blank, noise and unrelated images.
 
 The calibration costs one scoring per case and strategy once, for at most ``calibration_cases``
 of them (default 1,000): beyond that, the cases whose content digests sort first, a sample fixed
@@ -26,8 +34,13 @@ never trusted). A retained case gets its own entry with one more scoring; the ot
 not raised by it (their nearest case may now be the new one), which can only make abstaining
 slightly rarer; a removed case's entry is dropped.
 
->>> threshold(np.array([0.2, 0.5, 0.4, 0.9]), alpha=0.05, voters=1)
-(0.2, 1)
+>>> cal = {"a": np.array([0.2, 0.5, 0.4, 0.9] * 30), "b": np.linspace(1, 2, 120)}
+>>> judge({"a": 0.0, "b": 1.5}, cal, AbstainSpec(alpha=0.01)).abstained
+True
+>>> judge({"a": 0.45, "b": 1.5}, cal, AbstainSpec(alpha=0.01)).abstained
+False
+>>> judge({"a": 0.0, "b": 1.5}, {n: c[:12] for n, c in cal.items()}, AbstainSpec(alpha=0.01)).note
+'abstention is off: its calibration rests on 12 cases, and a rate of 0.01 needs at least 99'
 """
 
 from __future__ import annotations
@@ -65,48 +78,79 @@ class AbstainSpec:
 @dataclass
 class Verdict:
     """Whether to abstain, why, and per strategy how typical the target's best score is
-    (``novelty``: (1 + #calibration scores <= it) / (n + 1), small = novel)."""
+    (``novelty``: (1 + #calibration scores <= it) / (n + 1), small = novel). ``p`` is the combined
+    test's p-value (None when it could not run) and ``note`` says when and why it could not."""
 
     abstained: bool
     reason: str
     novelty: dict[str, float]
+    p: float | None = None
+    note: str = ""
 
 
-def threshold(calibration: np.ndarray, alpha: float, voters: int) -> tuple[float, int]:
-    """The k-th lowest calibration score and k (see the module docstring)."""
-    c = np.sort(np.asarray(calibration, dtype=np.float64))
-    k = max(1, int(math.floor(alpha / max(1, voters) * (len(c) + 1))))
-    k = min(k, len(c))
-    return float(c[k - 1]), k
+def min_cases(alpha: float) -> int:
+    """The fewest calibration cases with which a test at rate ``alpha`` can abstain at all."""
+    return max(1, math.ceil(1.0 / alpha - 1e-9) - 1) if alpha > 0 else 0
+
+
+def _spread(cal: np.ndarray) -> tuple[float, float]:
+    """The lower quartile and interquartile range of a strategy's calibration scores (the range
+    falls back to the standard deviation, then 1, when the scores are mostly tied)."""
+    q1, q3 = np.quantile(cal, [0.25, 0.75])
+    scale = float(q3 - q1)
+    if not scale > 1e-12:
+        scale = float(np.std(cal)) if np.std(cal) > 1e-12 else 1.0
+    return float(q1), scale
 
 
 def judge(best: Mapping[str, float], calibration: Mapping[str, np.ndarray],
           spec: AbstainSpec) -> Verdict:
-    """The verdict for a target whose best raw score per voting strategy is ``best``."""
+    """The verdict for a target whose best raw score per voting strategy is ``best``; the
+    strategies' calibration arrays hold the same cases in the same order."""
     reasons: list[str] = []
     novelty: dict[str, float] = {}
-    voters = [n for n in best if n in calibration and len(calibration[n])]
     for name in best:
         s = best[name]
         floor = spec.min_similarity.get(name)
         if floor is not None and not s >= floor:
             reasons.append(f"{name}: best score {s:.3g} is under min_similarity {floor:g}")
+    voters = [n for n in best if n in calibration and len(calibration[n])]
+    cals = {n: np.asarray(calibration[n], dtype=np.float64) for n in voters}
     for name in voters:
-        cal, s = np.asarray(calibration[name], dtype=np.float64), float(best[name])
-        novelty[name] = float((1 + np.count_nonzero(cal <= s)) / (len(cal) + 1))
-        thr, k = threshold(cal, spec.alpha, len(voters))
-        if s < thr:
-            which = "the lowest" if k == 1 else f"the {_ordinal(k)} lowest"
-            reasons.append(f"{name}: best score {s:.3g} is below {thr:.3g}, {which} of the "
-                           f"{len(cal)} cases' own nearest-case scores")
+        novelty[name] = float((1 + np.count_nonzero(cals[name] <= float(best[name]))) / (len(cals[name]) + 1))
+    p, note = None, ""
+    sizes = {len(c) for c in cals.values()}
+    if voters and len(sizes) == 1:
+        n = sizes.pop()
+        if n < min_cases(spec.alpha):
+            note = (f"abstention is off: its calibration rests on {n} cases, and a rate of "
+                    f"{spec.alpha:g} needs at least {min_cases(spec.alpha)}")
+        else:
+            spread = {m: _spread(cals[m]) for m in voters}
+            u_cases = np.min([(cals[m] - spread[m][0]) / spread[m][1] for m in voters], axis=0)
+            u_target = min((float(best[m]) - spread[m][0]) / spread[m][1] for m in voters)
+            p = float((1 + np.count_nonzero(u_cases <= u_target)) / (n + 1))
+            if p <= spec.alpha:
+                reasons.append(f"p = {p:.2g} <= alpha {spec.alpha:g} over {n} cases")
+                reasons.extend(_evidence(best, cals, voters))
+    elif voters:
+        note = "abstention is off: the strategies' calibrations do not hold the same cases"
     if reasons:
-        return Verdict(True, "too far from every case: " + "; ".join(reasons), novelty)
-    return Verdict(False, "", novelty)
+        return Verdict(True, "too far from every case: " + "; ".join(reasons), novelty, p, note)
+    return Verdict(False, "", novelty, p, note)
 
 
-def _ordinal(k: int) -> str:
-    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
-    return f"{k}{suffix}"
+def _evidence(best: Mapping[str, float], cals: Mapping[str, np.ndarray], voters: Sequence[str]) -> list[str]:
+    """Per strategy whose best score is below all of the library's own, that fact; else the
+    strategy that found the target least typical."""
+    below = [f"{m}: best score {float(best[m]):.3g} is below {float(cals[m].min()):.3g}, the lowest "
+             f"of the {len(cals[m])} cases' own nearest-case scores" for m in voters
+             if float(best[m]) < float(cals[m].min())]
+    if below:
+        return below
+    m = min(voters, key=lambda v: (np.count_nonzero(cals[v] <= float(best[v])), v))
+    return [f"{m}: best score {float(best[m]):.3g} is at or below {np.count_nonzero(cals[m] <= float(best[m]))} "
+            f"of the {len(cals[m])} cases' own nearest-case scores"]
 
 
 class Calibration:

@@ -10,6 +10,7 @@ runs the config's pipeline (cbr/staged.py), and judges abstention. It calls noth
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
@@ -29,6 +30,8 @@ from cbr.segments import StrategyIndex
 from cbr.staged import FunctionScorer
 from cbr.staged import run as run_pipeline
 
+log = logging.getLogger(__name__)
+
 
 class Retriever:
     """Scores and ranks targets against ``cases`` with the config's strategies."""
@@ -42,6 +45,7 @@ class Retriever:
         self._selector = selector
         self.indexes = {n: StrategyIndex(s, folder) for n, s in self.strategies.items()}
         self.calibrations = {n: Calibration(n, idx.key, folder) for n, idx in self.indexes.items()}
+        self._noted = ""            # the abstention note last logged (cbr/novelty.py)
 
     @property
     def selector(self) -> Selector | None:
@@ -135,6 +139,10 @@ class Retriever:
                             {n: self.calibration(n) for n in voters}, spec)
             retrieval.abstained, retrieval.abstain_reason = verdict.abstained, verdict.reason
             retrieval.novelty = verdict.novelty
+            if verdict.note and verdict.note != self._noted:
+                self._noted = verdict.note        # said once per memory, not per retrieval
+                log.warning("%s; raise abstain.alpha, or grow the library, to abstain (cbr/novelty.py)",
+                            verdict.note)
         return retrieval
 
     # -- ranking ----------------------------------------------------------------------------

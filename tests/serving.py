@@ -21,7 +21,7 @@ import yaml
 
 REPO = Path(__file__).resolve().parent.parent
 FAST = {"strategies": {"sift-matching": {}}, "reuse": {"method": "sift-similarity"},
-        "abstain": {"alpha": 0.01}}
+        "abstain": {"alpha": 0.15}}   # 6 cases: a rate under 1/7 could never abstain (cbr/novelty.py)
 
 
 def free_port() -> int:

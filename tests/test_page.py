@@ -94,8 +94,10 @@ def test_page_shows_an_abstention_and_a_wrong_token(serve_template, tmp_path):
         try:
             page = browser.new_page()
             page.goto(server.url + "/")
-            page.wait_for_function("document.querySelector('#status').textContent.startsWith('401')",
-                                   timeout=30_000)                    # no token yet
+            page.wait_for_function("!document.querySelector('#token-needed').hidden && document"
+                                   ".querySelector('#token-needed').textContent.includes('needs a token')",
+                                   timeout=30_000)                    # no token yet: asked, no error
+            assert "401" not in page.inner_text("#status")
             page.fill("#token", "t")
             page.dispatch_event("#token", "change")
             page.wait_for_function("document.querySelector('#library').textContent.includes('cases')",

@@ -43,7 +43,7 @@ def test_health_info_and_the_documented_schema(served):
     assert info["cases"] == 6 and info["labels"] == {"box-closing": 3, "pouring": 3}
     assert [s["name"] for s in info["strategies"]] == ["sift-matching"]
     assert info["strategies"][0]["index"]["alive"] == 6 and info["auth"] is False
-    assert info["config"]["abstain"]["alpha"] == 0.01 and info["cache"]["index_files"] >= 2
+    assert info["config"]["abstain"]["alpha"] == 0.15 and info["cache"]["index_files"] >= 2
     assert info["skipped"] == {} and info["kept"]["max_count"] == 128
     assert info["kept"]["max_bytes"] == 256 * 1024 * 1024 and info["limits"]["work_bytes"] > 0
     schema = httpx.get(f"{server.url}/openapi.json").json()

@@ -41,6 +41,7 @@ class Outcome:
     retrieved_label: str
     score: float | None = None       # the strategy's score of the retrieved case (an ensemble's: fused)
     weights: dict[str, float] | None = None   # an ensemble's weight of each strategy for this target
+    abstained: bool = False          # the memory would have answered "abstained" (cbr/evaluation/abstention.py)
 
 
 @dataclass
@@ -70,8 +71,13 @@ class StrategyResult:
         for (t, r), k in sorted(Counter((o.true_label, o.retrieved_label) for o in self.outcomes).items()):
             confusion.setdefault(t, {})[r] = k
         interval = wilson(correct, n)
+        answered = [o for o in self.outcomes if not o.abstained]
+        right = sum(o.correct for o in answered)
         return {"strategy": self.strategy, "kind": self.kind, "accuracy": correct / n if n else None, "correct": correct,
                 "targets": n, "wilson95": list(interval) if interval else None,
+                # what retrieve delivers: the share answered, and top-1 on those (None: none answered)
+                "coverage": len(answered) / n if n else None,
+                "answered_accuracy": right / len(answered) if answered else None,
                 "top3": top3 / n if n else None, "mrr": mrr if n else None,
                 "per_label": per_label, "confusion": confusion} | \
             ({"cost": self.cost} if self.cost is not None else {})
@@ -91,7 +97,7 @@ class ProtocolResult:
         return {"library": self.library, "protocol": self.protocol.to_dict(),
                 "results": [r.summary() for r in self.results],
                 "retrievals": [{"target": o.target, "strategy": r.strategy, "retrieved": o.retrieved,
-                                "correct": o.correct, "score": o.score}
+                                "correct": o.correct, "score": o.score, "abstained": o.abstained}
                                | ({"weights": o.weights} if o.weights is not None else {})
                                for r in self.results for o in r.outcomes],
                 "skipped_targets": self.skipped, "chance": self.chance}

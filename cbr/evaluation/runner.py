@@ -14,12 +14,14 @@ trained nested.
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import Callable, Mapping, Sequence
 
 import numpy as np
 from tqdm import tqdm
 
 from cbr.errors import ConfigError, InputError
+from cbr.evaluation.abstention import LeaveOneOutAbstention
 from cbr.evaluation.metrics import (Outcome, ProtocolResult, StrategyResult, ordered_outcome,
                                     rank_outcome)
 from cbr.evaluation.camera import Camera
@@ -143,12 +145,16 @@ def _evaluate_one(memory, protocol: Protocol, names: Sequence[str], ensemble: bo
     if len(names) > 1:
         per[ORACLE] = []
     skipped, chance = [], []
+    spec = getattr(memory.config, "abstain", None)
+    abstention = LeaveOneOutAbstention(spec, matrices, names) if spec is not None else None
     for row, t in enumerate(targets):
         cand = np.nonzero(mask[row])[0]
         if len(cand) == 0:
             skipped.append(ids[t])
             continue
         chance.append(float(np.mean(labels[cand] == labels[t])))
+        verdict = abstention.verdict(int(t), cand) if abstention is not None else None
+        first = {n: len(per[n]) for n in per}
         sub = {n: matrices[n][t, cand] for n in names}
         for n in names:
             per[n].append(rank_outcome(sub[n], cand, labels, t, ids))
@@ -161,6 +167,9 @@ def _evaluate_one(memory, protocol: Protocol, names: Sequence[str], ensemble: bo
         if ORACLE in per:  # right if any single strategy's top-1 is right: the bound of selection
             singles = [per[n][-1] for n in names]
             per[ORACLE].append(next((o for o in singles if o.correct), singles[0]))
+        if verdict is not None and verdict.abstained:    # the memory answers no column for it
+            for n in per:
+                per[n][first[n]:] = [replace(o, abstained=True) for o in per[n][first[n]:]]
     kinds = {ENSEMBLE: "ensemble", ORACLE: "oracle"}
     done = [int(t) for t in targets if ids[t] not in skipped]
     costs = {n: _cost([n], done, len(cases), timings) for n in names}

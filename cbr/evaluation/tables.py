@@ -6,7 +6,10 @@ many single strategies got them right, and how many of those each ensemble got r
 (when measured, e.g. by ``vcbr evaluate``) gives each column's mean scoring time per target and
 the cases it scored per target, summed over its strategies. ``chance`` gives, per protocol, the
 top-1 accuracy a uniformly random candidate would have (the mean share of a target's candidates
-that carry its label).
+that carry its label). ``coverage`` gives, per protocol and column, the share of targets the
+memory answers (abstention applied as ``retrieve`` applies it, cbr/evaluation/abstention.py)
+and the top-1 accuracy on those; it is left out, with a one-line note, when every target was
+answered.
 """
 
 from __future__ import annotations
@@ -16,8 +19,8 @@ from typing import Sequence
 from cbr.errors import InputError
 from cbr.evaluation.metrics import ProtocolResult
 
-TABLES = ("top1", "top3", "paper", "agreement", "cost", "chance")
-DEFAULT_TABLES = ("top1", "top3", "paper", "cost")   # cost: printed when it was measured
+TABLES = ("top1", "coverage", "top3", "paper", "agreement", "cost", "chance")
+DEFAULT_TABLES = ("top1", "coverage", "top3", "paper", "cost")   # cost: printed when it was measured
 
 
 def check_tables(tables: Sequence[str]) -> tuple[str, ...]:
@@ -40,6 +43,13 @@ def _top3(s: dict) -> str:
     return "n/a" if s["top3"] is None else f"{100 * s['top3']:.1f}% / {s['mrr']:.3f}"
 
 
+def _coverage(s: dict) -> str:
+    if s.get("coverage") is None:
+        return "n/a"
+    acc = s.get("answered_accuracy")
+    return f"{100 * s['coverage']:.1f}% / " + ("n/a" if acc is None else f"{100 * acc:.1f}%")
+
+
 def _cost(s: dict) -> str:
     cost = s.get("cost")
     if not cost:
@@ -50,12 +60,13 @@ def _cost(s: dict) -> str:
 def rows(results: Sequence[ProtocolResult], pad: bool = True) -> dict[str, list[list[str]]]:
     """The tables as rows of cells: top-1, top-3 / MRR, the published results and the cost."""
     names = [r.strategy for r in results[0].results] if results else []
-    out: dict[str, list[list[str]]] = {"top1": [], "top3": [], "paper": [], "cost": []}
+    out: dict[str, list[list[str]]] = {"top1": [], "coverage": [], "top3": [], "paper": [], "cost": []}
     for pr in results:
         summaries = [r.summary() for r in pr.results]
         n = summaries[0]["targets"] if summaries else 0
         out["top1"].append([pr.protocol.name, str(n)] + [_top1(s, pad) for s in summaries])
         out["top3"].append([pr.protocol.name, ""] + [_top3(s) for s in summaries])
+        out["coverage"].append([pr.protocol.name, str(n)] + [_coverage(s) for s in summaries])
         if any(s.get("cost") for s in summaries):
             out["cost"].append([pr.protocol.name, ""] + [_cost(s) for s in summaries])
         ref = pr.protocol.paper_results
@@ -105,7 +116,11 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
     names = [r.strategy for r in results[0].results]
     header = ["protocol", "targets"] + names
     cells = rows(results, pad=not markdown)
+    everything = all(s.get("coverage") in (None, 1.0) for pr in results for s in (r.summary() for r in pr.results))
+    if everything:
+        cells["coverage"] = []
     titles = {"top1": f"Top-1 accuracy [Wilson 95 % interval] on {results[0].library}",
+              "coverage": "Answered (abstention as retrieve applies it): coverage / top-1 on the answered",
               "top3": "Top-3 accuracy / mean reciprocal rank",
               "paper": "Published results (the protocol's paper_results), same layout",
               "agreement": "Targets by how many single strategies got them right",
@@ -132,6 +147,8 @@ def format_table(results: Sequence[ProtocolResult], markdown: bool = False,
         else:
             lines.append(f"{head[0]:<12}{head[1]:>8}  " + "".join(f"{n:>{width}}" for n in names))
             lines += [f"{r[0]:<12}{r[1]:>8}  " + "".join(f"{c:>{width}}" for c in r[2:]) for r in body]
+    if everything and "coverage" in tables:
+        lines.append("note: every target was answered (abstention as retrieve applies it)")
     for pr in results:
         if pr.skipped:
             lines.append(f"note: {pr.protocol.name}: {len(pr.skipped)} target(s) had no candidate "
