@@ -15,8 +15,8 @@ probabilities are a softmax of the class scores at a temperature:
 
 With ``temperature="auto"`` (the default) T is fitted at ``fit`` by leave-one-out over the
 training cases (each retrieved against the others, the negative log-likelihood of its true
-class minimised over T: temperature scaling), and ``eps = 1 / (m + 2)`` for the ``m`` training
-cases that took part (a Laplace-style floor: a small library never claims certainty). Given a
+class minimised over T: temperature scaling; at most ``MAX_CALIBRATION`` of them, evenly
+spaced), and ``eps = 1 / (m + 2)`` for the ``m`` training cases that took part (a Laplace-style floor: a small library never claims certainty). Given a
 number, T is that number and eps is 0. The scale of combined scores depends on the config's
 ``combine`` method, which is why the fitted temperature is the default. The most probable class
 is always the predicted one.
@@ -49,6 +49,8 @@ __all__ = ["CBRClassifier", "as_demonstration"]
 
 #: the fitted temperature is searched over this range, relative to the spread of class scores
 _T_RANGE = (1e-3, 1e3)
+#: at most this many training cases (evenly spaced) are retrieved to fit the temperature
+MAX_CALIBRATION = 200
 
 
 def as_demonstration(item: Any, where: str = "X") -> Demonstration:
@@ -140,8 +142,9 @@ class CBRClassifier(ClassifierMixin, BaseEstimator):
         cases = self.memory_.cases
         ids = [c.id for c in cases]
         rows, truth = [], []
-        for i, case in enumerate(cases):
-            others = ids[:i] + ids[i + 1:]
+        step = max(1, -(-len(cases) // MAX_CALIBRATION))     # ceil: at most MAX_CALIBRATION
+        for i in range(0, len(cases), step):
+            case, others = cases[i], ids[:i] + ids[i + 1:]
             if not others:
                 continue
             retrieval = self.memory_.retrieve(case, k=len(others), candidates=others,

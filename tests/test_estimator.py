@@ -120,3 +120,13 @@ def test_params_clone_and_inputs(tmp_path):
         CBRClassifier(config=TOY_CONFIG).fit(["a.png", "b.png"], ["x", "y"])
     with pytest.raises(InputError, match="labels"):
         CBRClassifier(config=TOY_CONFIG).fit(X, y[:-1])
+
+
+def test_the_temperature_is_fitted_on_at_most_max_calibration_cases(monkeypatch):
+    import cbr.estimator
+
+    X, y, _ = _toy(n=3)
+    monkeypatch.setattr(cbr.estimator, "MAX_CALIBRATION", 2)
+    clf = CBRClassifier(config=TOY_CONFIG).fit(X, y)
+    assert clf.smoothing_ == pytest.approx(1 / (2 + 2))     # cases 0 and 3 of 6 retrieved
+    assert clf.predict([toy_target("dark")])[0] == "dark"
