@@ -44,19 +44,22 @@ def test_figures_match_the_representations_and_scores_do_not_change(small, tmp_p
     assert figures["sift-matching-initial.png"].counts["matches"] == counts["initial"][i]
     assert figures["sift-matching-final.png"].counts["matches"] == counts["final"][i]
     st_case = memory.representations("sift-transformation")[i]
-    assert figures["sift-transformation.png"].counts["case_arrows"] == len(st_case["L0/src"])
+    level = figures["sift-transformation.png"].counts["level"]      # the level the score took
+    assert figures["sift-transformation.png"].counts["case_arrows"] == len(st_case[f"L{level}/src"])
     assert figures["sift-transformation.png"].counts["target_arrows"] == \
-        len(before.target_representations["sift-transformation"]["L0/src"])
+        len(before.target_representations["sift-transformation"][f"L{level}/src"])
     fr_case = memory.representations("fractal")[i]
     fractal = memory.strategies["fractal"]
-    changed, _ = fractal.changed_codes(fr_case, case, 1)
-    assert 0 < figures["fractal.png"].counts["case_codes"] == len(changed) < len(fr_case["L1/codes"]) == 60
-    assert figures["fractal.png"].counts["case_shared"] <= len(changed)
+    counts = figures["fractal.png"].counts
+    assert counts["case_codes"] == sum(len(fr_case[f"L{lv}/codes"]) for lv in range(len(fractal.sizes())))
+    assert 0 < counts["case_shared"] <= counts["case_codes"]
     itself = fractal.explain(fr_case, fr_case, case, case)[0].counts   # a case shares all with itself
-    assert itself["target_shared"] == itself["target_codes"] == len(changed)
+    assert itself["target_shared"] == itself["target_codes"] and itself["shared_features"] == itself["target_features"]
     img = cv2.imread(str(tmp_path / "why" / "sift-matching-initial.png"))
-    assert img.shape == (180 + 22, 300 * 2, 3)
+    assert img.shape[1] == 300 * 2 and img.shape[0] > 180 + 22     # the sentence above the title
     assert cv2.imread(str(tmp_path / "why" / "fractal.png")).shape[1] == 300 * 2 + 10
+    assert sorted(figures) == sorted(["contributions.png", "sift-matching-initial.png", "sift-matching-final.png",
+                                      *(f"{n}.png" for n in memory.strategies if n != "sift-matching")])
     index = (tmp_path / "why" / "index.html").read_text()
     refs = re.findall(r'src="([^"]+)"', index)
     assert sorted(refs) == sorted(figures) and all((tmp_path / "why" / r).is_file() for r in refs)

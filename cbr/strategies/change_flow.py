@@ -46,7 +46,7 @@ from cbr.case import Case, Demonstration, to_grey
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from cbr.strategies.change import changed_pixels, changed_region, registered_states
-from cbr.strategies.figures import as_bgr, banner, draw_arrows, side_by_side
+from cbr.strategies.figures import as_bgr, banner, draw_arrows, side_by_side, stacked
 
 #: the descriptor, in order; the group decides which weight applies
 DESCRIPTOR = (
@@ -184,20 +184,29 @@ class ChangeFlowStrategy(StrategyBase):
                     "border); every case with a change scores lower than one without"]
         return []
 
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """What of the target's change this case's resembles, in a phrase."""
+        gap = np.abs(target_repr["descriptor"] - case_repr["descriptor"]) * self.weights()
+        near = [DESCRIPTOR[k][0] for k in np.argsort(gap)[:3]]
+        far = [f"{DESCRIPTOR[k][0]} {gap[k]:.2f}" for k in np.argsort(-gap)[:3]]
+        return (f"the changes differ by {float(gap.sum()):.3f} over {DIM} terms (score 1 / (1 + that)); "
+                f"alike in {', '.join(near)}; apart in {', '.join(far)}")
+
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case) -> list[Figure]:
-        """Each demonstration's changed region over S_i with flow arrows, and the descriptor
+        """Per demonstration, S_i and S_f with the flow arrows of its changed region (from S_i
+        positions to where they went in S_f), target above, case below, and the descriptor
         terms that differ most."""
-        panels, counts = [], {}
-        for who, rep, demo in (("target", target_repr, target), (f"case {case.id}", case_repr, case)):
-            img = as_bgr(demo.initial.image, self.working_size)
+        rows, counts = [], {}
+        for who, key, rep, demo in (("target", "target", target_repr, target),
+                                    (f"case {case.id}", "case", case_repr, case)):
             arr = rep["arrows"]
             note = None if len(arr) else "no flow in a changed region"
-            panels.append(draw_arrows(img, arr[:, :2], arr[:, 2:], [(40, 39, 214)] * len(arr),
-                                      f"{who}: {len(arr)} flow arrows", note))
-            counts["target_arrows" if who == "target" else "case_arrows"] = int(len(arr))
-        gap = np.abs(target_repr["descriptor"] - case_repr["descriptor"]) * self.weights()
-        top = np.argsort(-gap)[:3]
-        caption = ("Flow of the changed region S_i -> S_f, target left, case right; largest "
-                   "differences: " + ", ".join(f"{DESCRIPTOR[k][0]} {gap[k]:.2f}" for k in top) + ".")
-        return [Figure(f"{self.name}.png", banner(side_by_side(*panels), "change flow"), caption, counts)]
+            rows.append(side_by_side(*(
+                draw_arrows(as_bgr(img, self.working_size), arr[:, :2], arr[:, 2:],
+                            [(40, 39, 214)] * len(arr), f"{who} {state}: {len(arr)} flow arrows", note)
+                for state, img in (("S_i", demo.initial.image), ("S_f", demo.final.image)))))
+            counts[f"{key}_arrows"] = int(len(arr))
+        caption = ("Flow of the changed region S_i -> S_f, target above, case below, each on S_i and "
+                   "on S_f: " + self.explain_summary(target_repr, case_repr) + ".")
+        return [Figure(f"{self.name}.png", banner(stacked(*rows), "change flow"), caption, counts)]

@@ -125,6 +125,15 @@ class ChangeLookStrategy(StrategyBase):
             return ["change-look: nothing changed between S_i and S_f (the body left out)"]
         return []
 
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """How alike the changed regions look, in a phrase (for the sentence saying why)."""
+        colour = float(0.5 * (chi2(target_repr["before"], case_repr["before"][None])[0]
+                              + chi2(target_repr["after"], case_repr["after"][None])[0]))
+        shape = float(np.abs(target_repr["outline"] - case_repr["outline"]).sum())
+        return (f"the changed regions differ by {colour:.3f} in colour and {shape:.3f} in outline "
+                f"(weighted {self.w_colour:g} and {self.w_shape:g}: distance "
+                f"{self.w_colour * colour + self.w_shape * shape:.3f})")
+
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case) -> list[Figure]:
         """Each demonstration's changed region (as encoded) cut out of S_i and of S_f."""
@@ -140,5 +149,6 @@ class ChangeLookStrategy(StrategyBase):
                               + chi2(target_repr["after"], case_repr["after"][None])[0]))
         caption = (f"The changed region of target and case, before and after; colour distance "
                    f"{colour:.2f}, outline distance "
-                   f"{float(np.abs(target_repr['outline'] - case_repr['outline']).sum()):.2f}.")
+                   f"{float(np.abs(target_repr['outline'] - case_repr['outline']).sum()):.2f}. "
+                   + self.explain_summary(target_repr, case_repr) + ".")
         return [Figure(f"{self.name}.png", side_by_side(*panels), caption, counts)]

@@ -2,7 +2,9 @@
 
 Each strategy draws its own figures next to the code whose internals they show; these are the
 pieces they share: a BGR copy at the working size, matched points joined (``cv2.drawMatches``),
-arrows (``cv2.arrowedLine``), a title banner, a notice over an empty panel, panels side by side.
+arrows (``cv2.arrowedLine``), a title banner, a paragraph wrapped over several lines (the
+sentence saying why a case ranked where it did), a notice over an empty panel, a tint by a
+per-pixel share, rows of labelled bars, panels side by side and stacked.
 
 >>> img = as_bgr(np.zeros((90, 150), np.uint8), (300, 180))
 >>> img.shape
@@ -64,6 +66,65 @@ def banner(img: np.ndarray, title: str) -> np.ndarray:
     for k, line in enumerate(lines):
         text(out, line, (6, 16 + 16 * k), scale)
     return out
+
+
+def wrap(s: str, width: int, scale: float = 0.42) -> list[str]:
+    """``s`` split at spaces into lines no wider than ``width`` px (a longer word stays whole)."""
+    lines: list[str] = []
+    for word in s.split():
+        trial = f"{lines[-1]} {word}" if lines else word
+        if lines and cv2.getTextSize(trial, FONT, scale, 1)[0][0] <= width:
+            lines[-1] = trial
+        else:
+            lines.append(word)
+    return lines
+
+
+def paragraph(img: np.ndarray, s: str, scale: float = 0.42, colour=(90, 40, 0), above: bool = True) -> np.ndarray:
+    """``img`` with ``s`` wrapped on a white strip above (or below) it; nothing is cut."""
+    lines = wrap(s, img.shape[1] - 12, scale)
+    step = int(round(34 * scale))
+    strip = np.full((8 + step * len(lines), img.shape[1], 3), 255, np.uint8)
+    for k, line in enumerate(lines):
+        text(strip, line, (6, 4 + step * (k + 1) - 3), scale, colour)
+    return np.vstack([strip, img] if above else [img, strip])
+
+
+def tint(img: np.ndarray, share: np.ndarray, top: float, colour=(60, 170, 0)) -> np.ndarray:
+    """``img`` greyed, then blended towards ``colour`` by ``share / top`` (per pixel, in [0, 1]
+    after clipping): where a block's features are found on the other side."""
+    grey = cv2.cvtColor(cv2.cvtColor(img, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR).astype(np.float32)
+    a = (0.75 * np.clip(share / max(top, 1e-9), 0, 1))[..., None]
+    return ((1 - a) * (0.6 * grey + 90) + a * np.array(colour, np.float32)).clip(0, 255).astype(np.uint8)
+
+
+def bar_rows(width: int, rows: Sequence[tuple[str, float, str]], top: float, title: str,
+             colour=(180, 119, 31)) -> np.ndarray:
+    """A white strip of ``width`` px: ``title``, then per row a label, a bar of ``value / top``
+    of the room left and a note after it."""
+    h = 26 + 17 * len(rows)
+    out = np.full((h, width, 3), 255, np.uint8)
+    text(out, title, (6, 16), 0.42)
+    label_w = max([cv2.getTextSize(r[0], FONT, 0.38, 1)[0][0] for r in rows] + [0]) + 12
+    room = max(20, (width - label_w - 6) // 3)
+    for k, (label, value, note) in enumerate(rows):
+        y = 26 + 17 * k
+        text(out, label, (6, y + 11), 0.38)
+        end = label_w + int(round(room * min(1.0, max(0.0, value / max(top, 1e-12)))))
+        cv2.rectangle(out, (label_w, y + 2), (max(end, label_w + 1), y + 13), colour, -1)
+        text(out, note, (label_w + room + 6, y + 11), 0.36, (60, 60, 60))
+    return out
+
+
+def stacked(*panels: np.ndarray, gap: int = 6) -> np.ndarray:
+    """Panels one above the other, padded to the widest with white on the right."""
+    w = max(p.shape[1] for p in panels)
+    out = []
+    for k, p in enumerate(panels):
+        if k:
+            out.append(np.full((gap, w, 3), 255, np.uint8))
+        out.append(np.hstack([p, np.full((p.shape[0], w - p.shape[1], 3), 255, np.uint8)]))
+    return np.vstack(out)
 
 
 def notice(img: np.ndarray, s: str) -> None:

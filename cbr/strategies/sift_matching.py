@@ -310,6 +310,13 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
                              f"it can match nothing")
         return notes
 
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """What of the target this case matches, in a phrase (for the sentence saying why)."""
+        n = {state: len(self.match(self.state_features(target_repr, state),
+                                   self.state_features(case_repr, state))[0]) for state in STATES}
+        return (f"{n['initial'] + n['final']} SIFT features matched ({n['initial']} in S_i, "
+                f"{n['final']} in S_f)")
+
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case) -> list[Figure]:
         """Per state, the target's image beside the case's with the matched features joined

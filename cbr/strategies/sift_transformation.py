@@ -27,7 +27,7 @@ import numpy as np
 from cbr.case import Case, Demonstration
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from cbr.strategies.figures import PALETTE, as_bgr, draw_arrows, side_by_side
+from cbr.strategies.figures import as_bgr, draw_arrows, side_by_side, stacked
 from cbr.strategies.sift import SiftParamsMixin, nearest_collapse
 
 _CHUNK = 1 << 22
@@ -246,20 +246,74 @@ class SiftTransformationStrategy(SiftParamsMixin, StrategyBase):
                          "scores the same")
         return notes
 
+    def _nearest(self, tu: np.ndarray, tc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per target transformation, the diff to the closest case transformation and which it
+        is (the terms ``_segment_sums`` adds); max_diff and -1 with no case transformation."""
+        if len(tc) == 0:
+            return np.full(len(tu), self.max_diff), np.full(len(tu), -1)
+        loc = np.hypot(tu[:, :1] - tc[:, 0], tu[:, 1:2] - tc[:, 1])
+        ang = np.abs(tu[:, 2:3] - tc[:, 2])
+        ang = np.minimum(ang, 2 * math.pi - ang)
+        diff = self.w_loc * loc + self.w_ang / math.pi * ang + self.w_len * np.abs(tu[:, 3:4] - tc[:, 3])
+        return diff.min(axis=1), diff.argmin(axis=1)
+
+    def _deciding_level(self, target_repr: Representation, case_repr: Representation) -> tuple[int, float]:
+        """The level whose distance the score took (``combine_levels: min``; level 0 for sum)
+        and the pair's distance, as ``similarity`` computes them."""
+        d = self.level_distances(target_repr, self.prepare([case_repr]))[:, 0]
+        valid = ~np.isnan(d)
+        if not valid.any():
+            return 0, float("nan")
+        if self.combine_levels == "min":
+            lv = int(np.nanargmin(d))
+            return lv, float(d[lv])
+        return 0, float(d[valid].sum())
+
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """What of the target this case matches, in a phrase (for the sentence saying why)."""
+        level, dist = self._deciding_level(target_repr, case_repr)
+        tu, tc = target_repr[f"L{level}/t"], case_repr[f"L{level}/t"]
+        if not len(tu):
+            return "the target has no feature transformation to compare"
+        diff, _ = self._nearest(tu, tc)
+        return (f"the target's {len(tu)} feature transformation{'s' if len(tu) != 1 else ''} S_i -> S_f "
+                f"(blur level {level}) find{'s' if len(tu) == 1 else ''} one in its {len(tc)} at a mean difference of {diff.mean():.3f}, "
+                f"{int((diff < 0.1).sum())} closer than 0.1")
+
     def explain(self, target_repr: Representation, case_repr: Representation,
-                target: Demonstration, case: Case, level: int = 0) -> list[Figure]:
-        """Each demonstration's S_i with its feature transformations as arrows to their S_f
-        positions, target left, case right (the paper's Fig. 3b/c)."""
-        panels, counts = [], {}
-        for who, rep, demo in (("target", target_repr, target), (f"case {case.id}", case_repr, case)):
+                target: Demonstration, case: Case, level: int | None = None) -> list[Figure]:
+        """Per demonstration, S_i and S_f with its feature transformations drawn as arrows from
+        their S_i to their S_f positions (the paper's Fig. 3b/c), target above, case below, at
+        the blur level the score took (``level`` to choose another). The target's arrows are
+        coloured by how close the nearest case transformation is (green near, red far); the
+        case's that are some target transformation's nearest in blue, the others grey."""
+        chosen, dist = self._deciding_level(target_repr, case_repr)
+        level = chosen if level is None else level
+        tu, tc = target_repr[f"L{level}/t"], case_repr[f"L{level}/t"]
+        diff, nearest = self._nearest(tu, tc)
+        ramp = np.clip(diff / 0.4, 0, 1)
+        colours = {"target": [(40, int(170 * (1 - r)), int(220 * r)) for r in ramp],
+                   "case": [(180, 119, 31) if k in set(nearest.tolist()) else (160, 160, 160)
+                            for k in range(len(tc))]}
+        rows, counts = [], {}
+        for who, key, rep, demo in (("target", "target", target_repr, target),
+                                    (f"case {case.id}", "case", case_repr, case)):
             src, dst = rep[f"L{level}/src"], rep[f"L{level}/dst"]
             n_i, n_f = (int(v) for v in rep[f"L{level}/features"])
             note = None if len(src) else (f"no SIFT features in S_{'i' if n_i == 0 else 'f'}"
                                           if min(n_i, n_f) == 0 else "no transformation survived matching")
-            colours = [PALETTE[k % len(PALETTE)] for k in range(len(src))]
-            panels.append(draw_arrows(as_bgr(demo.initial.image, self.working_size), src, dst, colours,
-                                      f"{who}: {len(src)} transformations", note))
-            counts["target_arrows" if who == "target" else "case_arrows"] = int(len(src))
-        return [Figure(f"{self.name}.png", side_by_side(*panels),
-                       f"Feature transformations S_i -> S_f at blur level {level} (kernel "
-                       f"{2 ** level} px), target left, case right.", counts)]
+            rows.append(side_by_side(*(
+                draw_arrows(as_bgr(img, self.working_size), src, dst, colours[key],
+                            f"{who} {state}: {len(src)} transformations", note)
+                for state, img in (("S_i", demo.initial.image), ("S_f", demo.final.image)))))
+            counts[f"{key}_arrows"] = int(len(src))
+        counts["level"] = int(level)
+        close = int((diff < 0.1).sum())
+        return [Figure(f"{self.name}.png", stacked(*rows),
+                       f"Feature transformations S_i -> S_f at blur level {level} (kernel {2 ** level} px"
+                       f"{', the level the score took' if level == chosen else ''}), target above, case "
+                       f"{case.id} below, each on S_i and on S_f; target arrows green to red by the "
+                       "difference to their nearest case transformation (location, angle, length), "
+                       "case arrows blue when some target transformation's nearest; "
+                       f"{close} of {len(tu)} closer than 0.1; distance {dist:.3g}. "
+                       + self.explain_summary(target_repr, case_repr) + ".", counts)]

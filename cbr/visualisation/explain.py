@@ -4,14 +4,16 @@ For the retrieved case (or a named one), each strategy draws its own figures (``
 cbr/protocols.py) from the very representations the retrieval scored (nothing is re-extracted,
 so an explanation can never disagree with a score); this module adds what decided: for the top
 candidates, each strategy's part of the overall score (its weight times its normalised score,
-``cbr.fusion.contributions``, whose sum is the score the retrieval ranked by), and an index.html
-laying them out with the numbers. ``failure_galleries`` explains an evaluation's wrong
+``cbr.fusion.contributions``, whose sum is the score the retrieval ranked by), a plain sentence
+per figure and for the whole saying why the case ranked where it did (what matched, how much,
+against the runner-up: ``why_strategy``, ``why_overall``), and an index.html laying them out with
+the numbers. ``failure_galleries`` explains an evaluation's wrong
 retrievals, each against the protocol's own candidates.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -22,6 +24,7 @@ from cbr.case import Case, Demonstration
 from cbr.evaluation import ENSEMBLE
 from cbr.fusion import contributions, fuse, weights_used
 from cbr.protocols import Figure
+from cbr.strategies.figures import paragraph
 from cbr.visualisation._optional import templates
 from cbr.visualisation.charts import contributions_chart
 
@@ -98,16 +101,95 @@ def contributions_figure(memory, sp: ScoreParts, case: Case) -> Figure:
                   {"candidates": len(sp.ids)})
 
 
+def ordinal(n: int) -> str:
+    return f"{n}{'th' if 10 <= n % 100 <= 20 else {1: 'st', 2: 'nd', 3: 'rd'}.get(n % 10, 'th')}"
+
+
+def _rival(order: np.ndarray, pos: int) -> tuple[int, int]:
+    """(rank of candidate ``pos`` in ``order``, the position it is compared with: the runner-up
+    when it ranks first, else the first)."""
+    rank = int(np.nonzero(order == pos)[0][0]) + 1
+    if len(order) < 2:
+        return rank, pos
+    return rank, int(order[1] if rank == 1 else order[0])
+
+
+def why_strategy(memory, name: str, t_rep, case: Case, candidates: Sequence[int] | None = None) -> str:
+    """One plain sentence: where strategy ``name`` ranked ``case`` among the candidates (all cases,
+    or the indices ``candidates``), against its runner-up (or its first), and what of the target
+    each of the two matched (the strategy's ``explain_summary``, when it has one)."""
+    idx = np.arange(len(memory)) if candidates is None else np.asarray(candidates, dtype=np.int64)
+    raw = memory.similarity(name, t_rep)[idx]
+    order = np.lexsort((idx, -raw))                  # ties by library order, as retrieval ranks
+    pos = int(np.nonzero(idx == memory.index_of(case.id))[0][0])
+    rank, other_pos = _rival(order, pos)
+    other = memory.cases[int(idx[other_pos])]
+    head = f"{name} ranked {case.id} {ordinal(rank)} of {len(idx)} with {raw[pos]:.4g}"
+    if other_pos == pos:
+        return head + "."
+    head += (f"; the runner-up {other.id} ({other.label}) scored {raw[other_pos]:.4g}" if rank == 1 else
+             f"; its first, {other.id} ({other.label}), scored {raw[other_pos]:.4g}")
+    summary = getattr(memory.strategies[name], "explain_summary", None)
+    if summary is None:
+        return head + "."
+    mine = summary(t_rep, memory.encode(case, name))
+    theirs = summary(t_rep, memory.encode(other, name))
+    return f"{head}. Against {case.id}: {mine}; against {other.id}: {theirs}."
+
+
+def why_overall(sp: "ScoreParts", case: Case) -> str:
+    """One plain sentence: where ``case`` ranked overall, against the runner-up (or the first),
+    and which strategies' parts made the difference."""
+    if case.id not in sp.ids:
+        return f"{case.id} is not among the candidates."
+    e = sp.ids.index(case.id)
+    ranks = np.asarray(sp.ranks)
+    rank = int(ranks[e])
+    others = [k for k in range(len(sp.ids)) if k != e]
+    head = f"{case.id} ({case.label}) ranked {ordinal(rank)} of {sp.n_candidates} overall with {sp.totals[e]:.3f}"
+    if not others:
+        return head + "."
+    o = min(others, key=lambda k: ranks[k]) if rank != 1 else \
+        min(others, key=lambda k: abs(int(ranks[k]) - 2))
+    role = "the runner-up" if rank == 1 else "the first"
+    diff = sp.parts[e] - sp.parts[o]
+    up = [j for j in np.argsort(-diff) if diff[j] > 5e-4][:2]
+    down = [j for j in np.argsort(diff) if diff[j] < -5e-4][:2]
+    parts = []
+    if up:
+        parts.append("it gained most on " + " and ".join(f"{sp.names[j]} (+{diff[j]:.3f})" for j in up))
+    if down:
+        parts.append(("and " if up else "it ") + "lost most on " + " and ".join(f"{sp.names[j]} ({diff[j]:.3f})" for j in down))
+    top = max(sp.names, key=lambda n: sp.weights[n])
+    return (f"{head}; {role}, {sp.ids[o]} ({sp.labels[o]}), {sp.totals[o]:.3f}"
+            + (f": {', '.join(parts)}" if parts else "") + f". The largest weight was {top}'s "
+            f"({sp.weights[top]:.3g}).")
+
+
 @dataclass
 class Explanation:
     case: Case
     strategy_figures: dict[str, list[Figure]]
     contributions: Figure
     parts: ScoreParts
+    why: str = ""                            # the sentence for the whole retrieval
+    why_by_strategy: dict[str, str] | None = None
 
     @property
     def figures(self) -> list[Figure]:
         return [f for figs in self.strategy_figures.values() for f in figs] + [self.contributions]
+
+
+def write_png(path: Path, image: np.ndarray) -> None:
+    """``image`` as a PNG of 5 bits per channel, compressed hard: a figure of photographs is a
+    fifth of the size and looks the same."""
+    coarse = np.where(image >= 0xF8, np.uint8(255), image & np.uint8(0xF8))    # white stays white
+    cv2.imwrite(str(path), coarse, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+
+
+def _with_sentence(fig: Figure, sentence: str) -> Figure:
+    """``fig`` with ``sentence`` above its image and first in its caption."""
+    return replace(fig, image=paragraph(fig.image, sentence), caption=f"{sentence} {fig.caption}")
 
 
 def describe(demo: Demonstration) -> str:
@@ -121,16 +203,20 @@ def explain_retrieval(memory, target: Demonstration, retrieval, out: Path, case_
     case = memory.case(case_id) if case_id else retrieval.best.case
     by_strategy: dict[str, list[Figure]] = {}
     notes: list[str] = []
+    sentences: dict[str, str] = {}
     for name, strategy in memory.strategies.items():
         t_rep = retrieval.target_representations.get(name) or memory.encode(target, name)
         memory.index_of(case.id)                                # a case of this memory
         c_rep = memory.encode(case, name)                       # its representation alone
         notes += strategy.diagnose(t_rep)
-        by_strategy[name] = list(strategy.explain(t_rep, c_rep, target, case))
+        sentences[name] = why_strategy(memory, name, t_rep, case, candidates)
+        by_strategy[name] = [_with_sentence(f, sentences[name]) for f in strategy.explain(t_rep, c_rep, target, case)]
     sp = score_parts(memory, retrieval, case, candidates)
-    result = Explanation(case, by_strategy, contributions_figure(memory, sp, case), sp)
+    overall = why_overall(sp, case)
+    result = Explanation(case, by_strategy, _with_sentence(contributions_figure(memory, sp, case), overall),
+                         sp, overall, sentences)
     for fig in result.figures:
-        cv2.imwrite(str(out / fig.name), fig.image)
+        write_png(out / fig.name, fig.image)
     who = f"Target {target.id} ({target.label})" if isinstance(target, Case) else "The target"
     what = f"{case.id} ({case.label})"
     heading = (f"{who}: {ranked_by} retrieved {what}" if ranked_by else
@@ -141,7 +227,8 @@ def explain_retrieval(memory, target: Demonstration, retrieval, out: Path, case_
     page = templates().get_template("explanation.html.j2").render(
         heading=heading, target=describe(target), case=case, names=sp.names, weights=sp.weights, rows=rows,
         n_candidates=sp.n_candidates, how_parts=_how(memory.config.combine, sp.n_candidates),
-        signals=retrieval.signals, notes=notes, figures=result.figures)
+        signals=retrieval.signals, notes=notes, figures=result.figures, why=overall,
+        why_by_strategy=sentences)
     (out / "index.html").write_text(page, encoding="utf-8")
     return result
 

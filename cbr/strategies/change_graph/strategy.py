@@ -114,6 +114,12 @@ class ChangeGraphStrategy(StrategyBase):
                          "what it hides is not seen")
         return notes
 
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """How alike the two changes' graphs are, in a phrase (for the sentence saying why)."""
+        dist = float(self.distances(target_repr, self.prepare([case_repr]))[0][0])
+        return (f"graph distance {dist:.3f} between the target's {int((target_repr['mass'] > 0).sum())} "
+                f"changed things and its {int((case_repr['mass'] > 0).sum())}")
+
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case) -> list[Figure]:
         """Each demonstration's S_f with its nodes outlined and numbered as matched (the body in
@@ -141,7 +147,8 @@ class ChangeGraphStrategy(StrategyBase):
         text(figure, f"graph distance {float(dist[0]):.2f}", (8, figure.shape[0] - 6), 0.4)
         caption = ("S_f of target (left) and case (right), changed regions outlined in red, the "
                    "demonstrator's body in magenta; matched nodes differ most in: "
-                   + ("; ".join(gaps) if gaps else "no node matched") + ".")
+                   + ("; ".join(gaps) if gaps else "no node matched") + ". "
+                   + self.explain_summary(target_repr, case_repr) + ".")
         return [Figure(f"{self.name}.png", figure, caption,
                        {"target_nodes": int((target_repr["mass"] > 0).sum()),
                         "case_nodes": int((case_repr["mass"] > 0).sum())})]

@@ -20,7 +20,7 @@ import numpy as np
 from cbr.case import Case, Demonstration, to_grey, to_working_size
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from cbr.strategies.figures import as_bgr, draw_arrows, side_by_side
+from cbr.strategies.figures import PALETTE, as_bgr, bar_rows, draw_arrows, side_by_side, stacked, tint
 from cbr.strategies.fractal.features import code_features, feature_subsets
 from cbr.strategies.fractal.index import CANDIDATE_CASES, FractalIndex, HashTable, build_index, sampled
 from cbr.strategies.fractal.query import TargetFeatures, frequent_part, rare_part, target_features
@@ -298,37 +298,127 @@ class FractalStrategy(StrategyBase):
         codes = rep[f"L{level}/codes"][block_diff > threshold]      # codes are in grid order
         return codes, code_features(codes, b, [("K", "C", "T")], self.shift_step, self.position_step)
 
+    def level_overlap(self, target_repr: Representation, case_repr: Representation,
+                      level: int) -> tuple[float, float, float, dict[str, np.ndarray]]:
+        """At one level, from the two representations alone: f(X & Y), f(X) and f(Y) as feature
+        counts (what the index computes for this pair when it neither samples nor weights by
+        idf), and per side a (subsets, codes) array: the share of each of a code's features that
+        the other side has (a feature shared min(n_X, n_Y) times gives each of its n occurrences
+        on one side min / n), so each side's array sums to f(X & Y)."""
+        b = self.sizes()[level]
+        ht, ct = target_repr[f"L{level}/hash"], target_repr[f"L{level}/count"]
+        hc, cc = case_repr[f"L{level}/hash"], case_repr[f"L{level}/count"]
+        _, it, ic = np.intersect1d(ht, hc, assume_unique=True, return_indices=True)
+        both = np.minimum(ct[it], cc[ic]).astype(np.float64)
+        found: dict[str, np.ndarray] = {}
+        for key, rep, h, c, idx in (("target", target_repr, ht, ct, it), ("case", case_repr, hc, cc, ic)):
+            codes = rep[f"L{level}/codes"]
+            got = np.zeros(len(h))
+            got[idx] = both / c[idx]
+            feats = code_features(codes, b, self._subsets, self.shift_step, self.position_step)
+            share = np.zeros(len(feats))
+            if len(h):
+                pos = np.minimum(np.searchsorted(h, feats), len(h) - 1)
+                share = np.where(h[pos] == feats, got[pos], 0.0)
+            found[key] = share.reshape(len(self._subsets), len(codes))
+        return float(both.sum()), float(ct.sum()), float(cc.sum()), found
+
+    def _heat(self, found: list[np.ndarray]) -> np.ndarray:
+        """Per pixel of the working size, the mean over levels of the share of its block's
+        features the other side has."""
+        w, h = (int(v) for v in self.working_size)
+        heat = np.zeros((h, w))
+        for lv, share in enumerate(found):
+            b = self.sizes()[lv]
+            ny, nx = h // b, w // b
+            grid = share.mean(axis=0).reshape(ny, nx) if share.size else np.zeros((ny, nx))
+            heat[: ny * b, : nx * b] += np.kron(grid, np.ones((b, b)))
+        return heat / max(len(found), 1)
+
+    def _overlaps(self, target_repr: Representation, case_repr: Representation):
+        ov = [self.level_overlap(target_repr, case_repr, lv) for lv in range(len(self.sizes()))]
+        ratios = np.array([self._ratio(np.array([i]), fx, np.array([fy]))[0] for i, fx, fy, _ in ov])
+        return ov, ratios
+
+    def explain_summary(self, target_repr: Representation, case_repr: Representation) -> str:
+        """What of the target this case shares, in a phrase (for the sentence saying why)."""
+        ov, _ = self._overlaps(target_repr, case_repr)
+        inter, fx = sum(o[0] for o in ov), sum(o[1] for o in ov)
+        names = ["+".join(c) for c in self._subsets]
+        per = sum(o[3]["target"].sum(axis=1) for o in ov)
+        codes = sum(o[3]["target"].shape[1] for o in ov)
+        top = [k for k in np.argsort(-per) if names[k] != "S"][:3]
+        kct = names.index("K+C+T") if "K+C+T" in names else None
+        whole = "" if kct is None else \
+            f"; {sum(int((o[3]['target'][kct] > 0).sum()) for o in ov)} whole codes (K+C+T) alike"
+        return (f"the target's fractal codes find {100 * inter / max(fx, 1):.0f}% of their features in "
+                f"it ({int(inter)} of {int(fx)} over {len(ov)} levels), mostly "
+                + ", ".join(f"{names[k]} {100 * per[k] / max(codes, 1):.0f}%" for k in top) + whole)
+
     def explain(self, target_repr: Representation, case_repr: Representation,
                 target: Demonstration, case: Case, level: int | None = None) -> list[Figure]:
-        """The codes of the changed region that target and case share: per side, arrows from the
-        source block of S_i to its block of S_f for every block that changed between the states;
-        those whose transformation (transform K, colour shift C, translation T) the other side's
-        changed region also has are drawn thick in orange, the rest thin in grey (Fig. 3d)."""
-        level = min(1, len(self.sizes()) - 1) if level is None else level   # 30 px: readable
-        b = self.sizes()[level]
-        t_codes, t_feat = self.changed_codes(target_repr, target, level)
-        c_codes, c_feat = self.changed_codes(case_repr, case, level)
-        shared = {"target": np.isin(t_feat, c_feat), "case": np.isin(c_feat, t_feat)}
-        panels, counts = [], {}
-        for who, codes, demo, key in (("target", t_codes, target, "target"),
-                                      (f"case {case.id}", c_codes, case, "case")):
-            img = as_bgr(demo.initial.image, self.working_size)
-            mask = shared[key]
-            order = np.argsort(mask, kind="stable")             # shared arrows drawn last, on top
-            src, dst = codes[order, 0:2] + b / 2, codes[order, 2:4] + b / 2
-            plain = draw_arrows(img, src[~mask[order]], dst[~mask[order]],
-                                [(170, 170, 170)] * int((~mask).sum()), None)
-            panel = draw_arrows(plain, src[mask[order]], dst[mask[order]],
-                                [(0, 120, 255)] * int(mask.sum()),
-                                f"{who}: {int(mask.sum())} of {len(codes)} changing codes shared",
-                                None if len(codes) else "no block changed", thickness=2)
-            panels.append(panel)
-            counts[f"{key}_codes"] = int(len(codes))
-            counts[f"{key}_shared"] = int(mask.sum())
-        return [Figure(f"{self.name}.png", side_by_side(*panels),
-                       f"Fractal codes of the changed region at level {level} ({b} px blocks): "
-                       "arrows from a source block of S_i to its best block of S_f; thick orange: "
-                       "the other side has a code of the same transformation (transform, colour "
-                       "shift and translation), thin grey: it has not.", counts)]
-
-
+        """What the score counted, at every level it sums (Fig. 3d, extended): per side, S_i
+        tinted where its blocks' features (all 27 field combinations, all levels) are found
+        on the other side, with arrows S_i -> S_f for the codes whose whole transformation
+        (transform K, colour shift C, translation T) the other side also has, drawn again on
+        S_f; under them each level's Tversky ratio (its part of the score) and which field
+        combinations are shared. ``level``: draw that level's codes only (default: all)."""
+        ov, ratios = self._overlaps(target_repr, case_repr)
+        score = float(self._combine(ratios[:, None])[0])
+        names = ["+".join(c) for c in self._subsets]
+        kct = names.index("K+C+T") if "K+C+T" in names else None
+        heats = {k: self._heat([o[3][k] for o in ov]) for k in ("target", "case")}
+        top = max(float(h.max()) for h in heats.values())
+        low = min(float(np.percentile(h, 5)) for h in heats.values())
+        if level is None:     # the level of the largest part among those of readable blocks
+            readable = [lv for lv, b in enumerate(self.sizes()) if b >= 20] or list(range(len(ov)))
+            level = max(readable, key=lambda lv: ratios[lv])
+        bsize = self.sizes()[level]
+        rows, counts = [], {}
+        for who, key, rep, demo in (("target", "target", target_repr, target),
+                                    (f"case {case.id}", "case", case_repr, case)):
+            other = "case" if key == "target" else "target"
+            alike = [o[3][key][kct] > 0 for o in ov] if kct is not None else \
+                [np.zeros(o[3][key].shape[1], bool) for o in ov]
+            codes = rep[f"L{level}/codes"][alike[level]]
+            src, dst = codes[:, 0:2] + bsize / 2, codes[:, 2:4] + bsize / 2
+            cols = [PALETTE[1]] * len(codes)
+            inter, f_self = sum(o[0] for o in ov), sum(o[1 if key == "target" else 2] for o in ov)
+            tinted = tint(as_bgr(demo.initial.image, self.working_size), heats[key] - low, top - low)
+            rows.append(side_by_side(
+                draw_arrows(tinted, src, dst, cols,
+                            f"{who} S_i: {100 * inter / max(f_self, 1):.0f}% of its features found in the {other}'s",
+                            None, thickness=2),
+                draw_arrows(as_bgr(demo.final.image, self.working_size), src, dst, cols,
+                            f"{who} S_f: {len(codes)} codes alike at level {level} "
+                            f"({sum(int(a.sum()) for a in alike)} at all levels)", None, thickness=2)))
+            counts[f"{key}_codes"] = int(sum(len(rep[f"L{lv}/codes"]) for lv in range(len(ov))))
+            counts[f"{key}_shared"] = int(sum(int(a.sum()) for a in alike))
+            counts[f"{key}_drawn"] = int(len(codes))
+        counts["shared_features"] = int(sum(o[0] for o in ov))
+        counts["target_features"] = int(sum(o[1] for o in ov))
+        width = rows[0].shape[1]
+        levels = bar_rows(width, [(f"level {lv}, {self.sizes()[lv]} px", float(r),
+                                   f"{r:.3f}: {int(o[0])} shared of {int(o[1])} / {int(o[2])}")
+                                  for lv, (r, o) in enumerate(zip(ratios, ov))],
+                          max(float(ratios.max(initial=0)), 1e-9),
+                          f"score {score:.3f} = {self.combine_levels} over the levels of "
+                          "f(X&Y) / (f(X&Y) + f(X-Y) + f(Y-X)), features counted")
+        per = sum(o[3]["target"].sum(axis=1) for o in ov)
+        n_codes = max(sum(o[3]["target"].shape[1] for o in ov), 1)
+        order = [k for k in np.argsort(-per) if per[k] > 0][:8]
+        fields = bar_rows(width, [(names[k], float(per[k] / n_codes),
+                                   f"{100 * per[k] / n_codes:.0f}% of the target's codes"
+                                   + (" (every grid alike)" if names[k] == "S" else "")) for k in order],
+                          1.0, "shared, by field combination (S source, D destination, K transform, "
+                               "C colour shift, T translation)", colour=(60, 170, 0))
+        image = stacked(*rows, levels, fields)
+        return [Figure(f"{self.name}.png", image,
+                       f"Fractal codes of target and case {case.id}, at all {len(ov)} levels the score "
+                       f"{self.combine_levels}s: S_i tinted green where a block's features are found on "
+                       f"the other side (mean over levels, from {100 * low:.0f}% grey to {100 * top:.0f}% "
+                       f"green); orange arrows S_i -> S_f: the codes at level {level} ({bsize} px) whose "
+                       "whole transformation (transform, colour shift, translation) the other side also "
+                       "has; the bars: each level's ratio (its part of the score) and the field "
+                       "combinations shared. " + self.explain_summary(target_repr, case_repr) + ".",
+                       counts)]
