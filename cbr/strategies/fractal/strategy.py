@@ -285,19 +285,6 @@ class FractalStrategy(StrategyBase):
         return self._combine(self.level_similarities(target_repr, prepared))
 
     # -- explanation ------------------------------------------------------------------------
-    def changed_codes(self, rep: Representation, demonstration: Demonstration, level: int,
-                      threshold: float = 12.0) -> tuple[np.ndarray, np.ndarray]:
-        """(codes, their K+C+T feature hashes) of the changed region at ``level``: the grid blocks
-        whose mean absolute difference between S_i and S_f (prepared and registered as ``encode``
-        does) exceeds ``threshold`` grey levels."""
-        b = self.sizes()[level]
-        a, f = self.registered(demonstration.initial.image, demonstration.final.image)
-        diff = np.abs(a - f).mean(axis=0)
-        ny, nx = diff.shape[0] // b, diff.shape[1] // b
-        block_diff = diff[: ny * b, : nx * b].reshape(ny, b, nx, b).mean(axis=(1, 3)).ravel()
-        codes = rep[f"L{level}/codes"][block_diff > threshold]      # codes are in grid order
-        return codes, code_features(codes, b, [("K", "C", "T")], self.shift_step, self.position_step)
-
     def level_overlap(self, target_repr: Representation, case_repr: Representation,
                       level: int) -> tuple[float, float, float, dict[str, np.ndarray]]:
         """At one level, from the two representations alone: f(X & Y), f(X) and f(Y) as feature
