@@ -13,6 +13,7 @@ import cv2
 import yaml
 
 from cbr.config import Config
+from cbr.evaluation.metrics import protocol_rows
 from cbr.provenance import provenance
 from tests.conftest import PLUGIN_DIR, scene
 
@@ -32,7 +33,7 @@ def _config(tmp_path: Path) -> Path:
 
 
 def _check_envelope(doc: dict, cfg: Path) -> None:
-    assert set(doc) == {"provenance", "config", "results"}
+    assert set(doc) - {"protocols"} == {"provenance", "config", "results"}   # evaluate adds protocols
     assert doc["config"] == str(cfg)
     assert doc["provenance"] == provenance(Config.load(cfg))
     assert doc["provenance"]["config_digest"] != provenance(Config.default())["config_digest"]
@@ -62,7 +63,8 @@ def test_evaluate_json_file_and_stdout_hold_the_same_rows(toy_library, tmp_path)
     assert "loo" in out.stdout and f"wrote {path}" in out.stderr       # the tables, then the file
     doc = json.loads(path.read_text())
     _check_envelope(doc, cfg)
-    (row,) = doc["results"]
+    assert {r["protocol"] for r in doc["results"]} == {"loo"}     # one row per protocol and column
+    (row,) = protocol_rows(doc)
     assert row["protocol"]["name"] == "loo"
     assert {"library", "protocol", "results", "retrievals"} <= set(row)
     assert {r["strategy"] for r in row["results"]} >= {"test-histogram"}

@@ -15,6 +15,7 @@ from cbr import Config
 from cbr.case import VCBRError
 from cbr.evaluation import (Outcome, Protocol, StrategyResult, rank_outcome,
                             wilson)
+from cbr.evaluation.metrics import protocol_rows
 from cbr.library import load_library
 from cbr.datasets.tabletop import generate_library
 
@@ -124,9 +125,11 @@ def test_evaluate_cli_json_and_report(tmp_path):
     assert out.returncode == 0, out.stderr
     assert "custom" in out.stdout and "ensemble" in out.stdout
     top = json.loads((tmp_path / "r.json").read_text())
-    assert set(top) == {"provenance", "config", "results"} and top["config"] == "default"
-    docs = top["results"]
-    assert isinstance(docs, list) and len(docs) == 1           # always a list, one per protocol
+    assert set(top) == {"provenance", "config", "results", "protocols"} and top["config"] == "default"
+    assert {r["protocol"] for r in top["results"]} == {"custom"}   # one row per protocol and column
+    assert all("coverage" in r and "answered_accuracy" in r for r in top["results"])
+    docs = protocol_rows(top)
+    assert isinstance(docs, list) and len(docs) == 1           # one per protocol
     doc = docs[0]
     assert set(doc) >= {"library", "protocol", "results", "retrievals"}
     assert doc["protocol"]["library"]["differ"] == ["group"]

@@ -15,6 +15,8 @@ import cv2
 import numpy as np
 import pytest
 
+from cbr.evaluation.metrics import protocol_rows
+
 from cbr import CaseMemory
 from cbr.config import Config
 from cbr.datasets.tabletop import generate_library
@@ -94,7 +96,7 @@ def test_the_gallery_shows_the_target_what_it_retrieved_its_score_and_own_figure
     run, out = cli_report
     assert run.returncode == 0, run.stderr
     rep = out / "rep"
-    docs = {d["protocol"]["name"]: d for d in json.loads((out / "r.json").read_text())["results"]}
+    docs = {d["protocol"]["name"]: d for d in protocol_rows(json.loads((out / "r.json").read_text()))}
     memory = CaseMemory.open(small)
     galleries = sorted(rep.glob("failures-loo-*.html"))
     strategies = {g.stem.removeprefix("failures-loo-") for g in galleries}

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from cbr.cli.common import add_config_arg, open_memory
 from cbr.cli.retrieval import json_document
+from cbr.evaluation.metrics import evaluation_rows
 
 
 def _add_evaluate(sub) -> None:
@@ -65,7 +66,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     others = {Path(c).stem: CaseMemory.open(args.library, config=c) for c in args.compare}
     results = run_suite(memory, protocols, names, ensemble=not args.no_ensemble, compare=others)
     if args.json_out:
-        doc = json.dumps(json_document(memory.config, args.config, [r.to_dict() for r in results]),
+        rows, per_protocol = evaluation_rows(results)   # results: one row per protocol and column
+        doc = json.dumps(json_document(memory.config, args.config, rows) | {"protocols": per_protocol},
                          indent=1)
         if args.json_out == "-":
             print(doc)

@@ -118,3 +118,24 @@ def ordered_outcome(order: np.ndarray, score: np.ndarray, labels: np.ndarray, ta
     return Outcome(ids[target], ids[best], bool(labels[best] == labels[target]),
                    int(hits[0]) + 1 if len(hits) else None, str(labels[target]), str(labels[best]),
                    float(score[0]))
+
+
+def evaluation_rows(results: Sequence[ProtocolResult]) -> tuple[list[dict], list[dict]]:
+    """The results of an evaluation as `vcbr evaluate --json` writes them: one row per protocol
+    and column (its summary, with ``protocol`` naming the protocol: a long table, one
+    ``pandas.DataFrame(rows)`` away) and, per protocol, the rest of ``ProtocolResult.to_dict``
+    (library, protocol, retrievals, skipped targets, chance)."""
+    rows, protocols = [], []
+    for pr in results:
+        d = pr.to_dict()
+        rows += [{"protocol": pr.protocol.name, **s} for s in d.pop("results")]
+        protocols.append(d)
+    return rows, protocols
+
+
+def protocol_rows(doc: dict) -> list[dict]:
+    """``ProtocolResult.to_dict`` of each protocol again, from a `vcbr evaluate --json` document."""
+    by: dict[str, list[dict]] = defaultdict(list)
+    for r in doc["results"]:
+        by[r["protocol"]].append({k: v for k, v in r.items() if k != "protocol"})
+    return [{**p, "results": by[p["protocol"]["name"]]} for p in doc["protocols"]]

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from cbr.errors import InputError
+from cbr.evaluation.metrics import protocol_rows
 from cbr.library import load_library
 
 
@@ -79,7 +80,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     where = parse_where(args.where)
     _, cases = load_library(args.library, check_images=False)
     keep = {c.id for c in cases if all(str(c.attribute(f)) in vals for f, vals in where.items())}
-    results = json.loads(Path(args.results).read_text())
+    doc = json.loads(Path(args.results).read_text())
+    results = protocol_rows(doc) if isinstance(doc, dict) and "protocols" in doc else doc   # or an old file
     print(format_subset(subset_accuracy(results if isinstance(results, list) else [results], keep)))
     return 0
 
