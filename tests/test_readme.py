@@ -6,6 +6,7 @@ retains and revisions never touch the checkout."""
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import subprocess
@@ -38,14 +39,15 @@ def test_the_readme_examples_run_as_written(tmp_path):
     # after the quick start: the generate line and the command line (not the service's block:
     # `vcbr serve` runs until stopped; tests/test_serve.py runs it)
     sh = [b for b in blocks("sh")[1:] if "vcbr serve" not in b]
-    assert len(sh) == 2
-    for block in sh:
+    assert len(sh) == 3 and "--version" in sh[-1]
+    bundled = (tmp_path / "cases" / "tabletop" / "cases.yaml").read_bytes()
+    for i, block in enumerate(sh):
         out = subprocess.run(["bash", "-e", "-c", block], cwd=tmp_path, env=env,
                              capture_output=True, text=True, timeout=1200)
         assert out.returncode == 0, f"{block}\n{out.stdout[-1500:]}\n{out.stderr[-1500:]}"
-        if "--version" in block:
-            break
-        # the Python block comes between the two shell blocks
+        if i:
+            continue
+        # the Python block comes after the first shell block (the targets and my-library)
         (python,) = blocks("python")
         run = subprocess.run([sys.executable, "-c", python], cwd=tmp_path, env=env,
                              capture_output=True, text=True, timeout=1200)
@@ -53,7 +55,13 @@ def test_the_readme_examples_run_as_written(tmp_path):
         assert run.stdout.split()[0] in {"box-closing", "pouring", "block-stacking", "block-sorting",
                                          "None"}               # None: the memory abstained
     assert (tmp_path / "out.json").is_file() and (tmp_path / "why" / "index.html").is_file()
-    assert "new/box-1" not in (tmp_path / "cases" / "tabletop" / "cases.yaml").read_text()   # retained, relabelled, removed
+    info = subprocess.run(["bash", "-c", "vcbr info mine --json"], cwd=tmp_path, env=env,
+                          capture_output=True, text=True)
+    assert json.loads(info.stdout)["cases"] == 1                  # the import of the one demo
+    # the bundled library is only read; the writes went to my-library, and were undone there
+    assert (tmp_path / "cases" / "tabletop" / "cases.yaml").read_bytes() == bundled
+    mine = (tmp_path / "my-library" / "cases.yaml").read_text()
+    assert "new/box-1" not in mine and "new/pour-1" not in mine
     assert not (REPO / "new-demos").exists()
     assert _checkout_state() == before                           # the checkout is as it was
 
