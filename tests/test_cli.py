@@ -96,7 +96,7 @@ def test_evaluate_camera_flag_gives_one_protocol_per_value(toy_library, tmp_path
     out = vcbr("evaluate", toy_library, "--config", cfg, "--protocol", "loo", "--camera", "clean",
                "all", "defocus+pose", "--camera-seed", "3", "--json", tmp_path / "r.json")
     assert out.returncode == 0, out.stderr
-    doc = json.loads((tmp_path / "r.json").read_text())["results"]
+    doc = json.loads((tmp_path / "r.json").read_text())["protocols"]
     assert [r["protocol"]["name"] for r in doc] == ["loo", "loo+camera:all", "loo+camera:defocus+pose"]
     assert "camera" not in doc[0]["protocol"]
     assert doc[2]["protocol"]["camera"] == {"kinds": ["defocus", "pose"], "strength": 1.0, "seed": 3,

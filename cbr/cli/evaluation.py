@@ -77,6 +77,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             print(f"wrote {args.json_out}", file=sys.stderr)
     else:
         print(format_table(results, markdown=args.markdown, tables=tables))
+    if not args.quiet and memory.root is not None:
+        print(cache_note(memory.root), file=sys.stderr)
     if args.report:
         from cbr.visualisation.report import write_report
 
@@ -92,3 +94,17 @@ def register(subparsers, *names: str) -> None:
     """Add the commands ``names`` of this module (default: all of them) to ``subparsers``."""
     for name in names or PARSERS:
         PARSERS[name](subparsers)
+
+
+def cache_note(root: Path) -> str:
+    """One line: how much the library's cache and indexes hold on disk, and that they may go."""
+    from cbr.segments import INDEX_DIR
+    from cbr.store import STORE_NAME, cache_files
+
+    files = cache_files(root / STORE_NAME)
+    index = root / INDEX_DIR
+    if index.is_dir():
+        files += [f for f in index.rglob("*") if f.is_file()]
+    size = sum(f.stat().st_size for f in files if not f.is_symlink())
+    return (f"cache: {size / 2**20:,.0f} MiB in {root / STORE_NAME} and {index}/ (representations and "
+            f"indexes, reused by the next run; safe to delete, rebuilt on use)")

@@ -13,6 +13,8 @@ the messages name the ``vcbr evaluate`` flags, each the parameter of the same na
 
 from __future__ import annotations
 
+import sys
+
 from typing import Mapping, Sequence
 
 from cbr.errors import InputError
@@ -89,11 +91,28 @@ def run_suite(memory, protocols: Sequence[Protocol], strategies: Sequence[str], 
     table (unless the config runs a pipeline), then each memory of ``compare`` (the same library
     opened with another config) added as a column named by its key."""
     names = list(strategies)
+    say = _phases(memory, 3 if not compare else 4)
+    say(f"encoding {len(memory.cases)} demonstrations under {len(names)} strategies (cached: "
+        "the first run only)")
     memory.encode_all(names)
     timings: dict = {}
+    say("comparing every demonstration with every other, per strategy")
     matrices = None if memory.config.pipeline is not None else score_matrices(memory, names, timings)
+    say(f"{len(protocols)} protocol(s), the selector trained nested within each")
     results = evaluate_memory(memory, protocols, names, ensemble=ensemble,
                               matrices=matrices, timings=timings)
     if compare:
+        say(f"{len(compare)} other config(s) compared")
         compare_combinations(memory, results, compare, names, matrices, timings)
     return results
+
+
+def _phases(memory, total: int):
+    """A function printing "evaluate 2/3: <what>" on stderr (unless the memory is quiet)."""
+    step = [0]
+
+    def say(what: str) -> None:
+        step[0] += 1
+        if memory.show_progress:
+            print(f"evaluate {step[0]}/{total}: {what}", file=sys.stderr, flush=True)
+    return say
