@@ -276,7 +276,9 @@ class Selector(Protocol):
     target's image signals through ``source`` only. ``signals`` is what a feedback record keeps
     for training. ``evaluation_weights`` gives the evaluation a ``weights_fn(protocol, target
     index, candidate indices)`` that never sees the target's own outcome (nested, for a learned
-    selector); it is handed the evaluated memory (its cases and their labels).
+    selector); it is handed the evaluated memory (its cases and their labels). A selector built
+    from a config may also have ``attach(library_name, case_ids)``, called once when a memory
+    starts using it: a selector fitted on another library can then refuse to be trusted there.
     """
 
     def weights(self, source: SignalSource, target: Demonstration, scores: Mapping[str, np.ndarray],

@@ -52,6 +52,9 @@ class Retriever:
         """The selector handed over, else the config's (built on first use)."""
         if self._selector is None and self.config.selector:
             self._selector = self.config.build_selector()
+            attach = getattr(self._selector, "attach", None)     # optional (cbr/protocols.py)
+            if attach is not None:
+                attach(self.cases.name, [c.id for c in self.cases])
         return self._selector
 
     # -- scores -----------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import numpy as np
 from cbr.errors import InputError
 from cbr.evaluation import Protocol, score_matrices
 from cbr.meta.learn import MIN_TRAINING, OutcomeTable, fit_selector
-from cbr.meta.model import learned_features
+from cbr.meta.model import fitted_on, learned_features
 from cbr.meta.ranking import ranking_signals
 from cbr.meta.rules import RulesSelector
 from cbr.meta.signals import SIGNALS, signal_matrix
@@ -108,4 +108,5 @@ def fit_from_library(memory, names: Sequence[str], protocol: str = "loo", feedba
             y = np.vstack([y, np.array(extra_y, bool)])
             used = len(extra_x)
     return fit_selector(x, y, list(names), output,
-                        meta={"library": memory.name, "protocol": protocol, "feedback_records": used})
+                        meta={"library": memory.name, "protocol": protocol, "feedback_records": used,
+                              "fitted_on": fitted_on(memory.name, [c.id for c in memory.cases])})

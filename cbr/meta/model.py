@@ -131,6 +131,8 @@ class LearnedSelector:
         lines = [f"learned selector: {len(self.strategies)} strategies, {len(self.features)} signals, "
                  f"output {self.output}"]
         for k, v in self.meta.items():
+            if k == "fitted_on" and isinstance(v, dict):
+                v = f"{v.get('library')} ({v.get('cases')} cases; {len(v.get('id_hashes') or ())} ids recorded)"
             lines.append(f"  {k}: {v}")
         lines.append("  coefficients (standardised signals; positive = more likely right):")
         lines.append("    " + " " * 32 + "".join(f"{s[:12]:>13}" for s in self.strategies))
@@ -157,6 +159,27 @@ def _older(saved: Sequence[str], features: Sequence[str]) -> bool:
     """Whether a model's signals are the current ones minus some added since (in order)."""
     return len(saved) < len(features) and set(saved) <= set(features) and \
         [f for f in features if f in set(saved)] == list(saved)
+
+
+#: at most this many case-id hashes record what a model was fitted on (the first in hash order)
+FINGERPRINT_IDS = 2000
+
+
+def fitted_on(name: str, ids: Sequence[str]) -> dict[str, Any]:
+    """What a model records of the library it was fitted on: its name, its case count and a
+    fixed sample of its case ids, hashed (12 hex digits of SHA-1 each)."""
+    hashes = sorted({hashlib.sha1(i.encode("utf-8")).hexdigest()[:12] for i in ids})
+    return {"library": name, "cases": len(ids), "id_hashes": hashes[:FINGERPRINT_IDS]}
+
+
+def same_library(record: Mapping[str, Any], ids: Sequence[str]) -> bool:
+    """Whether a library holding ``ids`` is the one ``record`` (``fitted_on``) describes: at
+    least half of the recorded cases are still in it (retained and removed cases change little)."""
+    recorded = set(record.get("id_hashes") or ())
+    if not recorded:
+        return True        # a model made before it recorded where: nothing to compare
+    mine = {hashlib.sha1(i.encode("utf-8")).hexdigest()[:12] for i in ids}
+    return len(recorded & mine) >= 0.5 * len(recorded)
 
 
 def logit(p: float) -> float:

@@ -21,15 +21,18 @@ selectors -> evaluation -> learn -> model -> rules -> ranking, signals.
 
 from __future__ import annotations
 
+import logging
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from cbr.protocols import SignalSource
-from cbr.meta.model import LearnedSelector, learned_features, load_learned, logit
+from cbr.meta.model import LearnedSelector, learned_features, load_learned, logit, same_library
 from cbr.meta.ranking import ranking_signals
 from cbr.meta.rules import Rule, RulesSelector, output_weights, validate_selector_spec
 from cbr.meta.signals import signals_of
+
+log = logging.getLogger(__name__)
 
 __all__ = ["BoundSelector", "Factory", "LEARNED", "LearnedSelector", "RULES", "Rule", "RulesSelector",
            "learned_features", "load_learned", "logit", "output_weights", "validate_selector_spec"]
@@ -57,10 +60,35 @@ class BoundSelector:
         signals = self.signals(source, target, scores, candidate_labels)
         return self.inner.weights_from_signals(signals), signals
 
+    def attach(self, library: str, ids: Sequence[str]) -> None:
+        """Told which library it serves (``cbr.protocols.Selector.attach``): a learned model
+        fitted on another library is not trusted there. Its signals' meaning (ranking margins,
+        image statistics) depends on the library, so the memory falls back to the shipped rules
+        (configs/rules.yaml; equal weights when those name other strategies) and says once how
+        to fit a model of this library. `vcbr evaluate` trains its own, nested, either way."""
+        record = self.inner.meta.get("fitted_on") if isinstance(self.inner, LearnedSelector) else None
+        if not record or same_library(record, ids):
+            return
+        self.inner = _fallback(self.inner.strategies, self.inner.output)
+        log.warning("the selector model was fitted on %s (%s cases), not on %s: the rules selector "
+                    "is used instead; `vcbr meta fit %s -o model.json` fits one for it (name it "
+                    "under selector.model)", record.get("library"), record.get("cases"), library, library)
+
     def evaluation_weights(self, memory, matrices: Mapping[str, np.ndarray], names: Sequence[str]):
         from cbr.meta.evaluation import selector_weights_fn
 
         return selector_weights_fn(memory, dict(matrices), names, self.spec)
+
+
+def _fallback(strategies: Sequence[str], output: str) -> RulesSelector:
+    """The shipped rules for these strategies, else equal weights."""
+    from cbr.config import read_yaml, shipped
+
+    spec = (read_yaml(shipped("rules.yaml"), "config file") or {}).get("selector") or {}
+    named = {s for r in spec.get("rules") or [] for s in (r.get("weights") or {})}
+    if not named or not named <= set(strategies):
+        spec = {"kind": "rules"}
+    return RulesSelector.from_spec({**spec, "output": output}, strategies)
 
 
 class Factory:
