@@ -28,7 +28,8 @@ selector:
   power: 4              # weights = P(right) ** power (1 and 4 measured, docs/meta.md)
   model: models/robot-sim-dev-selector.json   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
-# Answer "abstained" for a target too far from every case: a strategy finds it novel when its
-# best score is below all but alpha / 3 of the library's own nearest-case scores (cbr/novelty.py;
-# alpha is a rate set beforehand, not fitted; docs/serve.md measures it)
+# Answer "abstained" for a target too far from every case: one conformal test over the six
+# strategies against the library's own nearest-case scores, at most alpha of targets like the
+# cases refused (cbr/novelty.py; alpha is a rate set beforehand, not fitted; a library of fewer
+# than 99 cases never abstains at 0.01; docs/serve.md measures it)
 abstain: {alpha: 0.01}
