@@ -36,6 +36,10 @@ class Retrieval:
     abstained: bool = False          # too far from every case (cbr/novelty.py): no label
     abstain_reason: str = ""
     novelty: dict[str, float] = field(default_factory=dict)  # per strategy, small = novel
+    #: P(the label is right), calibrated on the library's own cases (cbr/confidence.py); None
+    #: when the library is too small for it, for one strategy's ranking, or with a pipeline
+    confidence: float | None = None
+    margin: float = 0.0              # best score minus the best score of another label
 
     @property
     def best(self) -> Candidate:
@@ -49,7 +53,7 @@ class Retrieval:
         return None if self.abstained or not self.candidates else self.candidates[0].case.label
 
     def to_dict(self) -> dict[str, Any]:
-        return {"label": self.label, "abstained": self.abstained,
+        return {"label": self.label, "confidence": self.confidence, "abstained": self.abstained,
                 "abstain_reason": self.abstain_reason, "novelty": self.novelty,
                 "candidates": [{"rank": c.rank, "id": c.case.id, "label": c.case.label,
                                 "score": c.score, "scores": c.scores} for c in self.candidates],

@@ -18,6 +18,7 @@ import numpy as np
 from tqdm import tqdm
 
 from cbr.case import Demonstration
+from cbr.confidence import Confidence, label_margin
 from cbr.caseset import CaseSet
 from cbr.config import CombineSpec, Config
 from cbr.errors import InputError
@@ -31,6 +32,9 @@ from cbr.staged import FunctionScorer
 from cbr.staged import run as run_pipeline
 
 log = logging.getLogger(__name__)
+#: the confidence calibration retrieves at most this many of the library's cases, and needs this many
+CONFIDENCE_SAMPLE = 100
+CONFIDENCE_MIN_CASES = 10
 
 
 class Retriever:
@@ -46,6 +50,7 @@ class Retriever:
         self.indexes = {n: StrategyIndex(s, folder) for n, s in self.strategies.items()}
         self.calibrations = {n: Calibration(n, idx.key, folder) for n, idx in self.indexes.items()}
         self._noted = ""            # the abstention note last logged (cbr/novelty.py)
+        self._confidence: Confidence | None = None       # fitted on first use (cbr/confidence.py)
 
     @property
     def selector(self) -> Selector | None:
@@ -73,6 +78,8 @@ class Retriever:
             self.indexes[name].update(self.cases.digests(), self._fetch(name))
             if self.config.abstain is not None:
                 self.calibration(name)
+        if names is None:
+            self.confidence_model()
 
     def similarity(self, name: str, representation: Representation) -> np.ndarray:
         """One strategy's scores of a representation against every case, in case order."""
@@ -159,9 +166,10 @@ class Retriever:
         return self.selector.weights(self.reps, target, scores, labels)
 
     def retrieve(self, target: Demonstration, k: int, idx: np.ndarray,
-                 strategy: str | None = None) -> Retrieval:
+                 strategy: str | None = None, confidence: bool = True) -> Retrieval:
         """The k best of the cases at ``idx`` for a target (checked by the caller): by one
-        ``strategy``'s raw scores, by the config's pipeline, or fused."""
+        ``strategy``'s raw scores, by the config's pipeline, or fused; with ``confidence``,
+        P(its label is right) from the library's own calibration (cbr/confidence.py)."""
         if strategy is None and self.config.pipeline is not None:
             return self._staged(target, k, idx)
         names = [strategy] if strategy is not None else list(self.strategies)
@@ -181,7 +189,30 @@ class Retriever:
         notes = [note for n in names for note in self.strategies[n].diagnose(reps[n])]
         retrieval = Retrieval(target, cands, best, weights or dict(self.config.combine.weights),
                               reps, signals, notes)
+        retrieval.margin = label_margin(ranked.score, [cases[p].label for p in ranked.positions.tolist()])
+        if confidence and strategy is None and (model := self.confidence_model()) is not None:
+            retrieval.confidence = model(retrieval.margin)
         return self.judge(retrieval, {n: float(np.max(s)) for n, s in sub.items() if len(s)}, names)
+
+    def confidence_model(self) -> Confidence | None:
+        """The label-margin calibration of the fused ranking, fitted on (at most
+        ``CONFIDENCE_SAMPLE`` of) the library's own cases, each left out of its candidates;
+        None below ``CONFIDENCE_MIN_CASES`` cases or with a pipeline."""
+        n = len(self.cases)
+        if n < CONFIDENCE_MIN_CASES or self.config.pipeline is not None:
+            return None
+        if self._confidence is None or self._confidence.stale(n):
+            digests = self.cases.digests()
+            sample = sorted(range(n), key=digests.__getitem__)[:CONFIDENCE_SAMPLE]
+            margins, right = [], []
+            cases = self.cases.cases
+            for p in sample:
+                idx = np.delete(np.arange(n), p)
+                r = self.retrieve(cases[p], 1, idx, confidence=False)
+                margins.append(r.margin)
+                right.append(r.candidates[0].case.label == cases[p].label)
+            self._confidence = Confidence.fit(np.array(margins), np.array(right, bool), n)
+        return self._confidence
 
     def _staged(self, target: Demonstration, k: int, idx: np.ndarray) -> Retrieval:
         """``retrieve`` by the config's pipeline (cbr/pipeline.py, run by cbr/staged.py)."""

@@ -44,6 +44,9 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
     for c in retrieval.candidates:
         print(f"{c.rank:>4}  {c.case.id:<{wid}} {c.case.label:<{wlab}} {c.score:8.3f}  " +
               "  ".join(f"{c.scores[n]:19.3f}" for n in names))
+    if not retrieval.abstained and retrieval.confidence is not None:
+        print(f"answer: {retrieval.label}, confidence {retrieval.confidence:.2f} (P(right), "
+              "calibrated on the library's own cases)")
     return 0
 
 
