@@ -123,11 +123,17 @@ def _folder_items(src: Path) -> tuple[list[Item], dict[str, str]]:
         raise InputError(f"--from: {src} holds no LABEL/ folder (the layout is "
                          "LABEL/DEMO/initial.jpg + final.jpg)")
     for label_dir in labels:
+        loose = [p.name for p in _visible(label_dir) if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES]
+        if loose:           # LABEL/initial.jpg: one level too shallow, or another layout altogether
+            problems[str(label_dir)] = (f"holds images directly ({', '.join(loose[:3])}"
+                                        f"{', ...' if len(loose) > 3 else ''}); the layout is "
+                                        "LABEL/DEMO/initial.jpg + final.jpg (a case library is not a "
+                                        "source: its cases.yaml names its images)")
         for demo in (p for p in _visible(label_dir) if p.is_dir()):
             found: dict[str, Any] = {}
             held = list(demo.iterdir())
             for state in ("initial", "final"):       # initial.jpg, initial.PNG, final.jpeg
-                paths = [p for p in held if p.stem == state and p.suffix.lower() in IMAGE_SUFFIXES]
+                paths = [p for p in held if p.stem.lower() == state and p.suffix.lower() in IMAGE_SUFFIXES]
                 if len(paths) != 1:
                     what = "is missing" if not paths else \
                         f"is ambiguous ({', '.join(sorted(p.name for p in paths))})"

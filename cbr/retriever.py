@@ -47,6 +47,7 @@ class Retriever:
         self.strategies = reps.strategies
         self.show_progress = show_progress
         self._selector = selector
+        self.folder = folder
         self.indexes = {n: StrategyIndex(s, folder) for n, s in self.strategies.items()}
         self.calibrations = {n: Calibration(n, idx.key, folder) for n, idx in self.indexes.items()}
         self._noted = ""            # the abstention note last logged (cbr/novelty.py)
@@ -58,8 +59,9 @@ class Retriever:
         if self._selector is None and self.config.selector:
             self._selector = self.config.build_selector()
             attach = getattr(self._selector, "attach", None)     # optional (cbr/protocols.py)
-            if attach is not None:
-                attach(self.cases.name, [c.id for c in self.cases])
+            if attach is not None:   # the library's folder (as a command takes it), else its name
+                where = str(self.folder.parent) if self.folder is not None else self.cases.name
+                attach(where, self.cases.digests())
         return self._selector
 
     # -- scores -----------------------------------------------------------------------------

@@ -89,3 +89,9 @@ def test_help_says_the_exit_statuses_and_bad_input_is_2():
     assert "2    bad input" in epilog and "70   internal error" in epilog
     bad = vcbr("retrieve", "no-such-library", "--initial", "a.png", "--final", "b.png")
     assert bad.returncode == 2
+
+
+def test_evaluate_refuses_a_json_path_in_no_folder_before_any_work(toy_library, tmp_path):
+    """Found by a blind probe: the whole evaluation ran, then the write failed."""
+    out = vcbr("evaluate", toy_library, "--protocol", "loo", "--json", tmp_path / "none" / "r.json")
+    assert out.returncode == 2 and "--json: the folder of" in out.stderr and "encode" not in out.stderr

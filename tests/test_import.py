@@ -398,3 +398,31 @@ def test_the_image_suffix_may_be_in_any_letter_case(tmp_path):
     assert run("import", str(lib), "--from", str(src)) == 0
     entry = manifest(lib)[0]
     assert entry["initial"].endswith("/initial.jpg") and entry["final"].endswith("/final.jpeg")
+
+
+def test_images_one_level_too_shallow_are_reported_and_stems_in_any_case_are_read(tmp_path, capsys):
+    """Found by a blind probe: LABEL/initial.jpg vanished without a word, and FINAL.JPG was
+    'missing' beside initial.JPG."""
+    src = tmp_path / "src"
+    image(src / "flat" / "initial.jpg", 1)
+    image(src / "flat" / "final.jpg", 2)
+    image(src / "upper" / "A" / "initial.JPG", 3)
+    image(src / "upper" / "A" / "FINAL.JPG", 4)
+    lib = tmp_path / "lib"
+    run("init", str(lib))
+    capsys.readouterr()
+    assert run("import", str(lib), "--from", str(src)) == 1
+    err = capsys.readouterr().err
+    assert f"bad entry {src / 'flat'}: holds images directly" in err and "LABEL/DEMO/initial.jpg" in err
+    assert [c["id"] for c in manifest(lib)] == ["upper/A"]
+
+
+def test_an_import_whose_every_entry_fails_at_the_copy_is_exit_2_like_one_that_fails_early(tmp_path, capsys):
+    src = demo_folder(tmp_path / "src", labels=("pour",), per_label=1)
+    lib = tmp_path / "lib"
+    run("init", str(lib))
+    run("import", str(lib), "--from", str(src))
+    image(src / "pour" / "demo0" / "final.jpg", 77)          # the one entry now holds other images
+    capsys.readouterr()
+    assert run("import", str(lib), "--from", str(src)) == 2   # nothing changed: bad input
+    assert "not replaced" in capsys.readouterr().err and len(manifest(lib)) == 1

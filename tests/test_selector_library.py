@@ -5,6 +5,7 @@ robot-sim)."""
 
 from __future__ import annotations
 
+import hashlib
 import logging
 
 import numpy as np
@@ -16,20 +17,20 @@ from cbr.meta.rules import RulesSelector
 from tests.conftest import REPO
 
 
-def test_the_fingerprint_knows_its_library_through_retains_and_removals():
-    ids = [f"skill/p{i}/a-{j}" for i in range(30) for j in range(10)]
-    record = fitted_on("lib", ids)
-    assert record["cases"] == 300 and len(record["id_hashes"]) == 300
-    assert same_library(record, ids) and same_library(record, ids[100:] + ["new/1", "new/2"])
-    assert not same_library(record, ids[:100]) and not same_library(record, [f"x/{i}" for i in range(300)])
+def test_the_fingerprint_is_of_the_images_and_survives_retains_and_removals():
+    digests = [hashlib.sha1(str(i).encode()).hexdigest() for i in range(300)]
+    record = fitted_on("lib", digests)
+    assert record["cases"] == 300 and len(record["digests"]) == 300
+    assert same_library(record, digests) and same_library(record, digests[100:] + ["f" * 40])
+    assert not same_library(record, digests[:100]) and not same_library(record, [hashlib.sha1(str(i).encode()).hexdigest() for i in range(300, 600)])
     assert same_library({"library": "old"}, ["anything"])              # a model that recorded nothing
 
 
 def test_the_shipped_models_record_the_library_they_were_fitted_on():
-    for model, lib in (("robot-sim-dev-selector.json", "robot-sim"), ("tabletop-selector.json", "tabletop")):
+    for model, lib in (("robot-sim-dev-selector.json", "robot-sim"), ("tabletop-dev-selector.json", "tabletop")):
         m = LearnedSelector.load(REPO / "cbr" / "configs" / "models" / model)
-        ids = [c.id for c in load_library(REPO / "cases" / lib)[1]]
-        assert m.meta["fitted_on"]["library"] == lib and same_library(m.meta["fitted_on"], ids)
+        digests = [c.digest() for c in load_library(REPO / "cases" / lib)[1]]
+        assert m.meta["fitted_on"]["library"] == lib and same_library(m.meta["fitted_on"], digests)
 
 
 def _scene(x: int, shade: int) -> np.ndarray:
@@ -38,20 +39,31 @@ def _scene(x: int, shade: int) -> np.ndarray:
     return img
 
 
-def test_a_memory_of_another_library_warns_once_and_uses_the_rules(caplog):
+def test_the_model_fitted_on_the_library_is_chosen_and_another_library_gets_the_rules(caplog):
     config = Config.default()
-    robot_sim = [c.id for c in load_library(REPO / "cases" / "robot-sim")[1]]
-    selector = config.build_selector()
-    selector.attach("robot-sim", robot_sim)                  # the library it was fitted on: kept
-    assert isinstance(selector.inner, LearnedSelector)
+    for lib in ("robot-sim", "tabletop"):               # each bundled library: its own model
+        selector = config.build_selector()
+        selector.attach(lib, [c.digest() for c in load_library(REPO / "cases" / lib)[1]])
+        assert isinstance(selector.inner, LearnedSelector) and selector.inner.meta["library"] == lib
     cases = [Case(_scene(10 + 5 * i, 20 * i), _scene(60, 20 * i), id=f"mine/{i}", label=f"l{i % 2}")
              for i in range(6)]
     memory = CaseMemory.from_cases(cases, config)
     with caplog.at_level(logging.WARNING, logger="cbr.meta.selectors"):
         assert memory.selector is memory.selector           # built once, attached once
+        assert not [r for r in caplog.records if "selector" in r.getMessage()]   # said at first use
         memory.retrieve(cases[0], k=1)
-    said = [r.getMessage() for r in caplog.records if "selector model was fitted on" in r.getMessage()]
-    assert len(said) == 1 and "robot-sim" in said[0] and "vcbr meta fit" in said[0]
+        memory.retrieve(cases[1], k=1)
+    said = [r.getMessage() for r in caplog.records if "no selector model was fitted on" in r.getMessage()]
+    assert len(said) == 1 and "robot-sim (216 cases, 0 of them in this library)" in said[0]
+    assert "vcbr meta fit memory -o model.json" in said[0]
     inner = memory.selector.inner
     assert isinstance(inner, RulesSelector) and inner.strategies == list(config.strategies)
     assert [r.name for r in inner.rules][:1] == ["hand-or-clutter-in-view"]     # configs/rules.yaml's
+
+
+def test_a_library_with_the_same_ids_but_other_images_is_another_library():
+    config = Config.default()
+    ids = [c.id for c in load_library(REPO / "cases" / "robot-sim")[1]]
+    selector = config.build_selector()
+    selector.attach("copy", [hashlib.sha1(i.encode()).hexdigest() for i in ids])   # same names, other content
+    assert isinstance(selector.inner, RulesSelector)

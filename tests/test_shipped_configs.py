@@ -81,8 +81,10 @@ def test_each_shipped_config_loads_and_retrieves(rendered, name):
                                   if (Config.load(shipped(n)).selector or {}).get("kind") == "learned"])
 def test_a_learned_selector_s_model_knows_exactly_the_config_s_strategies(name):
     config = Config.load(shipped(name))
-    model = json.loads((CONFIG_DIR / config.selector["model"]).read_text())
-    assert model["payload"]["strategies"] == list(config.strategies)
+    named = config.selector["model"]
+    for path in [named] if isinstance(named, str) else named:
+        model = json.loads((CONFIG_DIR / path).read_text())
+        assert model["payload"]["strategies"] == list(config.strategies), path
 
 
 @pytest.mark.parametrize("name", VARIANTS)

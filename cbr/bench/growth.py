@@ -97,11 +97,11 @@ def _memory(n_cases: int, config: Config | None) -> tuple[Path, CaseMemory]:
 
 def encode_missing(n_cases: int, config_path: str | None = None, workers: int | None = None) -> str:
     """Encode the library's missing representations into its cache (``vcbr encode``'s path, on
-    ``workers`` processes, default every core); returns its one-line summary."""
+    ``workers`` processes, default one per core, not ``--workers``' most); returns its one-line summary."""
     from cbr.encoding import encode_missing as encode, max_workers
 
     _, memory = _memory(n_cases, _config(config_path))
-    report = encode(memory, workers=workers or max_workers(), show_progress=True)
+    report = encode(memory, workers=workers or min(max_workers(), os.cpu_count() or 1), show_progress=True)
     return report.summary()
 
 

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from cbr.cli.common import add_config_arg, open_memory
+from cbr.errors import InputError
 from cbr.cli.retrieval import json_document
 from cbr.evaluation.metrics import evaluation_rows
 
@@ -58,6 +59,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         from cbr.visualisation._optional import require
 
         require()   # before minutes of evaluation, not after
+    if args.json_out and args.json_out != "-" and not Path(args.json_out).resolve().parent.is_dir():
+        raise InputError(f"--json: the folder of {args.json_out} does not exist")   # before the work
     memory = open_memory(args)
     names = choose_strategies(memory, args.strategy)
     protocols = choose_protocols(memory, args.protocol, label_field=args.label_field,

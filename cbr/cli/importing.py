@@ -85,6 +85,8 @@ def cmd_import(args: argparse.Namespace) -> int:
           "out (above)" if report.problems else ""
     print(f"imported {len(report.imported)} case(s) into {root}{already}{bad}; "
           f"the library now holds {report.cases} cases")
+    if report.problems and not report.imported and not report.present:
+        return 2            # every entry was bad: nothing changed, as when they are found early
     return 1 if report.problems else 0
 
 

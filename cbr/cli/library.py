@@ -85,7 +85,10 @@ def cmd_relabel(args: argparse.Namespace) -> int:
         raise InputError("give --label and/or --metadata")
     memory = open_memory(args)
     case = memory.relabel(args.id, label=args.label, metadata=metadata)
-    print(f"relabelled {case.id}: label {case.label}")
+    changed = ([f"label {case.label}"] if args.label is not None else []) + \
+        ([f"metadata {', '.join(sorted(metadata))} set" if metadata else "metadata unchanged (an empty object)"]
+         if metadata is not None else [])
+    print(f"relabelled {case.id}: {'; '.join(changed)}")
     return 0
 
 

@@ -19,14 +19,17 @@ combine:
 selector:
   # Per target, P(each strategy's top-1 is right) from image and ranking signals weights the
   # z-scored scores. `vcbr evaluate` trains it by nested leave-one-out within each
-  # protocol and ignores `model`; retrieval uses `model`, made (on the development split of
-  # robot-sim, participants r1-r3, with this file's strategies and a rules selector) by
+  # protocol and ignores `model`; retrieval uses the model fitted on the library it serves (by
+  # the cases' content, docs/meta.md), else the rules of configs/rules.yaml with a warning. Both
+  # made on a development split with this file's strategies and a rules selector:
   #   vcbr meta fit cases/robot-sim -o configs/models/robot-sim-dev-selector.json \
-  #     --protocol docs/dev-splits/robot-sim-loo-dev.yaml --config <this file, selector: {kind: rules}>
+  #     --protocol docs/dev-splits/robot-sim-loo-dev.yaml --config configs/rules.yaml
+  #   vcbr meta fit cases/tabletop -o configs/models/tabletop-dev-selector.json \
+  #     --protocol docs/dev-splits/loo-dev.yaml --config configs/rules.yaml
   kind: learned
   output: weights       # weights | pick
   power: 4              # weights = P(right) ** power (1 and 4 measured, docs/meta.md)
-  model: models/robot-sim-dev-selector.json   # relative to this file
+  model: [models/robot-sim-dev-selector.json, models/tabletop-dev-selector.json]   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
 # Answer "abstained" for a target too far from every case: one conformal test over the six
 # strategies against the library's own nearest-case scores, at most alpha of targets like the

@@ -16,6 +16,6 @@ selector:
   kind: learned
   output: pick          # weights (configs/default.yaml) | pick
   power: 4              # as the default; with pick only the order of P(right) counts
-  model: models/robot-sim-dev-selector.json   # relative to this file
+  model: [models/robot-sim-dev-selector.json, models/tabletop-dev-selector.json]   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
 abstain: {alpha: 0.01}

@@ -109,4 +109,4 @@ def fit_from_library(memory, names: Sequence[str], protocol: str = "loo", feedba
             used = len(extra_x)
     return fit_selector(x, y, list(names), output,
                         meta={"library": memory.name, "protocol": protocol, "feedback_records": used,
-                              "fitted_on": fitted_on(memory.name, [c.id for c in memory.cases])})
+                              "fitted_on": fitted_on(memory.name, memory.digests())})

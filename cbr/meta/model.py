@@ -132,7 +132,7 @@ class LearnedSelector:
                  f"output {self.output}"]
         for k, v in self.meta.items():
             if k == "fitted_on" and isinstance(v, dict):
-                v = f"{v.get('library')} ({v.get('cases')} cases; {len(v.get('id_hashes') or ())} ids recorded)"
+                v = f"{v.get('library')} ({v.get('cases')} cases; {len(v.get('digests') or ())} recorded by content)"
             lines.append(f"  {k}: {v}")
         lines.append("  coefficients (standardised signals; positive = more likely right):")
         lines.append("    " + " " * 32 + "".join(f"{s[:12]:>13}" for s in self.strategies))
@@ -143,16 +143,20 @@ class LearnedSelector:
 
 
 def load_learned(spec: Mapping[str, Any], strategies: Sequence[str],
-                 base_dir: str | Path | None) -> "LearnedSelector":
-    model = Path(spec["model"])
-    if not model.is_absolute() and base_dir is not None:
-        model = Path(base_dir) / model
-    inner = LearnedSelector.load(model, spec.get("output"))
-    if inner.strategies != list(strategies):
-        raise ConfigError(f"{model}: fitted for strategies {inner.strategies}, the config has "
-                        f"{list(strategies)}; fit it with this config")
-    inner.power = float(spec.get("power", 1.0))
-    return inner
+                 base_dir: str | Path | None) -> list["LearnedSelector"]:
+    """The model file(s) of ``selector.model`` (a path or a list of paths), each checked."""
+    out = []
+    for name in ([spec["model"]] if isinstance(spec["model"], str) else spec["model"]):
+        model = Path(name)
+        if not model.is_absolute() and base_dir is not None:
+            model = Path(base_dir) / model
+        inner = LearnedSelector.load(model, spec.get("output"))
+        if inner.strategies != list(strategies):
+            raise ConfigError(f"{model}: fitted for strategies {inner.strategies}, the config has "
+                              f"{list(strategies)}; fit it with this config")
+        inner.power = float(spec.get("power", 1.0))
+        out.append(inner)
+    return out
 
 
 def _older(saved: Sequence[str], features: Sequence[str]) -> bool:
@@ -161,25 +165,32 @@ def _older(saved: Sequence[str], features: Sequence[str]) -> bool:
         [f for f in features if f in set(saved)] == list(saved)
 
 
-#: at most this many case-id hashes record what a model was fitted on (the first in hash order)
-FINGERPRINT_IDS = 2000
+#: at most this many case digests record what a model was fitted on (the first in sorted order)
+FINGERPRINT_CASES = 2000
 
 
-def fitted_on(name: str, ids: Sequence[str]) -> dict[str, Any]:
+def fitted_on(name: str, digests: Sequence[str]) -> dict[str, Any]:
     """What a model records of the library it was fitted on: its name, its case count and a
-    fixed sample of its case ids, hashed (12 hex digits of SHA-1 each)."""
-    hashes = sorted({hashlib.sha1(i.encode("utf-8")).hexdigest()[:12] for i in ids})
-    return {"library": name, "cases": len(ids), "id_hashes": hashes[:FINGERPRINT_IDS]}
+    fixed sample of its cases' content digests (12 hex digits each: what the images are, not
+    what the cases are called)."""
+    short = sorted({d[:12] for d in digests})
+    return {"library": name, "cases": len(digests), "digests": short[:FINGERPRINT_CASES]}
 
 
-def same_library(record: Mapping[str, Any], ids: Sequence[str]) -> bool:
-    """Whether a library holding ``ids`` is the one ``record`` (``fitted_on``) describes: at
-    least half of the recorded cases are still in it (retained and removed cases change little)."""
-    recorded = set(record.get("id_hashes") or ())
+def shared_cases(record: Mapping[str, Any], digests: Sequence[str]) -> tuple[int, int] | None:
+    """(how many of the recorded cases a library holding ``digests`` has, how many were
+    recorded); None for a model that recorded nothing."""
+    recorded = set(record.get("digests") or ())
     if not recorded:
-        return True        # a model made before it recorded where: nothing to compare
-    mine = {hashlib.sha1(i.encode("utf-8")).hexdigest()[:12] for i in ids}
-    return len(recorded & mine) >= 0.5 * len(recorded)
+        return None
+    return len(recorded & {d[:12] for d in digests}), len(recorded)
+
+
+def same_library(record: Mapping[str, Any], digests: Sequence[str]) -> bool:
+    """Whether a library holding ``digests`` is the one ``record`` (``fitted_on``) describes: at
+    least half of the recorded cases are in it, images and all (retains and removals change little)."""
+    shared = shared_cases(record, digests)
+    return shared is None or shared[0] >= 0.5 * shared[1]
 
 
 def logit(p: float) -> float:

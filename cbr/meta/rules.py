@@ -36,8 +36,10 @@ def validate_selector_spec(spec: Mapping[str, Any], strategies: Sequence[str], s
             _check_rule(rule, f"{where}.rules[{i}]", strategies, needs_when=True)
         _check_rule(spec.get("default") or {"weights": {s: 1.0 for s in strategies}},
                     f"{where}.default", strategies, needs_when=False)
-    elif not isinstance(spec.get("model"), str):
-        raise ConfigError(f"{where}.model must be the path of a model file (vcbr meta fit)")
+    elif not (isinstance(spec.get("model"), str) or (isinstance(spec.get("model"), list) and spec["model"]
+                                                        and all(isinstance(m, str) for m in spec["model"]))):
+        raise ConfigError(f"{where}.model must be the path of a model file (vcbr meta fit), or a list "
+                          "of them (the one fitted on the library is used)")
     power = spec.get("power", 1.0)
     if not finite_number(power) or not 0 < power <= 64:
         raise ConfigError(f"{where}.power must be a number in (0, 64], not {power!r}")

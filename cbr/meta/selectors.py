@@ -27,7 +27,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from cbr.protocols import SignalSource
-from cbr.meta.model import LearnedSelector, learned_features, load_learned, logit, same_library
+from cbr.meta.model import LearnedSelector, learned_features, load_learned, logit, same_library, shared_cases
 from cbr.meta.ranking import ranking_signals
 from cbr.meta.rules import Rule, RulesSelector, output_weights, validate_selector_spec
 from cbr.meta.signals import signals_of
@@ -43,9 +43,12 @@ class BoundSelector:
     of the target come through the ``SignalSource`` it is handed (a memory's representation
     cache), ranking signals from the candidates' scores."""
 
-    def __init__(self, inner: "RulesSelector | LearnedSelector", spec: Mapping[str, Any]):
-        self.inner = inner
+    def __init__(self, inner: "RulesSelector | LearnedSelector | list[LearnedSelector]",
+                 spec: Mapping[str, Any]):
+        self.models = inner if isinstance(inner, list) else [inner]
+        self.inner = self.models[0]
         self.spec = dict(spec)
+        self._unfitted: str = ""       # why no model fits the library (said at first use)
 
     def signals(self, source: SignalSource, target, scores: Mapping[str, np.ndarray],
                 candidate_labels: np.ndarray) -> dict[str, float]:
@@ -58,21 +61,35 @@ class BoundSelector:
         """Weights for a target from its image signals and the strategies' rankings of the
         candidates (``scores`` over the candidates whose labels are ``candidate_labels``)."""
         signals = self.signals(source, target, scores, candidate_labels)
+        if self._unfitted:
+            log.warning("%s", self._unfitted)
+            self._unfitted = ""
         return self.inner.weights_from_signals(signals), signals
 
-    def attach(self, library: str, ids: Sequence[str]) -> None:
-        """Told which library it serves (``cbr.protocols.Selector.attach``): a learned model
-        fitted on another library is not trusted there. Its signals' meaning (ranking margins,
-        image statistics) depends on the library, so the memory falls back to the shipped rules
-        (configs/rules.yaml; equal weights when those name other strategies) and says once how
-        to fit a model of this library. `vcbr evaluate` trains its own, nested, either way."""
-        record = self.inner.meta.get("fitted_on") if isinstance(self.inner, LearnedSelector) else None
-        if not record or same_library(record, ids):
+    def attach(self, library: str, digests: Sequence[str]) -> None:
+        """Told which library it serves (``cbr.protocols.Selector.attach``: its folder or name,
+        its cases' content digests): of the configured models, the one fitted on it is used. A
+        model fitted on another library is not trusted there (its signals, ranking margins and
+        image statistics, mean other things), so without one the memory uses the shipped rules
+        (configs/rules.yaml; equal weights when those name other strategies) and says, at its
+        first retrieval, how to fit one. `vcbr evaluate` trains its own, nested, either way."""
+        learned = [m for m in self.models if isinstance(m, LearnedSelector)]
+        if not learned:
             return
-        self.inner = _fallback(self.inner.strategies, self.inner.output)
-        log.warning("the selector model was fitted on %s (%s cases), not on %s: the rules selector "
-                    "is used instead; `vcbr meta fit %s -o model.json` fits one for it (name it "
-                    "under selector.model)", record.get("library"), record.get("cases"), library, library)
+        seen = []
+        for m in learned:
+            record = m.meta.get("fitted_on")
+            if not record or same_library(record, digests):
+                self.inner = m
+                return
+            shared = shared_cases(record, digests)
+            seen.append(f"{record.get('library')} ({record.get('cases')} cases, "
+                        f"{shared[0] if shared else 0} of them in this library)")
+        self.inner = _fallback(learned[0].strategies, learned[0].output)
+        self._unfitted = (f"no selector model was fitted on {library} ({len(digests)} cases): the "
+                          f"configured one(s) on {'; '.join(seen)}; the rules selector is used "
+                          f"instead. `vcbr meta fit {library} -o model.json` fits one (name it under "
+                          "selector.model)")
 
     def evaluation_weights(self, memory, matrices: Mapping[str, np.ndarray], names: Sequence[str]):
         from cbr.meta.evaluation import selector_weights_fn
