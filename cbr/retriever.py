@@ -80,8 +80,6 @@ class Retriever:
             self.indexes[name].update(self.cases.digests(), self._fetch(name))
             if self.config.abstain is not None:
                 self.calibration(name)
-        if names is None:
-            self.confidence_model()
 
     def similarity(self, name: str, representation: Representation) -> np.ndarray:
         """One strategy's scores of a representation against every case, in case order."""

@@ -99,7 +99,7 @@ def test_change_signals_see_a_bump_and_an_exposure_change_between_the_states():
 def test_a_model_fitted_before_the_camera_signals_loads_with_zero_weight_on_them(tmp_path):
     from importlib.resources import files
 
-    path = files("configs") / "models" / "tabletop-selector.json"
+    path = files("cbr.configs") / "models" / "tabletop-selector.json"
     doc = json.loads(path.read_text())
     assert "sharpness" not in doc["payload"]["features"]   # the shipped model predates them
     model = LearnedSelector.load(path)

@@ -113,6 +113,7 @@ class ServiceState:
         self.memory.refresh()
         _ = self.memory.selector, self.memory.reuser
         self.memory.prepare_all()
+        self.memory.retriever.confidence_model()     # fitted now, not at the first request
 
     @contextmanager
     def reading(self) -> Iterator[CaseMemory]:
