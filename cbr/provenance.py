@@ -29,11 +29,15 @@ def config_digest(config: Any) -> str:
 
 def provenance(config: Any = None) -> dict[str, Any]:
     """The versions of what computes a result, and ``config``'s digest (None without one)."""
+    from importlib.metadata import PackageNotFoundError, version
+
     import cv2
     import numpy as np
 
-    from cbr import __version__
-
-    return {"visual_cbr": __version__, "opencv": cv2.__version__, "numpy": np.__version__,
+    try:
+        ours = version("visual-cbr")
+    except PackageNotFoundError:  # pragma: no cover - a source tree that was never installed
+        ours = "0+unknown"
+    return {"visual_cbr": ours, "opencv": cv2.__version__, "numpy": np.__version__,
             "python": platform.python_version(),
             "config_digest": None if config is None else config_digest(config)}

@@ -10,6 +10,8 @@ runs the config's pipeline (cbr/staged.py), and judges abstention. It calls noth
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
@@ -18,7 +20,7 @@ import numpy as np
 from tqdm import tqdm
 
 from cbr.case import Demonstration
-from cbr.confidence import Confidence, label_margin
+from cbr.confidence import Confidence, label_margin, load_samples, save_samples
 from cbr.caseset import CaseSet
 from cbr.config import CombineSpec, Config
 from cbr.errors import InputError
@@ -204,14 +206,23 @@ class Retriever:
         if self._confidence is None or self._confidence.stale(n):
             digests = self.cases.digests()
             sample = sorted(range(n), key=digests.__getitem__)[:CONFIDENCE_SAMPLE]
-            margins, right = [], []
+            from cbr.provenance import config_digest
+
             cases = self.cases.cases
-            for p in sample:
-                idx = np.delete(np.arange(n), p)
-                r = self.retrieve(cases[p], 1, idx, confidence=False)
-                margins.append(r.margin)
-                right.append(r.candidates[0].case.label == cases[p].label)
-            self._confidence = Confidence.fit(np.array(margins), np.array(right, bool), n)
+            key = hashlib.sha256(json.dumps([config_digest(self.config), n] + [
+                (digests[p], cases[p].label) for p in sample]).encode()).hexdigest()[:16]
+            path = self.folder / f"confidence-{key}.json" if self.folder is not None else None
+            saved = load_samples(path, key)
+            if saved is None:
+                margins, right = [], []
+                for p in sample:
+                    idx = np.delete(np.arange(n), p)
+                    r = self.retrieve(cases[p], 1, idx, confidence=False)
+                    margins.append(r.margin)
+                    right.append(r.candidates[0].case.label == cases[p].label)
+                saved = (np.array(margins), np.array(right, bool), n)
+                save_samples(path, key, *saved)
+            self._confidence = Confidence.fit(*saved)
         return self._confidence
 
     def _staged(self, target: Demonstration, k: int, idx: np.ndarray) -> Retrieval:

@@ -46,3 +46,21 @@ def test_a_memory_says_how_likely_its_answer_is_and_a_small_one_does_not_guess(t
     small = CaseMemory.open(write_library(tmp_path / "small", n_per_label=4), config=config,
                             show_progress=False)
     assert small.retrieve(toy_target("dark"), k=1).confidence is None    # 8 cases: too few
+
+
+def test_the_calibration_is_saved_so_the_next_command_does_not_pay_for_it(tmp_path):
+    config = Config.from_dict(TOY_CONFIG)
+    lib = write_library(tmp_path / "lib", n_per_label=8)
+    first = CaseMemory.open(lib, config=config, show_progress=False)
+    c1 = first.retrieve(toy_target("dark"), k=1).confidence
+    saved = list((lib / ".vcbr-index").glob("confidence-*.json"))
+    assert len(saved) == 1
+    second = CaseMemory.open(lib, config=config, show_progress=False)
+    calls = []
+    inner = second.retriever.retrieve
+    second.retriever.retrieve = lambda *a, **kw: calls.append(kw.get("confidence", True)) or inner(*a, **kw)
+    assert second.retrieve(toy_target("dark"), k=1).confidence == c1
+    assert calls == [True]                                   # the one retrieval asked, no calibration
+    saved[0].write_text(saved[0].read_text().replace('"right": [', '"right": [false, '))   # damaged
+    third = CaseMemory.open(lib, config=config, show_progress=False)
+    assert third.retrieve(toy_target("dark"), k=1).confidence == c1      # made again, not trusted
