@@ -181,10 +181,11 @@ class Explanation:
 
 
 def write_png(path: Path, image: np.ndarray) -> None:
-    """``image`` as a PNG of 5 bits per channel, compressed hard: a figure of photographs is a
-    fifth of the size and looks the same."""
+    """``image`` as a PNG of 5 bits per channel: a figure of photographs is a fifth of the size
+    and looks the same. zlib level 1, not 9: 9 is forty times slower (0.74 s a figure, which made
+    a report's failure galleries of hundreds of figures take minutes) for a quarter less."""
     coarse = np.where(image >= 0xF8, np.uint8(255), image & np.uint8(0xF8))    # white stays white
-    cv2.imwrite(str(path), coarse, [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    cv2.imwrite(str(path), coarse, [cv2.IMWRITE_PNG_COMPRESSION, 1])
 
 
 def _with_sentence(fig: Figure, sentence: str) -> Figure:
