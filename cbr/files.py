@@ -44,12 +44,13 @@ import os
 import re
 import stat
 import struct
+import tempfile
 import time
 import zipfile
 from contextlib import contextmanager, nullcontext
 from functools import lru_cache
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any, Callable, Iterator, Mapping
 
 import numpy as np
 
@@ -355,3 +356,55 @@ def set_aside(path: Any) -> Path | None:
     except OSError:
         return None
     return Path(aside)
+
+
+# -- writing: the saved indexes' files (cbr/segments.py) ----------------------------------------
+def map_npz(path: Path) -> dict[str, np.ndarray]:
+    """The arrays of a saved .npz, read into process memory (cbr/files.py ``read_npz``: the
+    arrays are writable, and independent of the file once read, so nothing that happens to it
+    later reaches them). The name is kept from when they were memory-mapped.
+
+    >>> import tempfile; d = tempfile.mkdtemp()
+    >>> np.savez(f"{d}/x.npz", a=np.arange(4.0), b=np.eye(2, dtype=np.uint8))
+    >>> m = map_npz(Path(d) / "x.npz"); m["a"].tolist(), m["b"].tolist()
+    ([0.0, 1.0, 2.0, 3.0], [[1, 0], [0, 1]])
+    """
+    return read_npz(path, 1 << 36)   # a file named without a recorded size
+
+
+def npz_bytes(arrays: Mapping[str, np.ndarray]) -> bytes:
+    """An uncompressed .npz of ``arrays`` whose bytes depend on the arrays alone (no time stamp),
+    so two processes saving one segment write the same file, of the same digest."""
+    from numpy.lib import format as npformat
+
+    out = io.BytesIO()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for key, arr in arrays.items():
+            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.external_attr = 0o644 << 16
+            with zf.open(info, "w", force_zip64=True) as member:
+                npformat.write_array(member, np.asanyarray(arr), allow_pickle=False)
+    return out.getvalue()
+
+
+def _safe(name: str) -> str:
+    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
+
+
+def _atomic(path: Path, write: Callable[[Any], None], suffix: str = ".tmp") -> None:
+    """``write(file)`` into a temporary file beside ``path``, then replace ``path`` with it: a
+    crash leaves the old file or the new one, never half of one."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=suffix)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    _atomic(path, lambda fh: fh.write(data))

@@ -206,6 +206,11 @@ class CaseMemory:
         """One strategy's scores of a representation against every case, in case order."""
         return self.retriever.similarity(name, representation)
 
+    def compact(self) -> bool:
+        """Merge the index segments that writes left (a large merge is not done inside a
+        write: cbr/segments.py); a server runs it in the background. Whether anything changed."""
+        return bool(self._skipping(self.retriever.compact))
+
     def calibration(self, name: str) -> np.ndarray:
         """The cases' best scores against the other cases under one strategy (cbr/novelty.py)."""
         return self.retriever.calibration(name)

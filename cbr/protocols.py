@@ -12,7 +12,8 @@
   ``prepared_types`` (``TypedPrepared``).
 - Optional hooks, each its own runtime-checkable Protocol: ``PersistentPrepared``,
   ``TypedPrepared``, ``VariantIndexed`` (``index_variant``: an index that changes kind with the
-  number of cases) and ``MemoryEstimated`` (``memory_estimate``: any plugin whose parameters
+  number of cases), ``SegmentPrepared`` (``prepare_like``: cases indexed as a segment beside a
+  larger index of another variant, scored consistently with it) and ``MemoryEstimated`` (``memory_estimate``: any plugin whose parameters
   decide its memory use). The core reads them only through ``isinstance`` on these Protocols or
   the helpers ``index_variant``, ``prepared_types`` and ``memory_estimate`` below, which give
   the default when a plugin lacks the hook.
@@ -185,6 +186,17 @@ class VariantIndexed(Protocol):
     one variant, ``""``, at every size."""
 
     def index_variant(self, n_cases: int) -> str: ...
+
+
+@runtime_checkable
+class SegmentPrepared(Protocol):
+    """Optional hook of a ``VariantIndexed`` strategy: ``prepare`` over ``case_reprs`` as a
+    segment beside ``base`` (a prepared index of the strategy), whose scores are comparable with
+    ``base``'s (for a sampled index: the base's feature classes, so each case's score is what it
+    would be as a row of ``base``). With it a memory past the size where the variant changes adds
+    retained cases as segments instead of preparing everything again (cbr/segments.py)."""
+
+    def prepare_like(self, case_reprs: Sequence[Representation], base: Any) -> Any: ...
 
 
 @runtime_checkable

@@ -83,6 +83,16 @@ class Retriever:
             if self.config.abstain is not None:
                 self.calibration(name)
 
+    def compact(self, names: Iterable[str] | None = None) -> bool:
+        """The segment merges and rebuilds that writes left for later (cbr/segments.py
+        ``compact``), saved; whether anything changed. Scores do not change, except where a
+        first segment is prepared again with its classes (fractal, sampled)."""
+        changed = False
+        for name in names or self.strategies:
+            self.reps.strategy(name)
+            changed |= self.indexes[name].compact(self.cases.digests(), self._fetch(name))
+        return changed
+
     def similarity(self, name: str, representation: Representation) -> np.ndarray:
         """One strategy's scores of a representation against every case, in case order."""
         self.reps.strategy(name)

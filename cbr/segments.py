@@ -3,14 +3,18 @@
 A segment is the strategy's ``prepare`` over a run of cases, identified by the cases' content
 digests, with an alive mask: a removed case is a tombstone (its row's scores are dropped), so a
 removal costs nothing, and a retain prepares only the new cases, as a segment of their own.
-Scores are the segments' alive scores concatenated, which is exact when the strategy is
-``decomposable`` (a case's score depends on that case alone); one that is not, or whose
+Scores are the segments' alive scores concatenated, exact when the strategy is ``decomposable``
+(a case's score depends on that case alone); one that is not is always prepared whole. One whose
 ``index_variant`` at the memory's size differs from a small segment's (an approximation that
-starts at some size), is always prepared whole. The newest two segments are merged while the
-older is no larger than the newer (a binary counter: at most 1 + log2(n) segments, and the
-first, big one is prepared again only
-when the cases after it are as many, i.e. after the library doubled); a segment whose
-tombstones pass a tenth of its rows (and ``grow_min``) is prepared again over its alive rows.
+starts at some size) is prepared whole too, unless it prepares segments like another
+(``SegmentPrepared.prepare_like``: the fractal index's feature classes): then the first segment
+is prepared whole and every later one like it. Segments are merged as a binary counter (the
+newest two while the older is no larger than the newer: at most 1 + log2(n) segments, each case
+prepared O(log n) times, the first one again only after the library doubled); a write does
+the merges of at most ``merge_inline`` cases and leaves larger ones to ``compact`` (a server
+runs it in the background). A segment whose tombstones pass a tenth of its rows (and
+``grow_min``) is prepared again over its alive rows (a first one others are like: by
+``compact``, all of them).
 
 With a folder (``.vcbr-index/`` beside the representation cache), every segment is saved as
 ``<strategy>-<key>.npz`` (numpy arrays only, read with ``allow_pickle=False``) where the key
@@ -49,13 +53,10 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import io
 import json
 import logging
 import os
-import tempfile
 import time
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
@@ -63,8 +64,8 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.errors import InputError, StoreError
-from cbr.files import load_json, read_json, read_npz, set_aside, sha256
-from cbr.protocols import PersistentPrepared, index_variant, prepared_types
+from cbr.files import _atomic_write, _safe, load_json, map_npz, npz_bytes, read_json, read_npz, set_aside, sha256  # noqa: E501,F401
+from cbr.protocols import PersistentPrepared, SegmentPrepared, index_variant, prepared_types
 
 if TYPE_CHECKING:  # pragma: no cover
     from cbr.protocols import Representation, Strategy
@@ -76,7 +77,6 @@ TREE_KEY = "__tree__"
 LISTING_FORMAT = "visual-cbr/index"
 LISTING_VERSION = 2          # 2: each segment's file size and SHA-256
 MAX_LISTING_BYTES = 256 << 20
-MAX_INDEX_BYTES = 1 << 36    # a file named without a recorded size (``map_npz``)
 Fetch = Callable[[Sequence[int]], "list[Representation]"]
 
 
@@ -196,22 +196,15 @@ class Segment:
     size: int | None = None       # of the file, and its SHA-256, as written
     sha256: str | None = None
 
-    @property
-    def rows(self) -> int:
-        return len(self.digests)
-
-    @property
-    def n_alive(self) -> int:
-        return int(self.alive.sum())
-
-
+    rows = property(lambda self: len(self.digests))
+    n_alive = property(lambda self: int(self.alive.sum()))
 
 
 class StrategyIndex:
     """The segments covering a memory's cases for one strategy, optionally saved in ``folder``."""
 
     def __init__(self, strategy: "Strategy", folder: str | Path | None = None,
-                 grow_share: float = 0.1, grow_min: int = 32):
+                 grow_share: float = 0.1, grow_min: int = 32, merge_inline: int = 8):
         self.strategy = strategy
         self.folder = Path(folder) if folder is not None else None
         self.grow_share = grow_share
@@ -219,6 +212,8 @@ class StrategyIndex:
         self.segments: list[Segment] = []
         self.key = prepared_key(strategy)
         self.loaded_from_disk = False     # the segments came from the folder, not ``prepare``
+        self.merge_inline = merge_inline  # cases a write may prepare at most for a merge
+        self._like = False                # segments after the first are prepared like it
         self._tried_load = False
         self._synced: list[str] | None = None
 
@@ -231,8 +226,7 @@ class StrategyIndex:
 
     def update(self, digests: Sequence[str], fetch: Fetch) -> list[Segment]:
         """Bring the segments to cover exactly the cases whose digests are ``digests``, in order;
-        ``fetch(positions)`` gives those cases' representations when something must be prepared.
-        """
+        ``fetch(positions)`` gives those cases' representations when something must be prepared."""
         digests = list(digests)
         if self._synced == digests:
             return self.segments
@@ -245,7 +239,15 @@ class StrategyIndex:
             self.save()
         return self.segments
 
+    def _set_like(self, n: int) -> bool:
+        """Whether ``n`` cases are of another variant than one case; ``_like``: and later
+        segments are prepared like the first one (``SegmentPrepared``)."""
+        mixed = index_variant(self.strategy, 1) != index_variant(self.strategy, n)
+        self._like = mixed and isinstance(self.strategy, SegmentPrepared)
+        return mixed
+
     def _align(self, digests: list[str], fetch: Fetch) -> bool:
+        mixed = self._set_like(len(digests))
         if self._alive_digests() == digests:
             return False
         n = len(digests)
@@ -259,39 +261,94 @@ class StrategyIndex:
                 else:
                     dead.append((seg, int(r)))
         kept = p
-        # a small segment would be of another variant (the optional VariantIndexed hook)
-        mixed = index_variant(self.strategy, 1) != index_variant(self.strategy, n)
-        if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0 or mixed:
+        # segments of another variant than the whole's: prepared whole, unless like the first
+        if not self.segments or kept == 0 or not self.strategy.decomposable or n == 0 or (
+                mixed and not (self._like and index_variant(self.strategy, self.segments[0].rows)
+                              == index_variant(self.strategy, n))):
             return self._rebuild(digests, fetch)
         for seg, r in dead:
             seg.alive = seg.alive.copy()
             seg.alive[r] = False
         segments: list[Segment] = []
         pos = 0
-        for seg in self.segments:
+        for i, seg in enumerate(self.segments):
             alive = seg.n_alive
-            if alive == 0:
+            if alive == 0 and (i or not self._like):
                 continue
-            if seg.rows - alive > self._limit(seg.rows):   # too many tombstones: that segment anew
-                seg = self._prepare(digests, fetch, pos, pos + alive)
+            # too many tombstones: that segment anew (a first one others are like: ``compact``)
+            if seg.rows - alive > self._limit(seg.rows) and (i or not self._like):
+                seg = self._prepare(digests, fetch, pos, pos + alive, segments)
             segments.append(seg)
             pos += alive
-        # new cases: a segment of their own, merged with the newest ones while the older is no
-        # larger than what it is merged with (a binary counter: at most 1 + log2(n) segments,
-        # each case prepared O(log n) times); the merge is prepared once, and the first segment
-        # only when what follows it outgrows it
+        # new cases: a segment of their own, merged as the module docstring says
         if kept < n:
-            j, total = len(segments), n - kept
-            while j > 0 and segments[j - 1].n_alive <= total:
+            j, total, most = len(segments), n - kept, self.merge_inline
+            while j > 0 and segments[j - 1].n_alive <= total and total + segments[j - 1].n_alive <= most:
                 j -= 1
                 total += segments[j].n_alive
-            segments[j:] = [self._prepare(digests, fetch, n - total, n)]
+            segments[j:] = [self._prepare(digests, fetch, n - total, n, segments[:j])]
         self.segments = segments
+        self._merge(digests, fetch, self.merge_inline)
         return True
 
-    def _prepare(self, digests: list[str], fetch: Fetch, start: int, end: int) -> Segment:
-        return Segment(list(digests[start:end]), self.strategy.prepare(fetch(range(start, end))),
-                       np.ones(end - start, bool))
+    def _next_merge(self, most: int | None = None) -> tuple[int, int]:
+        """The binary counter's next merge of at most ``most`` cases (None: any): segments
+        ``j:e``, the newest run in which each is no larger than the cases after it (0, 0: none)."""
+        segs = self.segments
+        for e in range(len(segs), 1, -1):
+            j, total = e - 1, segs[e - 1].n_alive
+            while j > 0 and segs[j - 1].n_alive <= total and (most is None or
+                                                              total + segs[j - 1].n_alive <= most):
+                j -= 1
+                total += segs[j].n_alive
+            if j < e - 1:
+                return j, e
+        return 0, 0
+
+    def _merge(self, digests: list[str], fetch: Fetch, most: int | None) -> bool:
+        """The binary counter's merges, each of at most ``most`` cases (None: any); whether
+        anything was merged."""
+        merged = False
+        while True:
+            segs = self.segments
+            j, e = self._next_merge(most)
+            if j == e:
+                return merged
+            if j == 0 and self._like:      # a new first segment: the others are made like it
+                e = len(segs)
+            start = sum(s.n_alive for s in segs[:j])
+            end = start + sum(s.n_alive for s in segs[j:e])
+            self.segments = segs[:j] + [self._prepare(digests, fetch, start, end, segs[:j])] + segs[e:]
+            merged = True
+
+    def compact(self, digests: Sequence[str], fetch: Fetch) -> bool:
+        """Every merge the binary counter calls for, and segments with too many tombstones
+        prepared again (the first one too: then all of them); whether anything changed (then
+        saved). What ``update`` leaves for later so that a write stays short."""
+        digests = list(digests)
+        self.update(digests, fetch)
+        self._set_like(len(digests))
+        first = self.segments[0] if self.segments else None
+        if first is not None and self._like and first.rows - first.n_alive > self._limit(first.rows):
+            self._rebuild(digests, fetch)
+            changed = True
+        else:
+            changed = self._merge(digests, fetch, None)
+        if changed:
+            self._synced = digests
+            self.save()
+        return changed
+
+    def _prepare(self, digests: list[str], fetch: Fetch, start: int, end: int,
+                 before: Sequence[Segment] = ()) -> Segment:
+        """A segment of the cases ``start:end``: prepared like the first segment when segments
+        follow one of another variant (``SegmentPrepared``), else on their own."""
+        reps = fetch(range(start, end))
+        if self._like and before and start > 0:
+            prepared = self.strategy.prepare_like(reps, before[0].prepared)   # type: ignore[attr-defined]
+        else:
+            prepared = self.strategy.prepare(reps)
+        return Segment(list(digests[start:end]), prepared, np.ones(end - start, bool))
 
     def _rebuild(self, digests: list[str], fetch: Fetch) -> bool:
         self.segments = [Segment(list(digests), self.strategy.prepare(fetch(range(len(digests)))),
@@ -300,9 +357,7 @@ class StrategyIndex:
 
     def invalidate(self) -> None:
         """Forget every segment (cases were removed or changed): the next use prepares anew."""
-        self.segments = []
-        self._synced = None
-        self._tried_load = True
+        self.segments, self._synced, self._tried_load = [], None, True
 
     def prepared(self, digests: Sequence[str], fetch: Fetch) -> Any:
         """The index over all cases as one object (segments merged, tombstones dropped)."""
@@ -443,54 +498,3 @@ class StrategyIndex:
                         f.unlink()
                 except OSError:
                     pass
-
-
-def map_npz(path: Path) -> dict[str, np.ndarray]:
-    """The arrays of a saved .npz, read into process memory (cbr/files.py ``read_npz``: the
-    arrays are writable, and independent of the file once read, so nothing that happens to it
-    later reaches them). The name is kept from when they were memory-mapped.
-
-    >>> import tempfile; d = tempfile.mkdtemp()
-    >>> np.savez(f"{d}/x.npz", a=np.arange(4.0), b=np.eye(2, dtype=np.uint8))
-    >>> m = map_npz(Path(d) / "x.npz"); m["a"].tolist(), m["b"].tolist()
-    ([0.0, 1.0, 2.0, 3.0], [[1, 0], [0, 1]])
-    """
-    return read_npz(path, MAX_INDEX_BYTES)
-
-
-def npz_bytes(arrays: Mapping[str, np.ndarray]) -> bytes:
-    """An uncompressed .npz of ``arrays`` whose bytes depend on the arrays alone (no time stamp),
-    so two processes saving one segment write the same file, of the same digest."""
-    from numpy.lib import format as npformat
-
-    out = io.BytesIO()
-    with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
-        for key, arr in arrays.items():
-            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-            info.external_attr = 0o644 << 16
-            with zf.open(info, "w", force_zip64=True) as member:
-                npformat.write_array(member, np.asanyarray(arr), allow_pickle=False)
-    return out.getvalue()
-
-
-def _safe(name: str) -> str:
-    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
-
-
-def _atomic(path: Path, write: Callable[[Any], None], suffix: str = ".tmp") -> None:
-    """``write(file)`` into a temporary file beside ``path``, then replace ``path`` with it: a
-    crash leaves the old file or the new one, never half of one."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=suffix)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    _atomic(path, lambda fh: fh.write(data))

@@ -238,8 +238,13 @@ def test_retains_one_at_a_time_keep_few_segments_and_the_first_until_the_library
         memory.scores(target)
     assert [s.rows for s in index.segments] == [6, 4, 2, 1]
     memory.retain(Case(scene(210, 90), scene(310, 200), id="more/8", label="more"))
+    memory.scores(target)
+    # a write merges at most ``merge_inline`` (8) cases; the merge into the first one, which
+    # they outgrew, is left to ``compact`` (a server's background merge)
+    assert [s.rows for s in index.segments] == [6, 8] and prepared_rows[-1] == 8
+    assert memory.compact() and not memory.compact()
     got = memory.scores(target)["test-histogram"]
-    assert [s.rows for s in index.segments] == [14] and prepared_rows[-1] == 14   # they outgrew it
+    assert [s.rows for s in index.segments] == [14] and prepared_rows[-1] == 14
     np.testing.assert_allclose(got, CaseMemory.from_cases(memory.cases, config=TOY).scores(target)["test-histogram"])
 
 

@@ -77,8 +77,10 @@ def test_fractal_samples_only_above_sample_min_cases():
     large = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=29).prepare(reps)
     assert small[0].sample == 1.0 and large[0].sample == 0.25
     assert len(large[0].rare_cases) < 0.5 * len(small[0].rare_cases)
-    # a memory keeps no full segment beside a sampled one: past the threshold it prepares whole
-    for floor, segments in ((100, [30, 2]), (20, [32])):
+    # below the threshold a retain adds a segment; past it, a memory whose first segment is
+    # sampled adds one prepared with its classes (``prepare_like``), so the retained copies of
+    # cases 0 and 1 score as those cases do, and the others as against the first segment alone
+    for floor, segments in ((100, [30, 2]), (20, [30, 2])):
         st = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=floor)
         more = reps + [{**reps[0]}, {**reps[1]}]
         index = StrategyIndex(st)
@@ -86,7 +88,16 @@ def test_fractal_samples_only_above_sample_min_cases():
         digests = [f"d{i}" for i in range(32)]
         got = index.scores(more[5], digests, lambda rows: [more[i] for i in rows])
         assert [seg.rows for seg in index.segments] == segments
-        np.testing.assert_allclose(got, st.similarity(more[5], st.prepare(more)))
+        np.testing.assert_allclose(got[:30], st.similarity(more[5], st.prepare(reps)))
+        np.testing.assert_allclose(got[30:], got[:2])
+        if floor == 100:
+            np.testing.assert_allclose(got, st.similarity(more[5], st.prepare(more)))
+    # a memory that crosses the threshold prepares whole
+    st = FractalStrategy(block_sizes=[6], sample=0.25, sample_min_cases=30)
+    index = StrategyIndex(st)
+    index.update([f"d{i}" for i in range(30)], lambda rows: [reps[i] for i in rows])
+    index.update([f"d{i}" for i in range(32)], lambda rows: [more[i] for i in rows])
+    assert [seg.rows for seg in index.segments] == [32]
     assert FractalStrategy(sample=0.25).get_params()["sample"] == 0.25
     with pytest.raises(ConfigError, match="sample"):
         FractalStrategy(sample=0.0)

@@ -7,6 +7,10 @@ checked (one ``stat``): when another process changed it, the memory re-reads it 
 exclusive lock. After every write and refresh the indexes and the abstention calibration are
 brought up to date before any read runs, so reads never change the memory.
 
+A write leaves index merges larger than a few cases for later (cbr/segments.py): a background
+thread runs them (``CaseMemory.compact``) under the shared lock after each write, so reads go
+on while it works and the next write waits for it.
+
 Recent retrievals are kept (cbr/service/kept.py) under a count and a byte budget; the images
 of the requests in flight are bounded by a work budget (twice a largest pair of images by
 default, so two of the largest allowed requests decode at once and more wait).
@@ -14,6 +18,7 @@ default, so two of the largest allowed requests decode at once and more wait).
 
 from __future__ import annotations
 
+import logging
 import shutil
 import tempfile
 import threading
@@ -25,6 +30,8 @@ from typing import Iterator
 
 from cbr.memory import CaseMemory
 from cbr.service.kept import WORK_FACTOR, Decoding, Kept, KeptRetrievals, WorkBudget
+
+log = logging.getLogger(__name__)
 
 
 class RWLock:
@@ -102,6 +109,11 @@ class ServiceState:
         self._explain_locks: dict[str, threading.Lock] = {}
         self.started = time.time()
         self.refreshes = 0
+        self.compactions = 0
+        self._compact = threading.Event()
+        self._closed = False
+        self._compactor = threading.Thread(target=self._compacting, name="vcbr-compact", daemon=True)
+        self._compactor.start()
 
     # -- the memory --------------------------------------------------------------------------
     def warm(self) -> None:
@@ -133,6 +145,21 @@ class ServiceState:
                 yield self.memory
             finally:
                 self._ready()
+                self._compact.set()
+
+    def _compacting(self) -> None:
+        """The background merges: after each write, ``compact`` under the shared lock."""
+        while True:
+            self._compact.wait()
+            self._compact.clear()
+            if self._closed:
+                return
+            try:
+                with self.lock.read():
+                    if self.memory.compact():
+                        self.compactions += 1
+            except Exception:       # noqa: BLE001 - a failed merge leaves the segments as they were
+                log.exception("index merge failed; the index stays in segments")
 
     # -- retrievals --------------------------------------------------------------------------
     def keep_retrieval(self, kept: Kept) -> str:
@@ -151,5 +178,7 @@ class ServiceState:
             return self._explain_locks.setdefault(rid, threading.Lock())
 
     def close(self) -> None:
+        self._closed = True
+        self._compact.set()
         if self._own_explain_dir:
             shutil.rmtree(self.explain_dir, ignore_errors=True)

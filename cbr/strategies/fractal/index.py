@@ -15,6 +15,8 @@ from typing import Sequence
 
 import numpy as np
 
+from cbr.strategies.fractal.postings import Postings, part_bits
+
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _SAMPLE_MIX = np.uint64(0xBF58476D1CE4E5B9)   # splitmix64's multiplier
 IGNORED = -2   # ``FractalIndex.dense_row`` of a frequent feature the index's sample left out
@@ -120,6 +122,37 @@ class FractalIndex:
     sample: float = 1.0      # share of the rare features kept (``sampled``), for unknown ones
     frequent: HashTable | None = None    # a sampled index: its frequent features -> position
     frequent_ids: np.ndarray | None = None   # ... in ``frequent_ids``, their vocabulary ids
+    #: a segment indexed with another index's feature classes (``Classes``): a target's features
+    #: count only where those classes keep them (``query.target_features``)
+    classes: "Classes | None" = None
+
+
+@dataclass
+class Classes:
+    """A sampled index's feature classes, for a segment indexed beside it (``kept``): a
+    feature listed as frequent counts when the index kept it (``ignored`` false), any other
+    when it is in the rare sample, decided by its hash alone."""
+
+    frequent: HashTable      # the index's frequent features (kept or left out) -> position
+    ignored: np.ndarray      # per position: left out by the frequent sample
+    sample: float            # the rare features' share
+
+    @classmethod
+    def of(cls, index: "FractalIndex") -> "Classes":
+        """The classes of a sampled index (the classes a segment beside it was built with, for
+        one itself beside another)."""
+        if index.classes is not None:
+            return index.classes
+        if index.frequent is None or index.frequent_ids is None:      # not sampled: all count
+            return cls(HashTable.build(np.empty(0, np.int64)), np.zeros(0, bool), 1.0)
+        return cls(index.frequent, index.dense_row[index.frequent_ids] == IGNORED, index.sample)
+
+    def kept(self, hashes: np.ndarray) -> np.ndarray:
+        """Whether each feature hash counts under these classes."""
+        if not len(self.ignored):
+            return sampled(hashes, self.sample)
+        pos = self.frequent.lookup(hashes)
+        return np.where(pos >= 0, ~self.ignored[np.maximum(pos, 0)], sampled(hashes, self.sample))
 
 
 def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
@@ -140,26 +173,26 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
     sort's scratch memory is that of one part, not of the whole level; case numbers are kept in
     the narrowest integer type that holds them.
     """
-    n = len(hashes)
-    lengths = np.fromiter((len(h) for h in hashes), np.int64, n)
-    allh = np.concatenate(hashes) if n else np.empty(0, np.int64)
-    allc = np.concatenate(counts).astype(np.int32) if n else np.empty(0, np.int32)
+    total = sum(len(h) for h in hashes)
+    postings = Postings(part_bits(total, part_size), budget=1 << 62)   # given in memory: kept there
+    for h, c in zip(hashes, counts):
+        postings.add(h, c)
+    return build_from(postings, dense_fraction, salience, sample, dense_sample)
+
+
+def build_from(postings: Postings, dense_fraction: float, salience: str = "count",
+               sample: float = 1.0, dense_sample: float = 1.0) -> FractalIndex:
+    """``build_index`` of the postings gathered case by case (``Postings``: in parts by hash
+    range, spilled to disk past its budget), one part in memory at a time."""
+    n = postings.cases
     case_type = np.uint16 if n <= 1 << 16 else np.int32
-    owner = np.repeat(np.arange(n, dtype=case_type), lengths)
     threshold = max(2, math.ceil(dense_fraction * n))
-    bits = min(16, max(0, int(math.ceil(math.log2(max(1, len(allh)) / part_size)))))
-    part = (allh.view(np.uint64) >> np.uint64(64 - bits)).astype(np.uint16) if bits else \
-        np.zeros(len(allh), np.uint16)
-    members = np.argsort(part, kind="stable") if bits else np.arange(len(allh))
-    edges = np.searchsorted(part[members], np.arange((1 << bits) + 1)) if bits else [0, len(allh)]
-    del part
     vocab, dfs, ignores, rare_cases, rare_counts, rare_len, blocks = [], [], [], [], [], [], []
     sizes, plain_sizes = np.zeros(n), np.zeros(n)
-    for p in range(len(edges) - 1):
-        take = members[edges[p]:edges[p + 1]]
-        order = take[np.argsort(allh[take])]     # one part's postings, grouped by feature
-        h, o, c = allh[order], owner[order], allc[order]
-        del order, take
+    for h, c, o in postings.parts():
+        order = np.argsort(h)                  # one part's postings, grouped by feature
+        h, o, c = h[order], o[order].astype(case_type), c[order]
+        del order
         first = np.ones(len(h), bool)
         first[1:] = h[1:] != h[:-1]
         ids = np.cumsum(first, dtype=np.int64) - 1              # feature of each posting, in part
@@ -190,7 +223,6 @@ def build_index(hashes: Sequence[np.ndarray], counts: Sequence[np.ndarray],
         vocab.append(fh)
         dfs.append(df)
         ignores.append(ignored)
-    del allh, members
     vocab = np.concatenate(vocab) if vocab else np.empty(0, np.int64)
     df = np.concatenate(dfs) if dfs else np.empty(0, np.int64)
     ignored = np.concatenate(ignores) if ignores else np.empty(0, bool)

@@ -61,6 +61,12 @@ class TargetFeatures:
 
 
 def target_features(index: FractalIndex, hashes: np.ndarray, counts: np.ndarray) -> TargetFeatures:
+    """The target's features as ``index`` sees them; a segment indexed with another index's
+    classes (``FractalIndex.classes``) first keeps those the classes keep, so f(X) is the
+    same against it as against that index."""
+    if index.classes is not None:
+        keep = index.classes.kept(hashes)
+        hashes, counts = hashes[keep], counts[keep]
     pos = feature_ids(index, hashes)
     known = pos >= 0
     ids, tc = pos[known], counts[known].astype(np.int64)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar, Sequence
+from typing import Any, ClassVar, Iterator, Sequence
 
 import cv2
 import numpy as np
@@ -22,7 +22,8 @@ from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
 from cbr.strategies.figures import PALETTE, as_bgr, bar_rows, draw_arrows, side_by_side, stacked, tint
 from cbr.strategies.fractal.features import code_features, feature_subsets
-from cbr.strategies.fractal.index import CANDIDATE_CASES, FractalIndex, HashTable, build_index, sampled
+from cbr.strategies.fractal.index import CANDIDATE_CASES, Classes, FractalIndex, HashTable, build_from, sampled
+from cbr.strategies.fractal.postings import Postings, part_bits
 from cbr.strategies.fractal.query import TargetFeatures, frequent_part, rare_part, target_features
 from cbr.strategies.fractal.search import TRANSFORM_SETS, derive_block_sizes, search_level
 from cbr.strategies.photometric import NORMALISE
@@ -39,7 +40,7 @@ class FractalStrategy(StrategyBase):
     score_params: ClassVar[tuple[str, ...]] = ("alpha", "beta", "combine_levels", "dense_fraction",
                                                "salience", "sample", "dense_sample", "sample_min_cases",
                                                "shortlist", "shortlist_levels")
-    prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable)   # saved beside the cache
+    prepared_types: ClassVar[tuple[type, ...]] = (FractalIndex, HashTable, Classes)   # saved beside the cache
 
     working_size: list = ranged([300, 180], 16, 4096, length=(2, 2))
     levels: int = ranged(7, 1, 12)
@@ -183,35 +184,65 @@ class FractalStrategy(StrategyBase):
     # -- similarity -------------------------------------------------------------------------
     def prepare(self, case_reprs: Sequence[Representation]) -> list[FractalIndex]:
         """One index per level. The cases are read once (so ``case_reprs`` may load them
-        lazily) and the levels built one after the other, each level's features dropped once
-        its index is built, so only one level's postings are sorted at a time.
+        lazily), their postings gathered per level in parts spilled to disk past a budget
+        (``_postings``), and the levels built one after the other, one part at a time.
 
         A sampled index (``sampling``) keeps, as each case is read, only the features the
         index may keep: those in the rare sample and those that may be frequent (in at least
         half ``dense_fraction`` of ``CANDIDATE_CASES`` evenly spaced cases read first), so the
         build holds a fraction of the features, not all of them (at 10,000 cases, gigabytes).
-        ``build_index`` then decides exactly on what it got; a frequent feature missed by the
+        ``build_from`` then decides exactly on what it got; a frequent feature missed by the
         first look (which a binomial bound makes vanishingly rare) is simply not kept, on both
         sides, like any feature outside the sample."""
         levels = len(self.sizes())
         large = self.sampling(len(case_reprs))
         candidates = self._frequent_candidates(case_reprs, levels) if large else None
-        hashes: list[list[np.ndarray]] = [[] for _ in range(levels)]
-        counts: list[list[np.ndarray]] = [[] for _ in range(levels)]
-        for r in case_reprs:
-            for lv in range(levels):
-                h, c = r[f"L{lv}/hash"], r[f"L{lv}/count"]
-                if candidates is not None:
-                    keep = sampled(h, self.sample) | (candidates[lv].lookup(h) >= 0)
-                    h, c = h[keep], c[keep]
-                hashes[lv].append(h)
-                counts[lv].append(c)
+
+        def keep(lv: int, h: np.ndarray) -> np.ndarray | None:
+            return None if candidates is None else \
+                sampled(h, self.sample) | (candidates[lv].lookup(h) >= 0)
+        return [build_from(p, self.dense_fraction, self.salience, self.sample if large else 1.0,
+                           self.dense_sample if large else 1.0)
+                for p in self._postings(case_reprs, levels, keep)]
+
+    def _postings(self, case_reprs: Sequence[Representation], levels: int, keep) -> Iterator[Postings]:
+        """Each level's postings of the features ``keep(level, hashes)`` keeps (None: all),
+        the cases read once, in parts spilled to disk past a budget (strategies.fractal.postings):
+        a build holds one part and the finished levels, not every level's postings. Yields the
+        levels one by one (each one's files deleted once it is built)."""
+        gathered: list[Postings] = []
+        try:
+            for i, r in enumerate(case_reprs):
+                for lv in range(levels):
+                    h, c = r[f"L{lv}/hash"], r[f"L{lv}/count"]
+                    mask = keep(lv, h)
+                    if mask is not None:
+                        h, c = h[mask], c[mask]
+                    if i == 0:      # parts of about 4 M postings, from the first case's share
+                        gathered.append(Postings(part_bits(len(h) * len(case_reprs), 1 << 22)))
+                    gathered[lv].add(h, c)
+            yield from gathered or [Postings(0) for _ in range(levels)]
+        finally:
+            for p in gathered:
+                p.close()
+
+    def prepare_like(self, case_reprs: Sequence[Representation],
+                     base: list[FractalIndex]) -> list[FractalIndex]:
+        """The index of ``case_reprs`` as a segment beside ``base`` (cbr/segments.py): each
+        level keeps of each case the features ``base``'s classes keep (``Classes``: its frequent
+        features as it sampled them, the rare sample by hash) and indexes all of those, and a
+        target's features are counted the same way, so every case scores what it would as a row
+        of ``base`` with the same classes: retaining into a sampled memory adds a segment, not a
+        new index of every case. docs/scaling.md."""
+        levels = len(self.sizes())
+        if len(base) != levels:
+            return self.prepare(case_reprs)
+        classes = [Classes.of(b) for b in base]
         out = []
-        for lv in range(levels):
-            out.append(build_index(hashes[lv], counts[lv], self.dense_fraction, self.salience,
-                                   self.sample if large else 1.0,
-                                   self.dense_sample if large else 1.0))
-            hashes[lv] = counts[lv] = []
+        for lv, p in enumerate(self._postings(case_reprs, levels, lambda lv, h: classes[lv].kept(h))):
+            index = build_from(p, self.dense_fraction, self.salience)
+            index.classes = classes[lv]
+            out.append(index)
         return out
 
     def _frequent_candidates(self, case_reprs: Sequence[Representation], levels: int) -> list[HashTable]:
