@@ -303,6 +303,17 @@ class Demonstration:
     def from_paths(cls, initial: str | Path, final: str | Path, **kw: Any) -> "Demonstration":
         return cls(ImageSource(initial), ImageSource(final), **kw)
 
+    @classmethod
+    def from_video(cls, path: str | Path, fps: float | None = None, **kw: Any) -> "Demonstration":
+        """S_i and S_f picked from a recording (a video file or a folder of frames): the scene
+        before the demonstrator acts and after it left and the objects settled; one-line
+        ``InputError`` when there are none. ``cbr.video.find_keyframes`` gives the choice with
+        its reasons (docs/video.md)."""
+        from cbr.video import find_keyframes
+
+        k = find_keyframes(path, fps)
+        return cls(ImageSource(k.initial_image), ImageSource(k.final_image), **kw)
+
     def load(self) -> "Demonstration":
         """Decode both images now (a clear error at once rather than at first use)."""
         for src in (self.initial, self.final):

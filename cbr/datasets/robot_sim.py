@@ -51,6 +51,7 @@ EE_LINK = 11                       # panda_grasptarget
 ARM_JOINTS = tuple(range(7))
 FOLDED = (0.0, -1.6, 0.0, -2.9, 0.0, 1.6, 0.785)   # arm pulled back behind its base, out of view
 BASE = (-0.55, 0.0, 0.0)
+ENTRY = (BASE[0] + 0.25, 0.0, 0.35)                 # where the arm comes in and goes out
 CAMERA_HEIGHT = 0.95
 FOV = 30.0                       # vertical field of view, degrees: about 0.51 x 0.68 m of table
 
@@ -223,6 +224,7 @@ class _Recorder:
         self.pushed: tuple[int, np.ndarray] | None = None           # body, offset in xy
         self.at: np.ndarray | None = None
         self.yaw, self.grip = 0.0, 0.0
+        self.on_step = None          # called after every motion step (episode videos film it)
 
     def move(self, xyz, yaw=None, steps=10, grip=None):
         xyz = np.asarray(xyz, float)
@@ -238,6 +240,8 @@ class _Recorder:
             self._drag(pos, yaw_k)
             ee = self.s.ee()
             self.rows.append([*ee, g])
+            if self.on_step:
+                self.on_step()
         self.at, self.yaw, self.grip = xyz, y1, g
 
     def _drag(self, pos, yaw):
@@ -264,7 +268,10 @@ class _Recorder:
         self.grip = 0.0
         if body is not None:
             self.s.p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.s.cid)
-        self.s.settle(150)
+        for _ in range(6):           # 150 steps (0.6 s), in six parts an episode video films
+            self.s.settle(25)
+            if self.on_step:
+                self.on_step()
 
     def trajectory(self) -> np.ndarray:
         rows = np.array(self.rows)
@@ -276,16 +283,19 @@ def _yaw(scene: _Scene, body) -> float:
     return float(scene.p.getEulerFromQuaternion(scene.pose(body)[1])[2])
 
 
-def perform(scene: _Scene, skill: str, rng: np.random.Generator, arm_final: bool) -> tuple[np.ndarray, bool]:
-    """Script the skill on object A; returns the trajectory and whether the goal holds."""
+def perform(scene: _Scene, skill: str, rng: np.random.Generator, arm_final: bool,
+            rec: _Recorder | None = None) -> tuple[np.ndarray, bool]:
+    """Script the skill on object A; returns the trajectory and whether the goal holds. With
+    ``rec`` (an episode's recorder) the arm starts where that recorder left it, if anywhere."""
     a, b = scene.objects
-    rec = _Recorder(scene, rng)
+    rec = rec or _Recorder(scene, rng)
     pa, _ = scene.pose(a)
     ya = _yaw(scene, a)
     start_a = pa.copy()
     hover = 0.18
-    rec.at = np.array([BASE[0] + 0.25, 0.0, 0.35])
-    rec.move(rec.at, yaw=0.0, steps=1)
+    if rec.at is None:
+        rec.at = np.array(ENTRY)
+        rec.move(rec.at, yaw=0.0, steps=1)
     grasp_z = max(0.015, scene.top(a) - 0.015)
     if skill == "push":
         d = scene.style["push"] * rng.uniform(0.9, 1.1)
@@ -337,9 +347,16 @@ def perform(scene: _Scene, skill: str, rng: np.random.Generator, arm_final: bool
         rec.move([rec.at[0] - rng.uniform(0.02, 0.08), rec.at[1] + rng.uniform(-0.06, 0.06),
                   rng.uniform(0.15, 0.22)], steps=6, grip=0.0)
     else:
-        rec.move([BASE[0] + 0.25, 0.0, 0.35], yaw=0.0, steps=8, grip=0.0)
-        scene.set_joints(FOLDED, 0.04)
+        leave(scene, rec)
     return rec.trajectory(), ok
+
+
+def leave(scene: _Scene, rec: _Recorder) -> None:
+    """The arm back to where it came in, then folded away (out of view)."""
+    rec.move(ENTRY, yaw=0.0, steps=8, grip=0.0)
+    scene.set_joints(FOLDED, 0.04)
+    if rec.on_step:
+        rec.on_step()
 
 
 def generate_library(out: str | Path, seed: int = 2026, participants: int = 6, repetitions: int = 3,

@@ -1,0 +1,176 @@
+"""Reading a recording, bounded: a video file OpenCV decodes, or a folder of frame images.
+
+Every limit is checked while reading, before the next frame is kept: the file's size
+(``MAX_VIDEO_BYTES``), the number of frames (``$VCBR_MAX_VIDEO_FRAMES``, default 3000), the
+duration (``$VCBR_MAX_VIDEO_SECONDS``, default 600 s) and a frame's pixels (the image limit).
+Only a small copy of each frame (``ANALYSIS_WIDTH`` px wide) is held for the motion analysis;
+the full-size frames the keyframes need are decoded again by a second pass (``frames``), so a
+long recording never sits in memory at full size.
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator, Sequence
+
+import cv2
+import numpy as np
+
+from cbr.errors import InputError
+from cbr.files import file_kind, read_file
+
+MAX_VIDEO_BYTES = 512 << 20
+MAX_FRAMES = int(os.environ.get("VCBR_MAX_VIDEO_FRAMES", "") or 3000)
+MAX_SECONDS = float(os.environ.get("VCBR_MAX_VIDEO_SECONDS", "") or 600.0)
+MAX_FRAME_PIXELS = int(os.environ.get("VCBR_MAX_IMAGE_PIXELS", "") or 40_000_000)
+MAX_FRAME_BYTES = 64 << 20
+ANALYSIS_WIDTH = 160
+FOLDER_FPS = 10.0
+FRAME_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".tif", ".tiff", ".ppm", ".pgm")
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """What a recording may hold: frames, seconds, pixels a frame (the defaults: the module's
+    limits, read from the environment when the module is imported)."""
+
+    frames: int = 0
+    seconds: float = 0.0
+    pixels: int = 0
+
+    def resolved(self) -> "Bounds":
+        return Bounds(self.frames or MAX_FRAMES, self.seconds or MAX_SECONDS, self.pixels or MAX_FRAME_PIXELS)
+
+
+@dataclass
+class Recording:
+    """A recording's small frames (T x h x w x 3 uint8), its rate and where it came from."""
+
+    source: Path
+    fps: float
+    small: np.ndarray
+    size: tuple[int, int]              # full frame width, height
+    bounds: Bounds = Bounds()
+
+    def __len__(self) -> int:
+        return len(self.small)
+
+    @property
+    def seconds(self) -> float:
+        return len(self) / self.fps
+
+    def frames(self, indices: Sequence[int]) -> dict[int, np.ndarray]:
+        """The full-size BGR frames at ``indices``, decoded again (one pass over the file)."""
+        wanted = sorted({int(i) for i in indices})
+        out: dict[int, np.ndarray] = {}
+        for i, frame in enumerate(_decode(self.source, self.fps, self.bounds)):
+            if i in wanted:
+                out[i] = frame
+                if len(out) == len(wanted):
+                    break
+        missing = [i for i in wanted if i not in out]
+        if missing:
+            raise InputError(f"video {self.source}: frame {missing[0]} could not be read again")
+        return out
+
+
+def read_recording(path: str | Path, fps: float | None = None, bounds: Bounds | None = None) -> Recording:
+    """The recording at ``path`` (a video file, or a folder of frames in name order played at
+    ``fps``, default 10), refused with one line when it is missing, unreadable or larger than
+    ``bounds`` (default: the module's limits)."""
+    path = Path(path)
+    bounds = (bounds or Bounds()).resolved()
+    if not os.path.lexists(path):
+        raise InputError(f"video not found: {path}")
+    if fps is not None and not 0.1 <= float(fps) <= 1000:
+        raise InputError(f"video {path}: fps must be 0.1..1000, not {fps}")
+    st = os.stat(path)
+    if stat.S_ISDIR(st.st_mode):
+        rate = float(fps or FOLDER_FPS)
+    elif not stat.S_ISREG(st.st_mode):
+        raise InputError(f"video {path}: not a regular file or a folder ({file_kind(st.st_mode)})")
+    elif st.st_size > MAX_VIDEO_BYTES:
+        raise InputError(f"video {path}: {st.st_size} bytes, more than the limit of {MAX_VIDEO_BYTES}")
+    else:
+        rate = float(fps or _file_rate(path))
+    small, size = [], None
+    for frame in _decode(path, rate, bounds):
+        if size is None:
+            size = (frame.shape[1], frame.shape[0])
+        elif (frame.shape[1], frame.shape[0]) != size:
+            raise InputError(f"video {path}: frame {len(small)} is {frame.shape[1]} x {frame.shape[0]} px, "
+                             f"the first was {size[0]} x {size[1]}")
+        small.append(shrink(frame))
+    if not small:
+        raise InputError(f"video {path}: no frame could be read (not a video OpenCV decodes, or empty)")
+    return Recording(path, rate, np.stack(small), size, bounds)
+
+
+def shrink(frame: np.ndarray) -> np.ndarray:
+    """A frame at the analysis width (aspect kept), 3 channels."""
+    if frame.ndim == 2:
+        frame = cv2.cvtColor(frame, cv2.COLOR_GRAY2BGR)
+    h, w = frame.shape[:2]
+    if w <= ANALYSIS_WIDTH:
+        return frame
+    return cv2.resize(frame, (ANALYSIS_WIDTH, max(1, round(h * ANALYSIS_WIDTH / w))),
+                      interpolation=cv2.INTER_AREA)
+
+
+def _file_rate(path: Path) -> float:
+    cap = cv2.VideoCapture(str(path))
+    try:
+        rate = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) if cap.isOpened() else 0.0
+    finally:
+        cap.release()
+    return rate if 0.1 <= rate <= 1000 else FOLDER_FPS
+
+
+def _decode(path: Path, fps: float, bounds: Bounds) -> Iterator[np.ndarray]:
+    """Every frame of ``path`` in order (BGR), within ``bounds``."""
+    b = bounds.resolved()
+    frames = _folder_frames(path, b) if path.is_dir() else _file_frames(path, b)
+    for n, frame in enumerate(frames):
+        if n >= b.frames:
+            raise InputError(f"video {path}: more than {b.frames} frames (VCBR_MAX_VIDEO_FRAMES)")
+        if (n + 1) / fps > b.seconds:
+            raise InputError(f"video {path}: longer than {b.seconds:g} s (VCBR_MAX_VIDEO_SECONDS)")
+        if frame.shape[0] * frame.shape[1] > b.pixels:
+            raise InputError(f"video {path}: frames of {frame.shape[1]} x {frame.shape[0]} px, more than "
+                             f"{b.pixels} pixels")
+        if min(frame.shape[:2]) < 16:
+            raise InputError(f"video {path}: frames of {frame.shape[1]} x {frame.shape[0]} px are too small")
+        yield frame
+
+
+def _file_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
+    cap = cv2.VideoCapture(str(path))
+    try:
+        if not cap.isOpened():
+            raise InputError(f"video {path}: not a video OpenCV can read")
+        w, h = cap.get(cv2.CAP_PROP_FRAME_WIDTH), cap.get(cv2.CAP_PROP_FRAME_HEIGHT)
+        if w * h > b.pixels:               # refused before a frame is decoded
+            raise InputError(f"video {path}: frames of {int(w)} x {int(h)} px, more than "
+                             f"{b.pixels} pixels")
+        while True:
+            good, frame = cap.read()
+            if not good:
+                return
+            yield frame
+    finally:
+        cap.release()
+
+
+def _folder_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
+    names = sorted(p for p in path.iterdir() if p.suffix.lower() in FRAME_SUFFIXES)
+    if len(names) > b.frames:
+        raise InputError(f"video {path}: more than {b.frames} frames (VCBR_MAX_VIDEO_FRAMES)")
+    for name in names:
+        data = read_file(name, MAX_FRAME_BYTES, "frame", InputError)
+        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
+        if img is None:
+            raise InputError(f"video {path}: cannot decode frame {name.name}")
+        yield img

@@ -1,0 +1,105 @@
+"""A recording of several skills cut into spans, each with its own S_i and S_f, and each span
+labelled by a retrieval the caller supplies (so this module needs no memory).
+
+The cuts are rests (cbr/video/motion.py) of two kinds:
+
+- a rest with the demonstrator **out of view** (nothing reaching in from the frame's edge
+  differs from the opening scene): the demonstrator left between two skills;
+- a rest with the demonstrator **in view but still** for at least ``PAUSE_SECONDS``: it waited
+  between two skills without leaving. Shorter rests inside a skill (an object released and
+  settling under a still hand) do not cut.
+
+Between two consecutive cuts lies one span: S_i is the last frame of the cut before it, S_f the
+first frame of the cut after it. A span in which nothing changed inside the view (the
+demonstrator came and went) is dropped, unless the demonstrator is in view at one of its ends
+(where it may hide what changed). ``PAUSE_SECONDS`` was chosen on the development seeds of
+the simulated sequences only (docs/video.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from cbr.errors import InputError
+from cbr.video.keyframes import ending_rest, open_recording, opening_rest
+from cbr.video.reader import Recording
+
+PAUSE_SECONDS = 1.0
+
+
+@dataclass
+class Span:
+    """One skill of a recording: frames ``start`` (its S_i) to ``end`` (its S_f)."""
+
+    start: int
+    end: int
+    present_at_start: bool
+    present_at_end: bool
+    change: float
+    initial_image: np.ndarray = field(repr=False)
+    final_image: np.ndarray = field(repr=False)
+    label: str | None = None
+    abstained: bool = False
+    retrieval: Any = field(default=None, repr=False)
+
+    def to_dict(self) -> dict:
+        out = {"start": self.start, "end": self.end, "demonstrator_at_start": self.present_at_start,
+               "demonstrator_at_end": self.present_at_end, "change": round(self.change, 4),
+               "label": self.label, "abstained": self.abstained}
+        if self.retrieval is not None:
+            out["retrieval"] = self.retrieval.to_dict()
+        return out
+
+
+@dataclass
+class Segmentation:
+    """The spans of a recording with the curves they were cut from."""
+
+    source: str
+    n_frames: int
+    fps: float
+    motion: np.ndarray = field(repr=False)
+    presence: np.ndarray = field(repr=False)
+    cuts: list[tuple[int, int]]
+    spans: list[Span]
+
+    def label(self, retrieve: Callable[[np.ndarray, np.ndarray], Any]) -> "Segmentation":
+        """Label every span by ``retrieve(initial_image, final_image)`` (a Retrieval: its
+        ``label`` and ``abstained`` are read); returns self."""
+        for span in self.spans:
+            r = retrieve(span.initial_image, span.final_image)
+            span.retrieval, span.abstained = r, bool(r.abstained)
+            span.label = None if r.abstained else r.label
+        return self
+
+    def to_dict(self) -> dict:
+        return {"source": self.source, "n_frames": self.n_frames, "fps": self.fps,
+                "cuts": [list(c) for c in self.cuts], "spans": [s.to_dict() for s in self.spans],
+                "motion": [round(float(v), 4) for v in self.motion],
+                "presence": [round(float(v), 4) for v in self.presence]}
+
+
+def segment(source: str | Path | Recording, fps: float | None = None,
+            pause_seconds: float = PAUSE_SECONDS) -> Segmentation:
+    """The spans of the recording at ``source``; refused when it has none."""
+    rec, motion = open_recording(source, fps)
+    first, last = opening_rest(rec, motion), ending_rest(rec, motion)
+    presence = motion.presence(motion.still(first))
+    cuts = [r for r in motion.rests
+            if r in (first, last) or presence[r.start] <= 0 or len(r) / rec.fps >= pause_seconds]
+    picked = []
+    for a, b in zip(cuts, cuts[1:]):
+        change = motion.interior_change(a.end, b.start)
+        if change > 0 or presence[a.end] > 0 or presence[b.start] > 0:   # in view: it may hide a change
+            picked.append((a.end, b.start, change))
+    if not picked:
+        raise InputError(f"video {rec.source}: nothing changed between any two still scenes")
+    images = rec.frames([i for s, e, _ in picked for i in (s, e)])
+    spans = [Span(s, e, bool(presence[s] > 0), bool(presence[e] > 0), c, images[s], images[e])
+             for s, e, c in picked]
+    return Segmentation(str(rec.source), len(rec), rec.fps, motion.motion, presence,
+                        [(r.start, r.end) for r in cuts], spans)
