@@ -18,6 +18,9 @@ against all N cases; targets are cases of the library, so their own row is one o
 touches become resident) and ``disk_mb`` (arrays in a file of the index's own, ``np.memmap``:
 0 for a loaded index); ``encode_ms`` per demonstration per strategy (median over a few); ``rss_mb``: the
 measuring process's peak resident set (``ru_maxrss``: pages of mapped files it touched count).
+Then the N cases are served by a real ``vcbr serve`` process (cbr/bench/served.py): ``serve``
+(retrieve p50/p95 with one client, retrievals a second with four) and ``retain_ms_p50`` (a new
+case into the N-case memory, over HTTP, indexes saved).
 """
 
 from __future__ import annotations
@@ -165,8 +168,10 @@ def _in_child(call: str, *args: Any) -> Any:
     return json.loads(run.stdout.strip().splitlines()[-1])
 
 
-def measure(n_cases: int, targets: int = 20, config_path: str | None = None) -> dict[str, Any]:
-    """The figures of this module's docstring, as a JSON-ready dict."""
+def measure(n_cases: int, targets: int = 20, config_path: str | None = None,
+            serve: bool = True) -> dict[str, Any]:
+    """The figures of this module's docstring, as a JSON-ready dict; with ``serve``, also
+    ``retain_ms_p50`` and ``serve`` (cbr/bench/served.py: a real ``vcbr serve`` of the N cases)."""
     lib, memory = _memory(n_cases, _config(config_path))
     rng = np.random.default_rng(0)
     picks = sorted(rng.choice(n_cases, size=min(n_cases, targets + 1), replace=False).tolist())
@@ -198,7 +203,17 @@ def measure(n_cases: int, targets: int = 20, config_path: str | None = None) -> 
                   f"(+{on_disk / 1e6:.0f} MB own file); query p50 "
                   f"{result['strategies'][name]['query_ms_p50']} ms", file=sys.stderr)
         result["rss_mb"] = _peak_mb(resource.RUSAGE_SELF)
-        del kept
+        del kept, prepared, index
+        if serve:
+            from cbr.bench.served import measure as measure_served
+
+            served = measure_served(lib, n_cases, Path(folder), config_path)
+            result["retain_ms_p50"] = served.pop("retain_ms_p50")
+            result["serve"] = served
+            print(f"served: retrieve p50 {served['retrieve_ms_p50']} ms, p95 "
+                  f"{served['retrieve_ms_p95']} ms, {served['rps']} retrievals/s with "
+                  f"{served['clients']} clients; retain p50 {result['retain_ms_p50']} ms",
+                  file=sys.stderr)
     result["load_average"] = [round(v, 2) for v in os.getloadavg()]
     return result
 

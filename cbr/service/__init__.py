@@ -4,7 +4,7 @@ One process holds one warm ``CaseMemory`` (its prepared indexes loaded from ``.v
 reads run concurrently, writes one at a time and through the library's inter-process lock, and
 each request first picks up what other processes wrote (docs/serve.md). The package is the top
 layer beside the CLI: ``app`` builds the FastAPI application from routers per resource
-(``routers.info``: health and info, ``routers.cases``, ``routers.retrievals``, ``routers.page``),
+(``routers.info``: health, info and metrics (``metrics``), ``routers.cases``, ``routers.retrievals``, ``routers.page``),
 ``state`` holds the memory and its locks, ``client`` is the Python client, ``bench`` the load
 run of ``vcbr bench --serve``.
 
@@ -16,7 +16,7 @@ from __future__ import annotations
 import importlib
 
 EXTRA_HINT = "vcbr serve needs the serve extra: pip install 'visual-cbr[serve]'"
-_MODULES = ("fastapi", "uvicorn", "httpx", "multipart", "jinja2")
+_MODULES = ("fastapi", "uvicorn", "httpx", "multipart", "jinja2", "prometheus_client")
 
 
 def missing_extra() -> str | None:

@@ -29,6 +29,7 @@ from cbr import __version__
 from cbr.errors import StoreError, VCBRError
 from cbr.service.errors import ServiceError, UploadError
 from cbr.service.guard import HostGuard
+from cbr.service.metrics import Metrics, Timing
 from cbr.service.models import ErrorOut
 from cbr.service.state import ServiceState
 
@@ -237,6 +238,7 @@ def create_app(state: ServiceState, bind: str = "127.0.0.1", allow_hosts: Iterab
                   description="Retrieve, retain and explain skill demonstrations by visual similarity "
                               "(docs/serve.md). Images are multipart file fields `initial` and `final`.")
     app.state.service = state
+    app.state.metrics = Metrics(state)      # GET /metrics (routers/info.py), timed by ``Timing``
     guarded = [Depends(authorise)]
     app.include_router(info.public, dependencies=[Depends(public)], responses=ERRORS)
     app.include_router(info.router, dependencies=guarded, responses=ERRORS)
@@ -280,4 +282,5 @@ def create_app(state: ServiceState, bind: str = "127.0.0.1", allow_hosts: Iterab
     app.add_middleware(BodyLimit, limit=state.limits.max_body)
     app.add_middleware(HostGuard, bind=bind, hosts=list(allow_hosts), origins=list(allow_origins))
     app.add_middleware(CatchAll)
+    app.add_middleware(Timing, metrics=app.state.metrics)
     return app

@@ -1,5 +1,5 @@
 """GET /health (``public``: answered without the token, and then only the status and the case
-count) and GET /info."""
+count), GET /info and GET /metrics (the Prometheus text format, cbr/service/metrics.py)."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import time
 from collections import Counter
 
 from fastapi import APIRouter, Request
+from fastapi.responses import Response
 
 from cbr import __version__
 from cbr.segments import INDEX_DIR
@@ -70,6 +71,14 @@ def info(request: Request) -> InfoOut:
             kept=KeptInfo(**state.retrievals.stats()), skipped=skipped(memory),
             auth=state.token is not None, uptime_s=time.time() - state.started,
             refreshes=state.refreshes)
+
+
+@router.get("/metrics", response_class=Response, summary="Request counts, latency histograms per "
+            "route, the memory's cases and segments, the process's memory (Prometheus text format)")
+def metrics(request: Request) -> Response:
+    from cbr.service.metrics import CONTENT_TYPE_LATEST
+
+    return Response(request.app.state.metrics.text(), media_type=CONTENT_TYPE_LATEST)
 
 
 def _plain(value):
