@@ -7,7 +7,7 @@ group, which adds its arguments beside its handler) and runs a command:
 - importing.py: init, import, validate;
 - library.py: info, retain, remove, relabel, generate;
 - cache.py: encode, cache verify / clear;
-- retrieval.py: retrieve, explain;
+- retrieval.py: retrieve, explain;  video.py: segment (a recording cut into skills);
 - evaluation.py: evaluate (the protocols and the run: cbr/evaluation/suite.py);
 - meta.py: meta fit / show;
 - bench.py: bench;  serve.py: serve;
@@ -26,7 +26,7 @@ import sys
 from typing import Sequence
 
 from cbr import __version__
-from cbr.cli import bench, cache, evaluation, importing, library, meta, retrieval, serve
+from cbr.cli import bench, cache, evaluation, importing, library, meta, retrieval, serve, video
 from cbr.cli.common import Parser
 from cbr.errors import VCBRError
 
@@ -34,7 +34,8 @@ from cbr.errors import VCBRError
 COMMANDS = {"init": importing, "import": importing, "validate": importing,
             "retrieve": retrieval, "retain": library, "remove": library, "relabel": library,
             "encode": cache, "info": library, "cache": cache, "evaluate": evaluation,
-            "generate": library, "bench": bench, "serve": serve, "explain": retrieval, "meta": meta}
+            "generate": library, "bench": bench, "serve": serve, "explain": retrieval, "segment": video,
+            "meta": meta}
 
 INTERNAL_ERROR = 70  # EX_SOFTWARE
 

@@ -1,5 +1,5 @@
 """``vcbr bench``: speed figures against their targets (cbr/bench/), or instead a load run
-against ``vcbr serve``, the abstention report or the novelty report."""
+against ``vcbr serve``, the abstention report, the novelty report or the video figures."""
 
 from __future__ import annotations
 
@@ -26,8 +26,12 @@ def _add_bench(sub) -> None:
     p.add_argument("--novelty", action="store_true", help="instead: hold one label out at a time and "
                    "report how well the novelty score separates its demonstrations from known ones "
                    "(AUROC) and the abstention trade-off (docs/novelty.md)")
+    p.add_argument("--video", action="store_true", help="instead: keyframes and skill spans found in simulated "
+                   "recordings against the truth, and retrieval accuracy with them (docs/video.md)")
+    p.add_argument("--split", choices=("test", "dev"), default="test", help="--video: the reported "
+                   "participants and sequence seed (test) or the development ones (dev)")
     p.add_argument("--library", help="--serve, --abstain, --novelty: the library (default cases/tabletop; --serve "
-                   "copies it, never changes it)")
+                   "copies it, never changes it); --video: a robot-sim library (default cases/robot-sim)")
     add_config_arg(p)
     p.add_argument("--clients", type=int, default=4, help="--serve: concurrent retrieving clients")
     p.add_argument("--retrieves", type=int, default=50, help="--serve: retrievals per client")
@@ -39,6 +43,11 @@ def _add_bench(sub) -> None:
 def cmd_bench(args: argparse.Namespace) -> int:
     from cbr.bench.speed import run_bench
 
+    if args.video:
+        from cbr.bench.video import run_video_bench
+
+        return run_video_bench(args.library, args.config, args.bench_json, args.split,
+                               show_progress=not args.quiet)
     if args.novelty:
         from cbr.bench.novelty import run_novelty_report
 

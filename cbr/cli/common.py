@@ -1,10 +1,11 @@
 """What the command groups of the ``vcbr`` command line share: the parser class (one-line
 errors, exit status 2), the arguments several commands take, opening the library and reading
-the target demonstration of a command."""
+the target demonstration of a command (two images, or a recording: ``--video``)."""
 
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from cbr.case import Demonstration, ImageSource
@@ -43,3 +44,30 @@ def read_target(args: argparse.Namespace) -> Demonstration:
             raise InputError(f"--{key}: {path} is not a regular file ({file_kind(path.stat().st_mode)})")
     demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
     return demo.load()
+
+
+def add_video_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--video", help="a recording (a video file OpenCV reads, or a folder of frames): S_i "
+                   "and S_f are picked from it instead of --initial and --final (docs/video.md)")
+    p.add_argument("--fps", type=float, help="--video: frames a second of a folder of frames (default 10)")
+    p.add_argument("--keyframes", metavar="PNG", help="--video: also draw the keyframes' figure there")
+
+
+def read_demonstration(args: argparse.Namespace) -> Demonstration:
+    """The target of ``--video``, or of ``--initial`` and ``--final``; one of the two, whole."""
+    if getattr(args, "video", None):
+        if args.initial or args.final:
+            raise InputError("give --video, or --initial and --final, not both")
+        from cbr.video import find_keyframes
+
+        k = find_keyframes(args.video, args.fps)
+        if not args.quiet:
+            print(f"keyframes: {k.reason}", file=sys.stderr)
+        if args.keyframes:
+            from cbr.visualisation.video import keyframes_figure
+
+            Path(args.keyframes).write_bytes(keyframes_figure(k))
+        return Demonstration(k.initial_image, k.final_image)
+    if not args.initial or not args.final:
+        raise InputError("give --initial and --final (the two state images), or --video")
+    return read_target(args)

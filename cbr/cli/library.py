@@ -9,14 +9,15 @@ import json
 from pathlib import Path
 
 from cbr.case import Case
-from cbr.cli.common import add_config_arg, add_demo_args, open_memory, read_target
+from cbr.cli.common import add_config_arg, add_demo_args, add_video_args, open_memory, read_demonstration
 from cbr.errors import InputError
 
 
 def _add_retain(sub) -> None:
     p = sub.add_parser("retain", help="add a labelled demonstration to a library")
     p.add_argument("library")
-    add_demo_args(p)
+    add_demo_args(p, required=False)
+    add_video_args(p)
     p.add_argument("--label", required=True)
     p.add_argument("--id", help="case id (default: retained/<first 12 hex digits of the images' "
                    "content hash>, unique without coordination between processes)")
@@ -30,7 +31,7 @@ def _add_retain(sub) -> None:
 def cmd_retain(args: argparse.Namespace) -> int:
     from cbr.library import read_trajectory
 
-    demo = read_target(args)
+    demo = read_demonstration(args)
     memory = open_memory(args)
     cid = args.id if args.id is not None else f"retained/{demo.digest()[:12]}"
     traj = read_trajectory(Path(args.trajectory)) if args.trajectory else None

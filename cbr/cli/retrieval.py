@@ -1,6 +1,7 @@
-"""``vcbr retrieve`` and ``vcbr explain``: the cases most similar to a demonstration, as a table
-or JSON, and figures of why a case was retrieved. ``json_document`` is the one shape of the
-command line's JSON outputs (``retrieve --json``, ``evaluate --json``)."""
+"""``vcbr retrieve`` and ``vcbr explain``: the cases most similar to a demonstration (two images,
+or a recording with ``--video``), as a table or JSON, and figures of why a case was retrieved.
+``json_document`` is the one shape of the command line's JSON outputs (``retrieve --json``,
+``evaluate --json``, ``segment --json``)."""
 
 from __future__ import annotations
 
@@ -9,13 +10,14 @@ import json
 import sys
 from pathlib import Path
 
-from cbr.cli.common import add_config_arg, add_demo_args, open_memory, read_target
+from cbr.cli.common import add_config_arg, add_demo_args, add_video_args, open_memory, read_demonstration
 
 
 def _add_retrieve(sub) -> None:
     p = sub.add_parser("retrieve", help="retrieve the cases most similar to a demonstration")
     p.add_argument("library")
-    add_demo_args(p)
+    add_demo_args(p, required=False)
+    add_video_args(p)
     p.add_argument("-k", type=int, default=1, help="how many cases (default 1)")
     p.add_argument("--strategy", help="rank by this configured strategy alone")
     add_config_arg(p)
@@ -25,7 +27,7 @@ def _add_retrieve(sub) -> None:
 
 
 def cmd_retrieve(args: argparse.Namespace) -> int:
-    target = read_target(args)
+    target = read_demonstration(args)
     memory = open_memory(args)
     retrieval = memory.retrieve(target, k=args.k, strategy=args.strategy)
     for note in retrieval.diagnostics:
@@ -62,7 +64,8 @@ def json_document(config, config_arg: str | None, results: list) -> dict:
 def _add_explain(sub) -> None:
     p = sub.add_parser("explain", help="draw why a case was retrieved")
     p.add_argument("library")
-    add_demo_args(p)
+    add_demo_args(p, required=False)
+    add_video_args(p)
     p.add_argument("--case", help="explain this case instead of the retrieved one")
     add_config_arg(p)
     p.add_argument("--out", required=True, help="output folder")
@@ -72,7 +75,7 @@ def _add_explain(sub) -> None:
 def cmd_explain(args: argparse.Namespace) -> int:
     from cbr.visualisation.explain import explain
 
-    target = read_target(args)
+    target = read_demonstration(args)
     memory = open_memory(args)
     retrieval = memory.retrieve(target, k=5)
     figures = explain(memory, target, retrieval, Path(args.out), args.case)

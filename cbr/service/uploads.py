@@ -1,6 +1,9 @@
 """Uploaded images: PNG or JPEG only, their size read from the header before anything is
 decoded (a small file can declare a gigapixel image), kept as the bytes received and decoded
-when a step needs the pixels (``EncodedImage``).
+when a step needs the pixels (``EncodedImage``). An uploaded recording (``video_keyframes``) is
+bounded in bytes (the request's), frames (``VIDEO_MAX_FRAMES``), duration
+(``VIDEO_MAX_SECONDS``) and pixels a frame (``--max-pixels``); its S_i and S_f come back as PNG
+bytes, then handled as uploaded images are.
 
 >>> png_or_jpeg_size(b"\\x89PNG\\r\\n\\x1a\\n" + b"\\x00\\x00\\x00\\rIHDR" + (640).to_bytes(4, "big") + (480).to_bytes(4, "big"))
 ('png', 640, 480)
@@ -18,13 +21,19 @@ True
 from __future__ import annotations
 
 import hashlib
+import os
 import struct
+import tempfile
 
+import cv2
 import numpy as np
 
 from cbr.case import ImageSource, decode_image
 from cbr.errors import InputError
 from cbr.service.errors import UploadError
+
+VIDEO_MAX_FRAMES = 900
+VIDEO_MAX_SECONDS = 120.0
 
 
 #: PNG colour type -> channels OpenCV decodes it to unchanged (grey, -, RGB, palette, grey +
@@ -157,3 +166,27 @@ def decode_checked(data: bytes, field: str, kind: str) -> np.ndarray:
 def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
     """The image of an upload field, or an ``UploadError`` naming the field."""
     return check_upload(data, field, max_pixels).image
+
+
+def video_keyframes(data: bytes, field: str, max_pixels: int) -> tuple[bytes, bytes, str]:
+    """S_i and S_f of an uploaded recording as PNG bytes, and why those frames (cbr/video/);
+    an ``UploadError`` naming the field when it is no video, too large or has no keyframes."""
+    from cbr.video import find_keyframes
+    from cbr.video.reader import Bounds, read_recording
+
+    if not data:
+        raise UploadError(f"field '{field}': the file is empty")
+    fd, name = tempfile.mkstemp(prefix="vcbr-upload-", suffix=".video")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        rec = read_recording(name, bounds=Bounds(VIDEO_MAX_FRAMES, VIDEO_MAX_SECONDS, max_pixels))
+        k = find_keyframes(rec)
+    except InputError as exc:
+        message = str(exc).replace(f"video {name}", "the video")
+        status = 413 if "more than" in message or "longer than" in message else 422
+        raise UploadError(f"field '{field}': {message}", status) from None
+    finally:
+        os.unlink(name)
+    pngs = [cv2.imencode(".png", img)[1].tobytes() for img in (k.initial_image, k.final_image)]
+    return pngs[0], pngs[1], k.reason

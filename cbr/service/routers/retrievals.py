@@ -1,4 +1,5 @@
-"""Retrievals: retrieve one or several targets, then reuse, revise or explain a retrieval."""
+"""Retrievals: retrieve one or several targets (two images, or a recording in ``video``), then
+reuse, revise or explain a retrieval."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, I
 from cbr.service.routers.common import (case_out, case_url, once, read_upload, service, target_from,
                                         text_field)
 from cbr.service.state import Kept, ServiceState
+from cbr.service.uploads import video_keyframes
 
 router = APIRouter(tags=["retrievals"])
 
@@ -112,14 +114,27 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
 
 
 @router.post("/retrieve", response_model=RetrievalOut, summary="The k cases most similar to a demonstration",
-             dependencies=[once("initial", "final", "k", "strategy")])
+             dependencies=[once("initial", "final", "video", "k", "strategy")])
 def retrieve(request: Request,
-             initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
-             final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
+             initial: UploadFile | None = File(None, description="Initial-state image S_i (PNG or JPEG)"),
+             final: UploadFile | None = File(None, description="Final-state image S_f (PNG or JPEG)"),
+             video: UploadFile | None = File(None, description="Instead of initial and final: a recording "
+                                             "(a video file OpenCV reads, within the request's size, 900 "
+                                             "frames and 120 s); S_i and S_f are picked from it (docs/video.md)"),
              k: int = Form(3, description=K_HELP),
              strategy: str | None = Form(None, description=STRATEGY_HELP)) -> RetrievalOut:
     state = service(request)
     _check_k(state, k)
+    if video is not None:
+        if initial is not None or final is not None:
+            raise ServiceError(422, "field 'video': send a video or the images initial and final, not both")
+        si, sf, reason = video_keyframes(read_upload(video, "video", state), "video", state.limits.max_pixels)
+        out = _retrieve(state, si, sf, k, strategy or None)
+        out.diagnostics = [f"keyframes: {reason}", *out.diagnostics]
+        return out
+    if initial is None or final is None:
+        raise ServiceError(422, f"field '{'initial' if initial is None else 'final'}': required "
+                                "(or send a video)")
     return _retrieve(state, read_upload(initial, "initial", state), read_upload(final, "final", state),
                      k, strategy or None)
 

@@ -1,0 +1,291 @@
+"""Keyframes and skill spans from recordings (cbr/video/), on tiny synthetic videos drawn with
+numpy: a textured table, a block, an 'arm' (a bar reaching in from the left edge) that moves the
+block and leaves. The true frames are known by construction."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from cbr.case import Demonstration
+from cbr.cli import main
+from cbr.errors import InputError
+from cbr.evaluation.spans import match_spans, span_scores
+from cbr.video import analyse, find_keyframes, read_recording, segment
+from cbr.video import reader
+
+S = 64
+
+
+def _table(seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    small = rng.integers(90, 150, (8, 8, 3)).astype(np.uint8)
+    return cv2.resize(small, (S, S), interpolation=cv2.INTER_CUBIC)
+
+
+def _frame(table, block, arm, rng) -> np.ndarray:
+    img = table.copy()
+    x, y = block
+    img[y:y + 8, x:x + 8] = (30, 30, 200)
+    if arm is not None:                         # the arm: from the left edge to its tip
+        ax, ay = arm
+        img[ay:ay + 6, 0:ax] = (230, 230, 230)
+    noisy = img.astype(np.float32) + rng.normal(0, 2.0, img.shape)
+    return noisy.clip(0, 255).astype(np.uint8)
+
+
+def episode(skills=1, stay=(), lead=8, tail=8, pause=14, leave_last=True, seed=1):
+    """Frames and the true (S_i, S_f) of each skill: the arm reaches in from the left (6 frames),
+    drags the block 10 px to the right (5 frames), then waits ``pause`` frames in view where
+    ``stay`` says so, or leaves (5 frames) and the scene stays still a while."""
+    rng = np.random.default_rng(seed)
+    table, frames, truth = _table(seed), [], []
+    block = [8, 28]
+
+    def shoot(arm, n=1):
+        for _ in range(n):
+            frames.append(_frame(table, block, arm, rng))
+
+    shoot(None, lead)
+    present = False
+    for k in range(skills):
+        start = len(frames) - 1
+        x0 = block[0]
+        if not present:
+            for ax in np.linspace(4, x0, 6).astype(int):
+                shoot((int(ax), 29))
+        for step in range(1, 6):
+            block[0] = x0 + 2 * step
+            shoot((block[0], 29))
+        present = k in stay or (k == skills - 1 and not leave_last)
+        if present:
+            end = len(frames) - 1 if k in stay else None
+            shoot((block[0], 29), pause if k in stay else tail)
+        else:
+            for ax in np.linspace(block[0], 0, 6)[1:]:
+                shoot((int(ax), 29) if ax >= 1 else None)
+            end = len(frames) - 1
+            shoot(None, tail if k == skills - 1 else 6)
+        truth.append((start, end))
+    return frames, truth
+
+
+def write_video(frames, path: Path, fps=10) -> Path:
+    w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), fps, (S, S))
+    assert w.isOpened()
+    w.set(cv2.VIDEOWRITER_PROP_QUALITY, 95)
+    for f in frames:
+        w.write(f)
+    w.release()
+    return path
+
+
+def write_folder(frames, path: Path) -> Path:
+    path.mkdir(parents=True)
+    for i, f in enumerate(frames):
+        cv2.imwrite(str(path / f"{i:04d}.png"), f)
+    return path
+
+
+def test_a_video_written_by_opencv_reads_back_whole(tmp_path):
+    frames, _ = episode()
+    rec = read_recording(write_video(frames, tmp_path / "v.avi"), None)
+    assert len(rec) == len(frames) and rec.fps == pytest.approx(10) and rec.size == (S, S)
+    again = rec.frames([0, len(frames) - 1])
+    assert np.abs(again[0].astype(int) - frames[0]).mean() < 3     # MJPG, not lossless
+
+
+@pytest.mark.parametrize("as_folder", [False, True])
+def test_keyframes_are_the_last_still_frame_before_and_the_first_after(tmp_path, as_folder):
+    frames, [(si, sf)] = episode()
+    src = write_folder(frames, tmp_path / "f") if as_folder else write_video(frames, tmp_path / "v.avi")
+    k = find_keyframes(src)
+    assert (k.initial, k.final) == (si, sf)
+    assert f"frame {si}" in k.reason and f"frame {sf}" in k.reason
+    assert len(k.motion) == len(frames) and k.presence[si] == 0 and k.presence[si + 3] > 0
+    demo = Demonstration.from_video(src)
+    assert demo.initial.image.shape == (S, S, 3)
+    err = [np.abs(demo.final.image.astype(int) - frames[t]).mean() for t in (sf, si)]
+    assert err[0] < 4 and err[0] < err[1]
+
+
+def test_the_keyframes_do_not_depend_on_the_noise_level(tmp_path):
+    """The thresholds are the recording's own noise: a noisier camera, the same frames."""
+    frames, [(si, sf)] = episode()
+    noisy = [np.clip(f + np.random.default_rng(i).normal(0, 5, f.shape), 0, 255).astype(np.uint8)
+             for i, f in enumerate(frames)]
+    k = find_keyframes(write_folder(noisy, tmp_path / "f"))
+    assert (k.initial, k.final) == (si, sf)
+
+
+def _refusal(tmp_path, frames) -> str:
+    with pytest.raises(InputError) as err:
+        find_keyframes(write_folder(frames, tmp_path / "f"))
+    message = str(err.value)
+    assert "\n" not in message
+    return message
+
+
+def test_refusals_are_one_line_each(tmp_path):
+    frames, _ = episode()
+    assert "nothing changed" in _refusal(tmp_path / "a", [frames[0]] * 20)
+    assert "too short" in _refusal(tmp_path / "b", frames[:5])
+    assert "never left" in _refusal(tmp_path / "c", episode(leave_last=False)[0])
+    assert "no still scene at the start" in _refusal(tmp_path / "d", frames[10:])
+    assert "never settles" in _refusal(tmp_path / "e", frames[:-9])
+    came_and_went = frames[:14] + frames[13::-1]      # the arm reaches in and withdraws
+    assert "nothing changed" in _refusal(tmp_path / "g", came_and_went)
+
+
+def test_bad_files_and_limits_are_refused(tmp_path, monkeypatch):
+    text = tmp_path / "notes.avi"
+    text.write_text("not a video")
+    for path, words in ((tmp_path / "missing.avi", "not found"), (text, "video"),
+                        (Path("/dev/null"), "not a regular file")):
+        with pytest.raises(InputError, match=words):
+            find_keyframes(path)
+    frames, _ = episode()
+    video = write_video(frames, tmp_path / "v.avi")
+    monkeypatch.setattr(reader, "MAX_FRAMES", 20)
+    with pytest.raises(InputError, match="more than 20 frames"):
+        read_recording(video)
+    monkeypatch.setattr(reader, "MAX_FRAMES", 3000)
+    monkeypatch.setattr(reader, "MAX_SECONDS", 2.0)
+    with pytest.raises(InputError, match="longer than 2 s"):
+        read_recording(video)
+    monkeypatch.setattr(reader, "MAX_VIDEO_BYTES", 100)
+    with pytest.raises(InputError, match="bytes, more than"):
+        read_recording(video)
+
+
+def test_motion_is_a_vectorised_curve_with_rests():
+    frames = np.zeros((12, 32, 32, 3), np.uint8)
+    frames[5:, 10:20, 10:20] = 200
+    frames[8, 0:4, 0:4] = 255                  # a blink in one frame
+    m = analyse(frames)
+    assert np.nonzero(m.motion)[0].tolist() == [5, 8, 9]
+    assert [(r.start, r.end) for r in m.rests] == [(0, 4), (5, 7), (9, 11)]
+
+
+def test_segment_cuts_where_the_arm_leaves_and_where_it_waits(tmp_path):
+    frames, truth = episode(skills=3, stay=(1,), seed=3)
+    seg = segment(write_folder(frames, tmp_path / "f"))
+    assert [(s.start, s.end) for s in seg.spans] == truth
+    assert [s.present_at_start for s in seg.spans] == [False, False, True]
+    labels = iter(["push", "rotate", "stack"])
+
+    class R:
+        abstained, label = False, None
+
+        def __init__(self):
+            self.label = next(labels)
+
+        def to_dict(self):
+            return {"label": self.label}
+
+    seg.label(lambda si, sf: R())
+    assert [s.label for s in seg.spans] == ["push", "rotate", "stack"]
+    assert [s["label"] for s in seg.to_dict()["spans"]] == ["push", "rotate", "stack"]
+
+
+def test_a_short_wait_in_view_does_not_cut(tmp_path):
+    frames, truth = episode(skills=2, stay=(0,), pause=5, seed=4)
+    seg = segment(write_folder(frames, tmp_path / "f"))
+    assert [(s.start, s.end) for s in seg.spans] == [(truth[0][0], truth[1][1])]
+
+
+def test_span_matching_counts_each_true_span_once():
+    true = [(10, 40, "push"), (44, 90, "rotate")]
+    assert match_spans([(12, 41, None), (11, 40, None)], true, 3) == {0: 1}
+    s = span_scores([([(11, 40, "push"), (45, 95, "rotate"), (100, 120, "x")], true)], tolerance=5)
+    assert (s["right"], s["found"], s["true"]) == (2, 3, 2)
+    assert s["f1"] == pytest.approx(2 * (2 / 3) / (2 / 3 + 1)) and s["label_accuracy"] == 1.0
+    assert span_scores([([(11, 40, None)], true)], 5)["label_accuracy"] == 0.0   # abstained
+
+
+def vcbr(capsys, *args) -> tuple[int, str, str]:
+    capsys.readouterr()
+    status = main([str(a) for a in args])
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def test_the_cli_takes_a_video_and_refuses_in_one_line(tmp_path, toy_library, capsys):
+    frames, _ = episode()
+    video = write_video(frames, tmp_path / "v.avi")
+    still = write_video([frames[0]] * 20, tmp_path / "still.avi")
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text("strategies: {test-histogram: {}}\n")       # a cheap strategy (tests/conftest.py)
+    status, out, err = vcbr(capsys, "retrieve", toy_library, "--video", video, "--config", cfg, "--json",
+                            "--keyframes", tmp_path / "k.png")
+    assert status == 0, err
+    assert "S_i = frame 7" in err and (tmp_path / "k.png").read_bytes()[:4] == b"\x89PNG"
+    assert json.loads(out)["results"][0]["candidates"]
+    for bad, words in ((("--video", still), "nothing changed"), (("--video", video, "--initial", video), "not both"),
+                       ((), "--initial and --final")):
+        status, _, err = vcbr(capsys, "retrieve", toy_library, *bad, "--config", cfg)
+        assert status == 2 and len(err.strip().splitlines()) == 1 and words in err, err
+    status, out, err = vcbr(capsys, "segment", toy_library, "--video", video, "--config", cfg,
+                            "--figure", tmp_path / "t.png")
+    assert status == 0, err
+    assert "1 skills" in out and (tmp_path / "t.png").stat().st_size > 1000
+    status, out, err = vcbr(capsys, "retain", toy_library, "--video", video, "--label", "bright", "--config", cfg)
+    assert status == 0 and "retained retained/" in out, err
+
+
+def test_the_service_retrieves_from_a_video_field_and_bounds_it(tmp_path, toy_library, monkeypatch):
+    httpx = pytest.importorskip("httpx")
+    pytest.importorskip("fastapi")
+    from cbr.memory import CaseMemory
+    from cbr.service import uploads
+    from cbr.service.app import create_app
+    from cbr.service.state import ServiceState
+    from tests.serving import InProcess
+
+    frames, _ = episode()
+    video = write_video(frames, tmp_path / "v.avi").read_bytes()
+    state = ServiceState(CaseMemory.open(toy_library, {"strategies": {"test-histogram": {}}}), token="t")
+    server = InProcess(create_app(state))
+    try:
+        def post(files):
+            return httpx.post(f"{server.url}/retrieve", files=files, data={"k": "1"},
+                              headers={"Authorization": "Bearer t"}, timeout=60)
+
+        r = post({"video": ("v.avi", video)})
+        assert r.status_code == 200, r.text
+        assert r.json()["candidates"] and "S_i = frame 7" in r.json()["diagnostics"][0]
+        still = write_video([frames[0]] * 20, tmp_path / "still.avi").read_bytes()
+        for files, status, words in (({"video": ("s.avi", still)}, 422, "nothing changed"),
+                                     ({"video": ("x.avi", b"not a video")}, 422, "video"),
+                                     ({"video": ("v.avi", video), "initial": ("i.png", b"x")}, 422, "not both"),
+                                     ({}, 422, "initial")):
+            r = post(files)
+            assert r.status_code == status and words in r.text, r.text
+        monkeypatch.setattr(uploads, "VIDEO_MAX_FRAMES", 10)
+        r = post({"video": ("v.avi", video)})
+        assert r.status_code == 413 and "more than 10 frames" in r.text, r.text
+    finally:
+        server.stop()
+
+
+@pytest.mark.slow
+def test_a_filmed_robot_sim_episode_is_the_library_demonstration_and_its_keyframes_are_found(tmp_path):
+    """One short simulated episode (about 8 s): its true S_i is the bundled library's photograph
+    of the same simulation (up to the sensor noise), and the keyframes found in the written
+    video are the true ones."""
+    pytest.importorskip("pybullet")
+    from cbr.datasets.episodes import case_episode
+
+    ep = case_episode(2026, 1, "push", "cube", 2)
+    lib = Path(__file__).resolve().parent.parent / "cases" / "robot-sim" / "push" / "r1"
+    for index, name in ((ep.initial, "initial"), (ep.final, "final")):
+        photo = cv2.imread(str(lib / f"cube-2-{name}.jpg")).astype(int)
+        assert np.abs(ep.frames[index].astype(int) - photo).mean() < 4, name   # noise: sigma 2
+    assert np.abs(ep.frames[ep.initial].astype(int) - ep.frames[ep.final]).mean() > 0.5
+    k = find_keyframes(ep.write(tmp_path / "ep.avi"))
+    assert (k.initial, k.final) == (ep.initial, ep.final)
+    assert json.loads((tmp_path / "ep.json").read_text())["spans"][0]["label"] == "push"
