@@ -176,6 +176,8 @@ def test_segment_cuts_where_the_arm_leaves_and_where_it_waits(tmp_path):
     seg = segment(write_folder(frames, tmp_path / "f"))
     assert [(s.start, s.end) for s in seg.spans] == truth
     assert [s.present_at_start for s in seg.spans] == [False, False, True]
+    arm_row = seg.spans[2].initial_image[30:34, 2:6].astype(int)       # the waiting arm at the edge
+    assert frames[truth[2][0]][30:34, 2:6].min() > 200 and arm_row.max() < 200   # left out of S_i
     labels = iter(["push", "rotate", "stack"])
 
     class R:

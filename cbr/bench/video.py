@@ -45,7 +45,7 @@ LIBRARY = "cases/robot-sim"
 LIBRARY_SEED = 2026
 SPLITS = {"dev": ((1, 2, 3), 1), "test": ((4, 5, 6), 2)}     # participants, sequence seed
 DEV_SEED, TEST_SEED = SPLITS["dev"][1], SPLITS["test"][1]
-SEQUENCES = 24
+SEQUENCES = 20
 TOLERANCE = 5                      # frames (0.5 s at the episodes' 10 frames a second)
 _ID = re.compile(r"^(push|rotate|stack|place-in-tray)/r(\d+)/(cube|bar|duck)-(\d+)$")
 

@@ -9,8 +9,9 @@ coming in from behind its base, the skill, the arm leaving (or, for the library'
   ``generate_library(seed)`` photographed as ``<skill>/r<participant>/<kind>-<repetition>``: the
   film's sensor noise has its own generator, so the simulation's draws are the library's.
 - ``sequence_episode(seed, index)``: 2-4 skills one after another on one scene of a participant
-  of the library (``library_seed``), the arm leaving between some of them and waiting still in
-  view (``PAUSE`` frames) between the others.
+  of the library (``library_seed``), the arm leaving between some of them and, between the
+  others, hovering still over the work as the library's ``arm_final`` demonstrations end
+  (``PAUSE`` frames).
 
 The truth comes from the renderer: the frames of a still stretch (the opening, a wait, a gap,
 the ending) are renders equal to the byte, so a true S_i is the last frame of the still

@@ -110,6 +110,11 @@ def opening(mask: np.ndarray) -> np.ndarray:
     return _dilate(_erode(mask))
 
 
+def dilate(mask: np.ndarray) -> np.ndarray:
+    """Binary dilation by a 3 x 3 square over the last two axes."""
+    return _dilate(mask)
+
+
 def _shifts(padded: np.ndarray, h: int, w: int):
     return [padded[..., dy:dy + h, dx:dx + w] for dy in range(3) for dx in range(3)]
 

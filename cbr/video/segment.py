@@ -10,7 +10,11 @@ The cuts are rests (cbr/video/motion.py) of two kinds:
   settling under a still hand) do not cut.
 
 Between two consecutive cuts lies one span: S_i is the last frame of the cut before it, S_f the
-first frame of the cut after it. A span in which nothing changed inside the view (the
+first frame of the cut after it. Where the demonstrator is still in view at S_i (it waited) but
+gone at S_f, what of it reaches in from the edge in S_i is replaced by S_f's pixels there (a
+library's S_i never shows the demonstrator; its S_f may, so S_f is left as it is). Chosen on the
+development sequences: it took their label accuracy from 79 % to 86 %; replacing S_f's too, or
+using the last scene without the demonstrator, lost more than it gained. A span in which nothing changed inside the view (the
 demonstrator came and went) is dropped, unless the demonstrator is in view at one of its ends
 (where it may hide what changed). ``PAUSE_SECONDS`` was chosen on the development seeds of
 the simulated sequences only (docs/video.md).
@@ -22,10 +26,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+import cv2
 import numpy as np
 
 from cbr.errors import InputError
 from cbr.video.keyframes import ending_rest, open_recording, opening_rest
+from cbr.video.motion import Motion, dilate, edge_connected
 from cbr.video.reader import Recording
 
 PAUSE_SECONDS = 1.0
@@ -99,7 +105,22 @@ def segment(source: str | Path | Recording, fps: float | None = None,
     if not picked:
         raise InputError(f"video {rec.source}: nothing changed between any two still scenes")
     images = rec.frames([i for s, e, _ in picked for i in (s, e)])
-    spans = [Span(s, e, bool(presence[s] > 0), bool(presence[e] > 0), c, images[s], images[e])
-             for s, e, c in picked]
+    spans = []
+    for s, e, c in picked:
+        initial = images[s]
+        if presence[s] > 0 and presence[e] <= 0:
+            initial = _without_demonstrator(motion, initial, images[e], s, e)
+        spans.append(Span(s, e, bool(presence[s] > 0), bool(presence[e] > 0), c, initial, images[e]))
     return Segmentation(str(rec.source), len(rec), rec.fps, motion.motion, presence,
                         [(r.start, r.end) for r in cuts], spans)
+
+
+def _without_demonstrator(motion: Motion, img: np.ndarray, final: np.ndarray, t: int, f: int) -> np.ndarray:
+    """S_i (frame ``t``) with the demonstrator, still in view from the skill before, replaced by
+    what S_f (frame ``f``, the demonstrator gone) shows there: the change reaching in from the
+    edge between the two, 2 px wider. What it hid is unknown; this way it adds no change."""
+    mask = dilate(dilate(edge_connected(motion.changed(motion.frames[t], motion.frames[f]))))
+    full = cv2.resize(mask.astype(np.uint8), (img.shape[1], img.shape[0]), interpolation=cv2.INTER_NEAREST) > 0
+    out = img.copy()
+    out[full] = final[full]
+    return out
