@@ -321,8 +321,14 @@ class Demonstration:
         return self
 
     def digest(self) -> str:
-        """Content hash of the two state images; representations are cached under it."""
-        return hashlib.sha1((self.initial.digest() + self.final.digest()).encode()).hexdigest()
+        """Content hash of the two state images and the action model (when there is one: a
+        strategy may read it, docs/motion.md); representations are cached under it. Without an
+        action model it is the images' alone, as before there was a strategy that reads one."""
+        text = self.initial.digest() + self.final.digest()
+        if self.trajectory is not None:
+            traj = np.ascontiguousarray(self.trajectory, np.float64)
+            text += "+a" + hashlib.sha1(str(traj.shape).encode() + traj.tobytes()).hexdigest()
+        return hashlib.sha1(text.encode()).hexdigest()
 
 
 #: the longest case id and label (or group) a library holds: they name folders, lines of output
