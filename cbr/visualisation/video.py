@@ -13,6 +13,7 @@ True
 from __future__ import annotations
 
 import io
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -28,7 +29,8 @@ def _curves(ax, motion: np.ndarray, presence: np.ndarray, fps: float) -> None:
     ax.set_xlabel("seconds")
     ax.set_ylabel("% of the view")
     ax.set_xlim(0, max(t[-1], 1e-3))
-    ax.legend(loc="upper right", fontsize=7)
+    ax.set_ylim(0, 1.3 * max(1.0, 100 * float(max(motion.max(), presence.max()))))
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=7, frameon=False)
 
 
 def _rgb(img: np.ndarray) -> np.ndarray:
@@ -74,10 +76,11 @@ def timeline_figure(seg, limit: int = 4) -> bytes:
     top = ax.get_ylim()[1]
     for n, span in enumerate(seg.spans, 1):
         x0, x1 = span.start / seg.fps, span.end / seg.fps
-        ax.annotate("", (x1, top * 0.8), (x0, top * 0.8), arrowprops={"arrowstyle": "<->", "lw": 1})
+        ax.annotate("", (x1, top * 0.88), (x0, top * 0.88), arrowprops={"arrowstyle": "<->", "lw": 1})
         text = "abstained" if span.abstained else (span.label or "?")
-        ax.text((x0 + x1) / 2, top * 0.84, f"{n}: {text}", ha="center", fontsize=8)
-    ax.set_title(f"{seg.source}: {len(seg.spans)} skills (grey: the still scenes that cut it)", fontsize=9)
+        ax.text((x0 + x1) / 2, top * 0.91, f"{n}: {text}", ha="center", fontsize=8)
+    ax.set_title(f"{Path(seg.source).name}: {len(seg.spans)} skills (grey: the still scenes that cut it)",
+                 fontsize=9)
     for row, span in enumerate(shown, 1):
         for col, (img, idx, name) in enumerate(((span.initial_image, span.start, "S_i"),
                                                 (span.final_image, span.end, "S_f"))):
