@@ -86,7 +86,7 @@ class Retriever:
     def compact(self, names: Iterable[str] | None = None) -> bool:
         """The segment merges and rebuilds that writes left for later (cbr/segments.py
         ``compact``), saved; whether anything changed. Scores do not change, except where a
-        first segment is prepared again with its classes (fractal, sampled)."""
+        first segment is prepared again with its classes (a sampled index)."""
         changed = False
         for name in names or self.strategies:
             self.reps.strategy(name)

@@ -7,7 +7,7 @@ Scores are the segments' alive scores concatenated, exact when the strategy is `
 (a case's score depends on that case alone); one that is not is always prepared whole. One whose
 ``index_variant`` at the memory's size differs from a small segment's (an approximation that
 starts at some size) is prepared whole too, unless it prepares segments like another
-(``SegmentPrepared.prepare_like``: the fractal index's feature classes): then the first segment
+(``SegmentPrepared.prepare_like``: a sampled index's feature classes): then the first segment
 is prepared whole and every later one like it. Segments are merged as a binary counter (the
 newest two while the older is no larger than the newer: at most 1 + log2(n) segments, each case
 prepared O(log n) times, the first one again only after the library doubled); a write does

@@ -4,6 +4,7 @@ leave-one-out on a library:
     python -m cbr.bench.approx sampling LIBRARY[:M] [N] [RATES...]   fractal feature sampling (r or r/d)
     python -m cbr.bench.approx shortlist LIBRARY [N]              SIFT shortlists vs exact search
     python -m cbr.bench.approx fine LIBRARY[:M] [T]               fractal's fine-level shortlist
+    python -m cbr.bench.approx cap LIBRARY[:M] [CAPS...]          SIFT matching's query cap vs none
 
 ``sampling`` encodes N cases of the library once (fractal, default config parameters; the
 representations are the same at every rate) and indexes them at each rate with the sampling
@@ -14,7 +15,9 @@ the top-1 case equals exact search's and both accuracies. ``fine`` indexes M cas
 default config's fractal parameters (so above ``sample_min_cases`` the index is the sampled one
 a memory of that size has) and compares, for T targets drawn from them (seed 0, each left out
 of its own ranking), the top-1 case with the fine-level shortlist on (the default) and off
-(``shortlist: 0``), and their query times.
+(``shortlist: 0``), and their query times. ``cap`` compares SIFT matching's leave-one-out
+top-1 case at each ``query_cap`` with no cap (``query_cap: 0``), at the default config's other
+parameters (so above ``ann_min_cases`` with the shortlist), and the query times.
 """
 
 from __future__ import annotations
@@ -122,6 +125,26 @@ def fine(library: str, targets: int = 100) -> None:
           f"{np.median(times['off']):.1f} ms")
 
 
+def cap(library: str, caps: Sequence[int] = (150, 200, 256)) -> None:
+    cases, labels = _cases(library, None)
+    root = library.partition(":")[0]
+    memory = CaseMemory(cases, Config.default(), Store(f"{root}/{STORE_NAME}"), Path(root), "x",
+                        show_progress=False)
+    params = Config.default().strategies["sift-matching"]
+    reps = memory.cache.lazy("sift-matching", range(len(cases)))
+    hit = np.array([max(len(r["initial/descriptors"]), len(r["final/descriptors"])) for r in reps])
+    exact, ms0 = _loo(make_strategy("sift-matching", dict(params, query_cap=0)), reps, labels)
+    print(f"{len(cases)} cases of {library}: no cap top-1 {100 * np.mean(labels[exact] == labels):.1f} %, "
+          f"{ms0:.1f} ms a query")
+    for c in caps:
+        best, ms = _loo(make_strategy("sift-matching", dict(params, query_cap=int(c))), reps, labels)
+        same = np.array(best) == np.array(exact)
+        capped = hit > c
+        print(f"  query_cap {c}: {int(capped.sum())} targets capped; top-1 agreement "
+              f"{100 * same.mean():.1f} % (of the capped {100 * same[capped].mean() if capped.any() else 100:.1f} %), "
+              f"top-1 {100 * np.mean(labels[best] == labels):.1f} %, {ms:.1f} ms a query")
+
+
 if __name__ == "__main__":
     what, lib, *rest = sys.argv[1:]
     if what == "sampling":
@@ -130,5 +153,7 @@ if __name__ == "__main__":
         shortlist(lib, int(rest[0]) if rest else None)
     elif what == "fine":
         fine(lib, int(rest[0]) if rest else 100)
+    elif what == "cap":
+        cap(lib, [int(v) for v in rest] or (150, 200, 256))
     else:
         raise SystemExit(__doc__)

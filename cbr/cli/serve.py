@@ -61,6 +61,8 @@ def _add_serve(sub) -> None:
     p.add_argument("--max-connections", type=int, default=256, help="connections open at once; more are "
                    "refused with 503 (default 256)")
     p.add_argument("--access-log", action="store_true", help="log every request")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="keep the indexes on the workers of this Dask "
+                   "cluster, each scoring its shard (tcp://host:8786; the cluster extra; docs/scaling.md)")
     p.set_defaults(handler=cmd_serve)
 
 
@@ -98,7 +100,7 @@ def cmd_serve(args: argparse.Namespace) -> int:
     for warning in token_warnings(where, args.token_file):
         print(warning, file=sys.stderr)
     return serve(args.library, args.config, args.host, args.port, token, limits, args.keep,
-                 args.access_log, network)
+                 args.access_log, network, scheduler=args.scheduler)
 
 
 TOKEN_WARNING = ("vcbr serve: warning: --token is visible to other users of this machine (ps); "

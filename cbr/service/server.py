@@ -61,14 +61,21 @@ def map_large_blocks(size: int = MAP_FROM) -> bool:
 
 def build(library: str | Path, config: str | Path | None = None, token: str | None = None,
           limits: Limits | None = None, keep: int = 128, show_progress: bool = True,
-          host: str = "127.0.0.1", network: Network | None = None):
+          host: str = "127.0.0.1", network: Network | None = None, scheduler: str | None = None):
     """(the app, its state): the memory opened and warm (indexes loaded or prepared, selector,
-    calibration), ready for its first request."""
+    calibration), ready for its first request; with ``scheduler``, its indexes sharded on that
+    Dask cluster's workers (cbr/shards.py)."""
     from cbr.service.app import create_app
 
     network = network or Network()
     # a bad manifest entry is left out and reported (/health degraded), as while running
     memory = CaseMemory.open(library, config=config, show_progress=show_progress, strict=False)
+    if scheduler is not None:
+        from cbr.shards import connect, shard
+
+        workers = shard(memory, connect(scheduler))
+        print(f"vcbr serve: the indexes are sharded on {len(workers)} workers of {scheduler}",
+              file=sys.stderr, flush=True)
     state = ServiceState(memory, limits=limits, token=token, keep=keep)
     state.warm()
     return create_app(state, host, network.allow_hosts, network.allow_origins), state
@@ -76,7 +83,8 @@ def build(library: str | Path, config: str | Path | None = None, token: str | No
 
 def serve(library: str | Path, config: str | Path | None = None, host: str = "127.0.0.1",
           port: int = 8000, token: str | None = None, limits: Limits | None = None, keep: int = 128,
-          access_log: bool = False, network: Network | None = None) -> int:
+          access_log: bool = False, network: Network | None = None,
+          scheduler: str | None = None) -> int:
     import uvicorn
 
     from cbr.service.protocol import protocol_class
@@ -84,7 +92,8 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
     network = network or Network()
     map_large_blocks()          # before any worker thread has its heap
     t0 = time.perf_counter()
-    app, state = build(library, config, token, limits, keep, host=host, network=network)
+    app, state = build(library, config, token, limits, keep, host=host, network=network,
+                       scheduler=scheduler)
     memory = state.memory
     if not is_loopback(host) and token is None:
         print(f"vcbr serve: warning: serving {host} without --token: anyone who can reach port {port} "

@@ -11,7 +11,12 @@ builds an approximate nearest-neighbour index of each state's descriptors (faiss
 scan, the ``[scale]`` extra); a query's descriptors each vote for the cases owning their
 ``ann_neighbours`` approximate neighbours, the S cases with most votes are scored exactly as
 above, and every other case scores 0 (below any shortlisted case with a match).
-docs/scaling.md measures the agreement with exact search.
+With the shortlist in use a target's query is bounded too: of a state with more than
+``query_cap`` features only the ``query_cap`` most distinctive are matched (those whose nearest
+other feature of the same image is farthest, the likeliest to pass the ratio test), and the
+normalised score divides by the features matched; a memory scanned exactly (the bundled
+libraries) matches every feature. docs/scaling.md measures the agreement of both with exact
+search.
 """
 
 from __future__ import annotations
@@ -145,6 +150,18 @@ def one_thread_search(searcher: Any, queries: np.ndarray, k: int) -> tuple[np.nd
         faiss.omp_set_num_threads(before)
 
 
+def distinctive(descriptors: np.ndarray, n: int) -> np.ndarray:
+    """Sorted indices of the ``n`` descriptors whose nearest other descriptor of the same image
+    is farthest (ties: the first), exact squared distances from one float32 product (uint8
+    descriptors: every term an integer below 2^24)."""
+    q = descriptors.astype(np.float32)
+    sq = np.einsum("ij,ij->i", q, q)
+    d = sq[:, None] + sq[None, :] - 2.0 * (q @ q.T)
+    np.fill_diagonal(d, np.inf)
+    nearest = d.min(axis=1)
+    return np.sort(np.argsort(-nearest, kind="stable")[:n])
+
+
 def have_faiss() -> bool:
     try:
         import faiss  # noqa: F401
@@ -161,7 +178,7 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     version: ClassVar[str] = "1"
     score_params: ClassVar[tuple[str, ...]] = ("matcher", "ratio", "ransac_threshold", "min_verify",
                                                "score", "shortlist", "ann_min_cases", "ann_neighbours",
-                                               "ann_lists", "ann_probe", "ann_code_bytes")
+                                               "ann_lists", "ann_probe", "ann_code_bytes", "query_cap")
     prepared_types: ClassVar[tuple[type, ...]] = (SiftIndex,)   # saved beside the cache
     stores_state_features: ClassVar[bool] = True   # its representation: each state's features
     score: str = choice("normalised", ("count", "normalised"))
@@ -171,6 +188,9 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     ann_lists: int = ranged(0, 0, 1 << 20)
     ann_probe: int = ranged(4, 1, 1 << 20)
     ann_code_bytes: int = ranged(16, 1, 64)
+    #: with the shortlist, a target's state with more features matches its ``query_cap`` most
+    #: distinctive ones (0: all)
+    query_cap: int = ranged(200, 0, 100000)
 
     def __post_init__(self) -> None:
         check_params(self)
@@ -204,6 +224,19 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
     @staticmethod
     def state_features(rep: Representation, state: str) -> SiftFeatures:
         return state_features(rep, state)
+
+    def capped(self, target: Representation) -> Representation:
+        """The target with each state's features cut to the ``query_cap`` most distinctive
+        (``distinctive``); the same representation when no state has more."""
+        if not self.query_cap or all(len(target[f"{s}/descriptors"]) <= self.query_cap for s in STATES):
+            return target
+        out = dict(target)
+        for state in STATES:
+            d = target[f"{state}/descriptors"]
+            if len(d) > self.query_cap:
+                keep = distinctive(d, self.query_cap)
+                out[f"{state}/descriptors"], out[f"{state}/points"] = d[keep], target[f"{state}/points"][keep]
+        return out
 
     def prepare(self, case_reprs: Sequence[Representation]) -> dict[str, SiftIndex]:
         """Per state, every case's descriptors concatenated; with the shortlist in use, also the
@@ -293,6 +326,8 @@ class SiftMatchingStrategy(SiftParamsMixin, StrategyBase):
         return out
 
     def similarity(self, target_repr: Representation, prepared: dict[str, SiftIndex]) -> np.ndarray:
+        if all(prepared[s].ann is not None for s in STATES):      # with the shortlist only
+            target_repr = self.capped(target_repr)
         counts = self.match_counts(target_repr, prepared)
         total = counts["initial"] + counts["final"]
         if self.score == "count":
