@@ -14,12 +14,14 @@ from cbr.config import Config, read_yaml, shipped
 def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("VCBR_BENCH_DIR", str(tmp_path))
     out_json = tmp_path / "figures.json"
-    assert run_bench(n_cases=20, repeat=2, json_path=str(out_json)) == 0
+    # serve=False: the served figures (a vcbr serve process, about 60 requests) are the
+    # acceptance check's (shared/acceptance/livescale.sh), not this test's
+    assert run_bench(n_cases=20, repeat=2, json_path=str(out_json), serve=False) == 0
     out = capsys.readouterr().out
     verdicts = re.findall(r"; target at most [0-9.]+ (?:times|ms|MB): (met|NOT met)\n", out)
     assert len(verdicts) == 2 + len(Config.default().strategies)   # encode ratio, each strategy, memory
     figures = json.loads(out_json.read_text())
-    assert figures["cases"] == 20 and figures["rss_mb"] > 50
+    assert figures["cases"] == 20 and figures["rss_mb"] > 50 and "serve" not in figures
     assert set(figures["strategies"]) == set(figures["encode_ms"]) == set(Config.default().strategies)
     for s in figures["strategies"].values():
         assert 0 <= s["query_ms_p50"] <= s["query_ms_p95"]

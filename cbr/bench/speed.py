@@ -90,9 +90,10 @@ def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
 
 def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
               check: bool = False, targets: dict[str, Any] | None = None,
-              json_path: str | None = None, config_path: str | None = None) -> int:
+              json_path: str | None = None, config_path: str | None = None, serve: bool = True) -> int:
     """Print the figures and their targets (default: configs/bench.yaml); with ``check``, 1 when
-    a target is missed; with ``json_path``, also write cbr/bench/growth.py's figures there."""
+    a target is missed; with ``json_path``, also write cbr/bench/growth.py's figures there, and
+    with ``serve`` as well those of the N cases served by ``vcbr serve`` (cbr/bench/served.py)."""
     targets = targets or read_yaml(shipped("bench.yaml"), "bench targets")
     lib = bench_library(n_cases)
     runs = max(3, repeat * 2)
@@ -103,7 +104,8 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
     checks = [Check(f"encoding one demonstration with {targets['encode']['strategy']}, as a multiple "
                     "of the time OpenCV SIFT detectAndCompute takes on its two images",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
-    growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path)
+    growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path,
+                     serve=serve and json_path is not None)
     growth["config"] = config_path or "default"
     times = {name: {"ms": s["query_ms_p50"], "prepare_s": s["index_build_s"],
                     "index_mb": s["index_mb"] + s["disk_mb"]}
