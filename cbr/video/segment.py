@@ -13,8 +13,9 @@ Between two consecutive cuts lies one span: S_i is the last frame of the cut bef
 first frame of the cut after it. Where the demonstrator is still in view at S_i (it waited) but
 gone at S_f, what of it reaches in from the edge in S_i is replaced by S_f's pixels there (a
 library's S_i never shows the demonstrator; its S_f may, so S_f is left as it is). Chosen on the
-development sequences: it took their label accuracy from 79 % to 86 %; replacing S_f's too, or
-using the last scene without the demonstrator, lost more than it gained. A span in which nothing changed inside the view (the
+development sequences: on the 12 where the arm waits in view (34 spans) it took the label
+accuracy from 68 % to 79 %; replacing S_f's too, or filling from the last scene without the
+demonstrator, did worse (docs/video.md). A span in which nothing changed inside the view (the
 demonstrator came and went) is dropped, unless the demonstrator is in view at one of its ends
 (where it may hide what changed). ``PAUSE_SECONDS`` was chosen on the development seeds of
 the simulated sequences only (docs/video.md).
