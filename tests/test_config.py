@@ -20,10 +20,10 @@ from cbr.store import dumps_representation, loads_representation
 REPO = Path(__file__).resolve().parent.parent
 
 
-def test_default_config_loads_the_six_strategies():
+def test_default_config_loads_the_seven_strategies():
     config = Config.default()
     assert list(config.build()) == ["fractal", "sift-matching", "sift-transformation", "change-flow",
-                                    "change-graph", "change-look"]
+                                    "change-graph", "change-look", "motion"]
 
 
 @pytest.mark.parametrize("doc, message", [

@@ -11,4 +11,5 @@ query_ms:               # one target against --cases encoded cases (up to 10,000
   change-flow: 100
   change-graph: 100
   change-look: 100
+  motion: 100
 rss_mb: 2048            # peak resident memory of the process holding every index of --cases cases

@@ -1,6 +1,7 @@
 # The default configuration: the paper's three strategies, change-flow (a representation of
 # the change, not the objects: docs/change-flow.md), change-graph and change-look
-# (docs/change-graph.md), combined by the learned meta-selector
+# (docs/change-graph.md) and motion (the action model's stroke, docs/motion.md), combined by
+# the learned meta-selector
 # (measured best, docs/meta.md). Every key is documented in docs/configuration.md; which split
 # each default was chosen on: docs/results.md, "Transfer".
 strategies:
@@ -13,6 +14,9 @@ strategies:
   # (robot-families f1-f4, robot-sim r1-r3, tabletop p1-p6: docs/results.md, "Analogy across tasks")
   change-graph: {}
   change-look: {}
+  # how the hand moved, from the action model (docs/motion.md): silent without one; added on the
+  # development splits of all three libraries (docs/results.md, "Analogy across tasks")
+  motion: {}
 combine:
   method: selector
   normalise: zscore    # re-chosen on the development splits (docs/results.md); was rank

@@ -7,9 +7,10 @@ strategies:
   change-flow: {colour: match, register: direct}
   change-graph: {}
   change-look: {}
+  motion: {}
 combine:
   method: weighted
   normalise: rank
   weights: {fractal: 1.0, sift-matching: 1.0, sift-transformation: 1.0, change-flow: 1.0,
-            change-graph: 1.0, change-look: 1.0}
+            change-graph: 1.0, change-look: 1.0, motion: 1.0}
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)

@@ -1,6 +1,6 @@
 # The learned meta-selector in pick mode: per target, the strategy most likely to be right
-# decides alone (docs/meta.md). Otherwise as configs/default.yaml: the same six strategies and
-# parameters, z-scored scores, the same model (fitted for those six strategies), the same reuse
+# decides alone (docs/meta.md). Otherwise as configs/default.yaml: the same seven strategies and
+# parameters, z-scored scores, the same model (fitted for those seven strategies), the same reuse
 # step and abstention (tests/test_shipped_configs.py checks that it stays so).
 strategies:
   fractal: {register: dominant}
@@ -9,6 +9,7 @@ strategies:
   change-flow: {colour: match, register: direct}
   change-graph: {}
   change-look: {}
+  motion: {}
 combine:
   method: selector
   normalise: zscore
