@@ -8,7 +8,8 @@ against the truth the simulator knows (docs/video.md).
 2. **Accuracy.** The ensemble's top-1 accuracy on the library's leave-one-out
    (configs/protocols/robot-sim-loo.yaml), targets the reported participants' complete
    demonstrations: ``given`` with the library's photographs, ``auto`` with the keyframes found
-   in the videos (a refused video counts as wrong), each target's own case left out.
+   in the videos, their action models as they are (a refused video counts as wrong), each
+   target's own case left out. The spans of 3. have no action model.
 3. **Segmentation.** Recordings of 2-4 skills on one scene (the arm leaving or waiting in view
    between them) are cut by ``segment``; each span is retrieved from the whole library. A span
    is right when both ends lie within ``TOLERANCE`` frames of a true span's (F1), and labelled
@@ -52,8 +53,9 @@ _ID = re.compile(r"^(push|rotate|stack|place-in-tray)/r(\d+)/(cube|bar|duck)-(\d
 
 class VideoTargets:
     """Each target seen through its video: a Case with the keyframes found in its episode (the
-    given images where the video was refused, counted wrong afterwards). Used as a protocol's
-    camera by the leave-one-out runner (cbr/evaluation/runner.py)."""
+    given images where the video was refused, counted wrong afterwards), everything else (the
+    action model too) the case's, so that only the keyframes differ from ``given``. Used as a
+    protocol's camera by the leave-one-out runner (cbr/evaluation/runner.py)."""
 
     tag = "video"
     suffix = "@video"
@@ -63,10 +65,11 @@ class VideoTargets:
 
     def demonstration(self, case: Case) -> Case:
         images = self.found.get(case.id)
-        initial, final = images if images is not None else (case.initial.image, case.final.image)
-        return Case(ImageSource(initial), ImageSource(final), list(case.objects), dict(case.object_features),
-                    dict(case.parameters), case.trajectory, id=case.id + self.suffix, label=case.label,
-                    group=case.group, metadata=dict(case.metadata))
+        initial, final = (ImageSource(images[0]), ImageSource(images[1])) if images is not None else \
+            (case.initial, case.final)
+        return Case(initial, final, list(case.objects), dict(case.object_features), dict(case.parameters),
+                    case.trajectory, id=case.id + self.suffix, label=case.label, group=case.group,
+                    metadata=dict(case.metadata))
 
 
 def _film_case(job: tuple[str, str]) -> dict[str, Any]:
