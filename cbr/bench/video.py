@@ -2,7 +2,8 @@
 against the truth the simulator knows (docs/video.md).
 
 1. **Keyframes.** Every complete demonstration of the reported participants of a robot-sim
-   library is filmed again as a whole episode (cbr/datasets/episodes.py: the same simulation as
+   library (their first repetition of each skill and object kind, ``REPETITIONS``: filming is
+   most of the cost, 7 s an episode on a free core) is filmed again as a whole episode (cbr/datasets/episodes.py: the same simulation as
    the library's photographs), written as a video and read back by ``find_keyframes``; the
    error is |found - true| frames for S_i and S_f.
 2. **Accuracy.** The ensemble's top-1 accuracy on the library's leave-one-out
@@ -46,7 +47,8 @@ LIBRARY = "cases/robot-sim"
 LIBRARY_SEED = 2026
 SPLITS = {"dev": ((1, 2, 3), 1), "test": ((4, 5, 6), 2)}     # participants, sequence seed
 DEV_SEED, TEST_SEED = SPLITS["dev"][1], SPLITS["test"][1]
-SEQUENCES = 20
+SEQUENCES = 10
+REPETITIONS = (1,)                 # of each participant's skill and kind: filming is the cost
 TOLERANCE = 5                      # frames (0.5 s at the episodes' 10 frames a second)
 _ID = re.compile(r"^(push|rotate|stack|place-in-tray)/r(\d+)/(cube|bar|duck)-(\d+)$")
 
@@ -145,7 +147,7 @@ def measure(memory, split: str = "test", sequences: int = SEQUENCES, workers: in
     base = Protocol.load("robot-sim-loo")
     groups = [f"r{p}" for p in participants]
     protocol = replace(base, name=f"robot-sim-loo-{split}",
-                       targets_where={**base.targets_where, "group": groups})
+                       targets_where={**base.targets_where, "group": groups, "repetition": list(REPETITIONS)})
     targets = [memory.cases[t].id for t in protocol.target_indices(memory.cases)][:max_targets]
     if max_targets is not None:
         ids = targets + [t + VideoTargets.suffix for t in targets]       # the video copies too
