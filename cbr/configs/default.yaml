@@ -36,7 +36,10 @@ selector:
   model: [models/robot-sim-dev-selector.json, models/tabletop-dev-selector.json]   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
 # Answer "abstained" for a target too far from every case: one conformal test over the six
-# strategies against the library's own nearest-case scores, at most alpha of targets like the
-# cases refused (cbr/novelty.py; alpha is a rate set beforehand, not fitted; a library of fewer
-# than 99 cases never abstains at 0.01; docs/serve.md measures it)
-abstain: {alpha: 0.01}
+# picture strategies against the library's own nearest-case scores, at most alpha of targets like
+# the cases refused (cbr/novelty.py; alpha is a rate set beforehand, not fitted; a library of
+# fewer than 99 cases never abstains at 0.01; docs/serve.md measures it). motion does not vote:
+# where a library repeats a stroke (robot-families photographs each run twice) every case's
+# nearest stroke is its twin, and its calibration refused 96 % of families-analogical-dev
+# (docs/motion.md)
+abstain: {alpha: 0.01, strategies: [fractal, sift-matching, sift-transformation, change-flow, change-graph, change-look]}

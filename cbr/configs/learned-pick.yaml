@@ -19,4 +19,4 @@ selector:
   power: 4              # as the default; with pick only the order of P(right) counts
   model: [models/robot-sim-dev-selector.json, models/tabletop-dev-selector.json]   # relative to this file
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
-abstain: {alpha: 0.01}
+abstain: {alpha: 0.01, strategies: [fractal, sift-matching, sift-transformation, change-flow, change-graph, change-look]}

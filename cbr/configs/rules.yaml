@@ -45,4 +45,4 @@ selector:
   # emphasised": otherwise
   default: {weights: {fractal: 1.0, change-flow: 1.0, sift-matching: 0.5, sift-transformation: 0.5, change-graph: 1.0, change-look: 0.5, motion: 1.0}}
 reuse: {method: sift-similarity}   # the action model into the target's frame (docs/configuration.md)
-abstain: {alpha: 0.01}
+abstain: {alpha: 0.01, strategies: [fractal, sift-matching, sift-transformation, change-flow, change-graph, change-look]}
