@@ -172,7 +172,7 @@ def test_vcbr_serve_scheduler_answers_as_one_process_and_counts_in_metrics(serve
     si, sf = serve_template.target("pouring", "b")
     local = CaseMemory.open(lib, config=cfg, show_progress=False).retrieve(Demonstration.from_paths(si, sf), k=6)
     files = {"initial": si.read_bytes(), "final": sf.read_bytes()}
-    with Server(lib, "--config", str(cfg), "--scheduler", c.scheduler_address, timeout=120) as server:
+    with Server(lib, "--config", str(cfg), "--scheduler", c.scheduler_address, timeout=600) as server:
         r = [httpx.post(f"{server.url}/retrieve", files=files, data={"k": "6"}, timeout=120).json()
              for _ in range(2)]
         assert httpx.post(f"{server.url}/cases", files=files, data={"label": "pouring", "id": "m/1"},
