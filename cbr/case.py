@@ -322,7 +322,7 @@ class Demonstration:
 
     def digest(self) -> str:
         """Content hash of the two state images and the action model (when there is one: a
-        strategy may read it, docs/motion.md); representations are cached under it. Without an
+        strategy may read it); representations are cached under it. Without an
         action model it is the images' alone, as before there was a strategy that reads one."""
         text = self.initial.digest() + self.final.digest()
         if self.trajectory is not None:

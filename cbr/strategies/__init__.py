@@ -7,8 +7,8 @@ implements ``cbr.protocols.Strategy`` (``encode``, ``layout``, ``prepare``, ``si
 ``diagnose``, ``explain``); each is registered in pyproject.toml under the entry-point group
 ``visual_cbr.strategies``, where the built-in ones are listed: ``fractal`` (fractal/),
 ``sift-matching`` (sift_matching.py), ``sift-transformation`` (sift_transformation.py),
-``change-flow`` (change_flow.py), ``change-graph`` (change_graph/) and ``change-look``
-(change_look.py); tests/test_docs.py keeps this list whole. The reuse
+``change-flow`` (change_flow.py), ``change-graph`` (change_graph/), ``change-look``
+(change_look.py) and ``motion`` (motion.py: the action model, not the images); tests/test_docs.py keeps this list whole. The reuse
 step (reuse.py) is registered the same way under ``visual_cbr.reusers``.
 
 The plugins never import each other (an import-linter contract, pyproject.toml); what they share
