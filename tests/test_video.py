@@ -291,3 +291,28 @@ def test_a_filmed_robot_sim_episode_is_the_library_demonstration_and_its_keyfram
     k = find_keyframes(ep.write(tmp_path / "ep.avi"))
     assert (k.initial, k.final) == (ep.initial, ep.final)
     assert json.loads((tmp_path / "ep.json").read_text())["spans"][0]["label"] == "push"
+
+
+def test_a_bad_limit_in_the_environment_is_one_clear_error(monkeypatch):
+    from cbr.video import reader
+
+    monkeypatch.setenv("VCBR_MAX_VIDEO_FRAMES", "abc")
+    assert reader._env_limit("VCBR_MAX_VIDEO_FRAMES", 3000, int) == (
+        3000, "$VCBR_MAX_VIDEO_FRAMES must be a positive integer, not 'abc'")
+    for bad in ("-5", "0", "nan", "inf"):
+        monkeypatch.setenv("VCBR_MAX_VIDEO_SECONDS", bad)
+        assert reader._env_limit("VCBR_MAX_VIDEO_SECONDS", 600.0, float)[1]
+    monkeypatch.setenv("VCBR_MAX_VIDEO_SECONDS", "90")
+    assert reader._env_limit("VCBR_MAX_VIDEO_SECONDS", 600.0, float) == (90.0, "")
+
+
+def test_an_empty_path_and_a_symlink_loop_are_refused_in_one_line(tmp_path):
+    from cbr.errors import InputError
+    from cbr.video.reader import read_recording
+
+    loop = tmp_path / "loop"
+    loop.symlink_to(loop)
+    for path, said in (("", "empty path"), (loop, "symbolic links")):
+        with pytest.raises(InputError, match=said) as err:
+            read_recording(path)
+        assert "\n" not in str(err.value)

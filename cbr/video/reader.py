@@ -16,16 +16,36 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator, Sequence
 
-import cv2
-import numpy as np
+# FFmpeg's own log lines (a corrupt or truncated file) would come before the one-line refusal
+# on stderr and in a server's log: quiet unless the user set a level (read at its first use)
+os.environ.setdefault("OPENCV_FFMPEG_LOGLEVEL", "-8")
 
-from cbr.errors import InputError
-from cbr.files import file_kind, read_file
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from cbr.errors import ConfigError, InputError  # noqa: E402
+from cbr.files import file_kind, read_file  # noqa: E402
+
+
+def _env_limit(name: str, default: float, cast: type) -> tuple[float, str]:
+    """A positive limit from ``$name`` (the default when unset), and the error to raise at use
+    when it is set to something else (not at import: every command would fail)."""
+    raw = os.environ.get(name, "").strip()
+    if not raw:
+        return default, ""
+    try:
+        value = cast(raw)
+    except ValueError:
+        value = -1
+    if not value > 0 or value != value or value == float("inf"):
+        return default, f"${name} must be a positive {'integer' if cast is int else 'number'}, not {raw!r}"
+    return value, ""
+
 
 MAX_VIDEO_BYTES = 512 << 20
-MAX_FRAMES = int(os.environ.get("VCBR_MAX_VIDEO_FRAMES", "") or 3000)
-MAX_SECONDS = float(os.environ.get("VCBR_MAX_VIDEO_SECONDS", "") or 600.0)
-MAX_FRAME_PIXELS = int(os.environ.get("VCBR_MAX_IMAGE_PIXELS", "") or 40_000_000)
+MAX_FRAMES, _FRAMES_ERROR = _env_limit("VCBR_MAX_VIDEO_FRAMES", 3000, int)
+MAX_SECONDS, _SECONDS_ERROR = _env_limit("VCBR_MAX_VIDEO_SECONDS", 600.0, float)
+MAX_FRAME_PIXELS, _PIXELS_ERROR = _env_limit("VCBR_MAX_IMAGE_PIXELS", 40_000_000, int)
 MAX_FRAME_BYTES = 64 << 20
 ANALYSIS_WIDTH = 160
 FOLDER_FPS = 10.0
@@ -81,13 +101,21 @@ def read_recording(path: str | Path, fps: float | None = None, bounds: Bounds | 
     """The recording at ``path`` (a video file, or a folder of frames in name order played at
     ``fps``, default 10), refused with one line when it is missing, unreadable or larger than
     ``bounds`` (default: the module's limits)."""
+    for error in (_FRAMES_ERROR, _SECONDS_ERROR, _PIXELS_ERROR):
+        if error:
+            raise ConfigError(error)
+    if not str(path).strip():
+        raise InputError("video not found: an empty path")
     path = Path(path)
     bounds = (bounds or Bounds()).resolved()
     if not os.path.lexists(path):
         raise InputError(f"video not found: {path}")
     if fps is not None and not 0.1 <= float(fps) <= 1000:
         raise InputError(f"video {path}: fps must be 0.1..1000, not {fps}")
-    st = os.stat(path)
+    try:
+        st = os.stat(path)
+    except OSError as exc:          # a symlink loop, a dangling link, no permission
+        raise InputError(f"video {path}: {exc.strerror or exc}") from None
     if stat.S_ISDIR(st.st_mode):
         rate = float(fps or FOLDER_FPS)
     elif not stat.S_ISREG(st.st_mode):
