@@ -191,3 +191,14 @@ def test_vcbr_serve_scheduler_answers_as_one_process_and_counts_in_metrics(serve
     assert float(lines['vcbr_request_seconds_bucket{le="+Inf",method="POST",route="/retrieve"}']) == 2
     assert float(lines["vcbr_cases"]) == 7 and float(lines["vcbr_peak_resident_bytes"]) > 0
     assert float(lines['vcbr_index_segments{strategy="fractal"}']) == 3       # 2 shards + the retain
+
+
+def test_metrics_keep_method_labels_bounded():
+    from cbr.service.metrics import METHODS, Metrics
+
+    m = Metrics(state=None)          # the memory collector reads the state only when rendered
+    for i in range(50):
+        m.observe(f"MX{i}", "unmatched", 405, 0.001)
+    m.observe("GET", "/health", 200, 0.001)
+    methods = {s.labels["method"] for f in m.requests.collect() for s in f.samples}
+    assert methods == {"other", "GET"} and methods - {"other"} <= METHODS

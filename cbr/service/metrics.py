@@ -25,6 +25,7 @@ from prometheus_client.process_collector import ProcessCollector
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 #: latency buckets (seconds): a retrieval takes tens of ms to seconds, a retain about one
+METHODS = frozenset({"GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS"})
 BUCKETS = (0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0)
 __all__ = ["CONTENT_TYPE_LATEST", "Metrics", "Timing"]
 
@@ -77,6 +78,9 @@ class Metrics:
         ProcessCollector(registry=self.registry)
 
     def observe(self, method: str, route: str, status: int, seconds: float) -> None:
+        # any client may send any method name: a label from outside HTTP's few is "other", so
+        # the series stay bounded (as routes are by template)
+        method = method if method in METHODS else "other"
         self.requests.labels(method, route, str(status)).inc()
         self.seconds.labels(method, route).observe(seconds)
 
