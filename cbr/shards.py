@@ -24,6 +24,8 @@ process): a sharded memory prepares its shards at start. docs/scaling.md sizes i
 from __future__ import annotations
 
 import itertools
+import re
+import threading
 from typing import Any, Sequence
 
 import numpy as np
@@ -126,13 +128,37 @@ def connect(address: str, timeout: float = 30.0) -> Any:
         from distributed import Client
     except ImportError:
         raise InputError("sharded retrieval needs the cluster extra: pip install 'visual-cbr[cluster]'") from None
-    try:
-        client = Client(address, timeout=timeout)
-        client.wait_for_workers(1, timeout=timeout)
-    except (OSError, TimeoutError, ValueError) as exc:
-        raise InputError(f"--scheduler {address}: no scheduler with a worker answered in "
-                         f"{timeout:g} s ({type(exc).__name__}: {exc})") from None
-    return client
+    check_address(address)
+    outcome: dict[str, Any] = {}
+
+    def _connect() -> None:       # on a thread: a peer that is not a scheduler may never answer
+        try:
+            client = Client(address, timeout=timeout)
+            client.wait_for_workers(1, timeout=timeout)
+            outcome["client"] = client
+        except (OSError, TimeoutError, ValueError, MemoryError, Exception) as exc:  # noqa: B014
+            outcome["error"] = exc     # MemoryError: a peer's bytes read as a frame length
+
+    worker = threading.Thread(target=_connect, daemon=True)
+    worker.start()
+    worker.join(2 * timeout + 5)
+    if "client" in outcome:
+        return outcome["client"]
+    exc = outcome.get("error")
+    reason = f" ({type(exc).__name__}: {str(exc).splitlines()[0][:200] if str(exc) else ''})" if exc else \
+        " (the peer accepted the connection but never answered as a Dask scheduler)"
+    raise InputError(f"--scheduler {address}: no scheduler with a worker answered in {timeout:g} s{reason}")
+
+
+ADDRESS = re.compile(r"^(tcp|tls|ucx|inproc)://[^\s/]+:(\d{1,5})$")
+
+
+def check_address(address: str) -> None:
+    """A scheduler address's form (``tcp://host:port``, port 1-65535), before anything is loaded."""
+    m = ADDRESS.match(address or "")
+    if not m or not 1 <= int(m.group(2)) <= 65535:
+        raise InputError(f"--scheduler {address!r}: not a scheduler address; give tcp://HOST:PORT "
+                         "(port 1-65535)")
 
 
 def shard(memory: Any, client: Any) -> list[str]:

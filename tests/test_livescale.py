@@ -202,3 +202,13 @@ def test_metrics_keep_method_labels_bounded():
     m.observe("GET", "/health", 200, 0.001)
     methods = {s.labels["method"] for f in m.requests.collect() for s in f.samples}
     assert methods == {"other", "GET"} and methods - {"other"} <= METHODS
+
+
+@pytest.mark.parametrize("address", ["garbage", "tcp://host:0", "tcp://host:70000", "tcp://host", "", "http://h:1/x"])
+def test_a_scheduler_address_of_the_wrong_form_is_refused_at_once(address):
+    from cbr.errors import InputError
+    from cbr.shards import check_address
+
+    with pytest.raises(InputError, match="not a scheduler address"):
+        check_address(address)
+    check_address("tcp://127.0.0.1:8786")

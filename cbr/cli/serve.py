@@ -89,6 +89,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
         raise InputError("--header-timeout, --body-timeout, --idle-timeout and --max-connections must be "
                          "positive (timeouts at most an hour, a day for the body)")
     check_allowed(args.host, args.allow_host, args.allow_origin)
+    if args.scheduler is not None:
+        from cbr.shards import check_address
+
+        check_address(args.scheduler)         # at once, not after the library has been opened
     token, where = token_from(args.token, args.token_file, os.environ.get("VCBR_TOKEN"))
     check_token(token, where)
     limits = Limits(max_body=int(args.max_upload_mb * 1024 * 1024), max_pixels=args.max_pixels,
