@@ -204,10 +204,10 @@ class Retriever:
         retrieval.margin = label_margin(ranked.score, [cases[p].label for p in ranked.positions.tolist()])
         if confidence and strategy is None and (model := self.confidence_model()) is not None:
             retrieval.confidence = model(retrieval.margin)
-        # a strategy scoring every case alike (one silent for this target, e.g. without an action
-        # model) says nothing about how far the target is from them: it does not vote
-        return self.judge(retrieval, {n: float(np.max(s)) for n, s in sub.items() if len(s) and np.ptp(s) > 0},
-                          names)
+        # every voting strategy votes, alike scores too: a blank target scores 0 against every
+        # case, and that is what makes it novel; a strategy silent for some targets (one that reads
+        # the action model, for an image pair) is left out of abstain.strategies instead
+        return self.judge(retrieval, {n: float(np.max(s)) for n, s in sub.items() if len(s)}, names)
 
     def confidence_model(self) -> Confidence | None:
         """The label-margin calibration of the fused ranking, fitted on (at most

@@ -1182,7 +1182,7 @@ def cli_cases() -> list[Hostile]:
         "retrieve -k 0": k + "0", "retrieve -k -1": k + "-1", "retrieve -k abc": r"argument -k: invalid int value: 'abc'",
         "retrieve a missing library": r"library folder not found: \S*none$",
         "retrieve a file as library": r"library folder not found: \S+si\.png$",
-        "retrieve without --final": r"the following arguments are required: --final",
+        "retrieve without --final": r"give --initial and --final",
         "retrieve --config a folder": r"config file not found: ",
         "retain a duplicate id": r"case dark/000: field 'id' is a duplicate",
         "retain an empty label": r"a case needs a non-empty string label",
