@@ -35,7 +35,6 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Sequence
 
-import networkx as nx
 
 from cbr.errors import ConfigError
 from cbr.registry import build, choice, ranged
@@ -175,6 +174,8 @@ class Pipeline:
             stages[name] = build(KINDS[kind], params, here)
         for name, stage in stages.items():
             _check_stage(f"{where} stage {name!r}", stage, stages, strategies)
+        import networkx as nx      # here: importing it costs every command 0.2 s
+
         graph = nx.DiGraph()
         graph.add_node(LIBRARY)
         for name, stage in stages.items():

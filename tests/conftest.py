@@ -107,15 +107,16 @@ def serve_template(tmp_path_factory):
 REPO = Path(__file__).resolve().parent.parent
 
 
-def bundled_subset(out: Path, groups: tuple[str, ...]) -> Path:
-    """cases/tabletop restricted to the participants ``groups``, in ``out``: its manifest
-    filtered and those cases' files copied (a library reads nothing outside its folder; nothing
-    is written into the source tree)."""
+def bundled_subset(out: Path, groups: tuple[str, ...], orientations: tuple[int, ...] | None = None) -> Path:
+    """cases/tabletop restricted to the participants ``groups`` (and the camera ``orientations``,
+    all by default), in ``out``: its manifest filtered and those cases' files copied (a library
+    reads nothing outside its folder; nothing is written into the source tree)."""
     import shutil
 
     bundled = REPO / "cases" / "tabletop"
     doc = yaml.safe_load((bundled / "cases.yaml").read_text())
-    doc["cases"] = [e for e in doc["cases"] if e.get("group") in groups]
+    doc["cases"] = [e for e in doc["cases"] if e.get("group") in groups
+                    and (orientations is None or e.get("orientation") in orientations)]
     for entry in doc["cases"]:
         for key in ("initial", "final", "trajectory"):
             if entry.get(key):

@@ -1,8 +1,8 @@
 """The README's examples run as written: every command of its command-line block and its
 Python block, in a scratch folder whose cases/tabletop is a small part of the bundled library
-(its first participant's 36 cases: the commands and their outputs are what is tested here, not
-the numbers, which `make demo` and docs/results.md give on all 324), so that the examples'
-retains and revisions never touch the checkout."""
+(its first participant's 12 cases in the first camera orientation: the commands and their
+outputs are what is tested here, not the numbers, which `make demo` and docs/results.md give on
+all 324), so that the examples' retains and revisions never touch the checkout."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ def test_the_quick_start_is_two_commands():
 @pytest.mark.slow
 def test_the_readme_examples_run_as_written(tmp_path):
     before = _checkout_state()
-    bundled_subset(tmp_path / "cases" / "tabletop", ("p1",))
+    bundled_subset(tmp_path / "cases" / "tabletop", ("p1",), orientations=(1,))
     env = {**os.environ, "PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin",
            "VCBR_BENCH_DIR": str(tmp_path / "bench")}
     # after the quick start: the generate line and the command line (not the service's block:

@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 import numpy as np
-from scipy.stats import binomtest
 
 from cbr.evaluation.protocol import Protocol
 from cbr.ranking import order
@@ -25,6 +24,8 @@ def wilson(correct: int, n: int, confidence: float = 0.95) -> tuple[float, float
     for no trials."""
     if n == 0:
         return None
+    from scipy.stats import binomtest     # here, not at the top: scipy.stats costs every command 1 s
+
     ci = binomtest(int(correct), int(n)).proportion_ci(confidence_level=confidence, method="wilson")
     return float(ci.low), float(ci.high)
 
