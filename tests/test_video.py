@@ -84,10 +84,10 @@ def write_video(frames, path: Path, fps=10) -> Path:
     return path
 
 
-def write_folder(frames, path: Path) -> Path:
+def write_folder(frames, path: Path, name: str = "{:04d}.png") -> Path:
     path.mkdir(parents=True)
     for i, f in enumerate(frames):
-        cv2.imwrite(str(path / f"{i:04d}.png"), f)
+        cv2.imwrite(str(path / name.format(i)), f)
     return path
 
 
@@ -111,6 +111,14 @@ def test_keyframes_are_the_last_still_frame_before_and_the_first_after(tmp_path,
     assert demo.initial.image.shape == (S, S, 3)
     err = [np.abs(demo.final.image.astype(int) - frames[t]).mean() for t in (sf, si)]
     assert err[0] < 4 and err[0] < err[1]
+
+
+@pytest.mark.parametrize("name", ["frame{}.png", "shot_{}_cam0.jpg"])
+def test_frames_named_without_padding_are_read_in_their_numbers_order(tmp_path, name):
+    """frame2 before frame10 (as text, frame10 sorts first and the recording would be shuffled)."""
+    frames, [(si, sf)] = episode()
+    k = find_keyframes(write_folder(frames, tmp_path / "f", name))
+    assert (k.initial, k.final) == (si, sf)
 
 
 def test_the_keyframes_do_not_depend_on_the_noise_level(tmp_path):

@@ -11,6 +11,7 @@ long recording never sits in memory at full size.
 from __future__ import annotations
 
 import os
+import re
 import stat
 from dataclasses import dataclass
 from pathlib import Path
@@ -192,8 +193,16 @@ def _file_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
         cap.release()
 
 
+def frame_order(name: str) -> tuple:
+    """A frame file's place in its folder: its name with each run of digits read as a number, so
+    that frame2.png comes before frame10.png whether or not the numbers are padded."""
+    return tuple((0, int(part), part) if part.isdigit() else (1, 0, part)
+                 for part in re.split(r"(\d+)", name) if part)
+
+
 def _folder_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
-    names = sorted(p for p in path.iterdir() if p.suffix.lower() in FRAME_SUFFIXES)
+    names = sorted((p for p in path.iterdir() if p.suffix.lower() in FRAME_SUFFIXES),
+                   key=lambda p: frame_order(p.name))
     if len(names) > b.frames:
         raise InputError(f"video {path}: more than {b.frames} frames (VCBR_MAX_VIDEO_FRAMES)")
     for name in names:
