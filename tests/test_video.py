@@ -271,6 +271,7 @@ def test_the_service_retrieves_from_a_video_field_and_bounds_it(tmp_path, toy_li
         still = write_video([frames[0]] * 20, tmp_path / "still.avi").read_bytes()
         for files, status, words in (({"video": ("s.avi", still)}, 422, "nothing changed"),
                                      ({"video": ("x.avi", b"not a video")}, 422, "video"),
+                                     ({"video": ("e.avi", b"")}, 400, "empty"),
                                      ({"video": ("v.avi", video), "initial": ("i.png", b"x")}, 422, "not both"),
                                      ({}, 422, "initial")):
             r = post(files)
@@ -278,6 +279,8 @@ def test_the_service_retrieves_from_a_video_field_and_bounds_it(tmp_path, toy_li
         monkeypatch.setattr(uploads, "VIDEO_MAX_FRAMES", 10)
         r = post({"video": ("v.avi", video)})
         assert r.status_code == 413 and "more than 10 frames" in r.text, r.text
+        limits = httpx.get(f"{server.url}/info", headers={"Authorization": "Bearer t"}).json()["limits"]
+        assert limits["max_video_frames"] == 10 and limits["max_video_seconds"] == uploads.VIDEO_MAX_SECONDS
     finally:
         server.stop()
 

@@ -63,6 +63,8 @@ class LimitsInfo(BaseModel):
     max_k: int
     max_batch: int
     work_bytes: int = Field(description="Decoded images that the requests in flight may hold together")
+    max_video_frames: int = Field(description="Frames a recording in the `video` field may have")
+    max_video_seconds: float = Field(description="Seconds a recording in the `video` field may last")
 
 
 class KeptInfo(BaseModel):

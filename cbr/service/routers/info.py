@@ -14,6 +14,7 @@ from cbr.segments import INDEX_DIR
 from cbr.service.models import (AbstainInfo, CacheInfo, ConfigInfo, HealthOut, IndexInfo, InfoOut,
                                 KeptInfo, LimitsInfo, StrategyInfo)
 from cbr.service.routers.common import service
+from cbr.service import uploads
 
 router = APIRouter(tags=["info"])
 public = APIRouter(tags=["info"])
@@ -67,7 +68,9 @@ def info(request: Request) -> InfoOut:
                             index_dir=str(folder) if folder is not None else None,
                             index_files=len(files), index_bytes=sum(f.stat().st_size for f in files)),
             limits=LimitsInfo(max_body_bytes=limits.max_body, max_pixels=limits.max_pixels,
-                              max_k=limits.max_k, max_batch=limits.max_batch, work_bytes=limits.work),
+                              max_k=limits.max_k, max_batch=limits.max_batch, work_bytes=limits.work,
+                              max_video_frames=uploads.VIDEO_MAX_FRAMES,
+                              max_video_seconds=uploads.VIDEO_MAX_SECONDS),
             kept=KeptInfo(**state.retrievals.stats()), skipped=skipped(memory),
             auth=state.token is not None, uptime_s=time.time() - state.started,
             refreshes=state.refreshes)
