@@ -116,11 +116,12 @@ def test_generator_is_deterministic_and_validates(tmp_path):
         generate_library(tmp_path / "d", skills=["juggling"])
 
 
-def test_evaluate_cli_json_and_report(tmp_path):
+def test_evaluate_cli_json(tmp_path):
+    """The JSON of a custom protocol (tests/test_report.py runs the CLI's --report)."""
     lib = generate_library(tmp_path / "lib", participants=2, orientations=2,
                            skills=["box-closing", "pouring"], show_progress=False)
     out = subprocess.run([sys.executable, "-m", "cbr.cli", "evaluate", str(lib), "--label-field", "label",
-                          "--differ", "group", "--json", str(tmp_path / "r.json"), "--report", str(tmp_path / "rep")],
+                          "--differ", "group", "--json", str(tmp_path / "r.json")],
                          capture_output=True, text=True, cwd=REPO)
     assert out.returncode == 0, out.stderr
     assert "custom" in out.stdout and "ensemble" in out.stdout
@@ -143,11 +144,6 @@ def test_evaluate_cli_json_and_report(tmp_path):
     for x in doc["retrievals"]:
         assert ids[x["target"]].group != ids[x["retrieved"]].group
         assert x["correct"] == (ids[x["target"]].label == ids[x["retrieved"]].label)
-    index = (tmp_path / "rep" / "index.html").read_text()
-    import re
-    for src in re.findall(r'(?:src|href)="([^"]+)"', index):
-        assert (tmp_path / "rep" / src).is_file(), src
-    assert (tmp_path / "rep" / "accuracy.png").stat().st_size > 1000
 
 
 def test_generate_cli_writes_a_contact_sheet(tmp_path):

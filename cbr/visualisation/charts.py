@@ -6,7 +6,6 @@ strategy's part of the overall score).
 
 from __future__ import annotations
 
-import io
 from typing import Sequence
 
 import cv2
@@ -15,11 +14,24 @@ import numpy as np
 from cbr.visualisation._optional import confusion_display, matplotlib_figure
 
 
-def to_bgr(fig, dpi: int = 110) -> np.ndarray:
-    """The figure as a BGR image, cropped to what was drawn (nothing cut off)."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight", pad_inches=0.15, facecolor="white")
-    return cv2.imdecode(np.frombuffer(buf.getvalue(), np.uint8), cv2.IMREAD_COLOR)
+def to_bgr(fig, dpi: int = 110, pad: float = 0.15) -> np.ndarray:
+    """The figure as a BGR image, cropped to what was drawn plus ``pad`` inches of white.
+
+    Drawn once on its Agg canvas and read from its pixel buffer: a PNG written with
+    ``bbox_inches="tight"`` draws the figure twice and encodes and decodes it, three times the
+    work for the same picture. The charts here lay themselves out (``layout="constrained"``),
+    so nothing they draw falls outside the figure to be cut off."""
+    fig.set_dpi(dpi)
+    fig.set_facecolor("white")
+    fig.canvas.draw()
+    rgba = np.asarray(fig.canvas.buffer_rgba())
+    ink = np.nonzero((rgba[..., :3] < 250).any(axis=2))
+    if len(ink[0]):
+        p = int(round(pad * dpi))
+        top, bottom = max(int(ink[0].min()) - p, 0), min(int(ink[0].max()) + p + 1, rgba.shape[0])
+        left, right = max(int(ink[1].min()) - p, 0), min(int(ink[1].max()) + p + 1, rgba.shape[1])
+        rgba = rgba[top:bottom, left:right]
+    return cv2.cvtColor(np.ascontiguousarray(rgba), cv2.COLOR_RGBA2BGR)
 
 
 def accuracy_chart(title: str, protocols: Sequence[str], names: Sequence[str], accuracy: np.ndarray,
