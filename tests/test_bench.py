@@ -7,12 +7,21 @@ import json
 import re
 from pathlib import Path
 
+from cbr.bench import speed
 from cbr.bench.speed import run_bench
 from cbr.config import Config, read_yaml, shipped
 
 
 def test_bench_states_every_target_and_whether_it_was_met(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("VCBR_BENCH_DIR", str(tmp_path))
+    measured, real = [], speed.measure_speed
+
+    def once(*args, **kwargs):      # measured once: the later runs judge the same figures
+        if not measured:
+            measured.append(real(*args, **kwargs))
+        return measured[0]
+
+    monkeypatch.setattr(speed, "measure_speed", once)
     out_json = tmp_path / "figures.json"
     # serve=False: the served figures (a vcbr serve process, about 60 requests) are the
     # acceptance check's (shared/acceptance/livescale.sh), not this test's

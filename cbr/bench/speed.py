@@ -85,7 +85,7 @@ def encode_ratio(strategy_name: str, repeat: int, lib: Path) -> dict[str, Any]:
         ts.append(time.perf_counter() - t)
     f, s = statistics.median(tf), statistics.median(ts)
     return {"strategy_ms": 1000 * f, "sift_ms": 1000 * s, "ratio": f / s, "case": case.id,
-            "size": size}
+            "size": size, "runs": repeat}
 
 
 def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
@@ -95,18 +95,36 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
     a target is missed; with ``json_path``, also write cbr/bench/growth.py's figures there, and
     with ``serve`` as well those of the N cases served by ``vcbr serve`` (cbr/bench/served.py)."""
     targets = targets or read_yaml(shipped("bench.yaml"), "bench targets")
-    lib = bench_library(n_cases)
-    runs = max(3, repeat * 2)
-    if not encode_missing_in_child(n_cases, config_path):
+    figures = measure_speed(n_cases, repeat, targets["encode"]["strategy"], config_path,
+                            serve=serve and json_path is not None)
+    if figures is None:
         print("bench: encoding the library failed", file=sys.stderr)
         return 1
-    enc = encode_ratio(targets["encode"]["strategy"], runs, lib)
+    if json_path:
+        Path(json_path).write_text(json.dumps(figures["growth"], indent=2) + "\n")
+    return judge(figures, targets, markdown, check)
+
+
+def measure_speed(n_cases: int, repeat: int, encode_strategy: str, config_path: str | None = None,
+                  serve: bool = False) -> dict[str, Any] | None:
+    """The figures ``run_bench`` judges: the encoding ratio of ``encode_strategy`` and
+    cbr/bench/growth.py's figures of ``n_cases`` cases; None when the library cannot be encoded."""
+    lib = bench_library(n_cases)
+    if not encode_missing_in_child(n_cases, config_path):
+        return None
+    enc = encode_ratio(encode_strategy, max(3, repeat * 2), lib)
+    growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path, serve=serve)
+    growth["config"] = config_path or "default"
+    return {"cases": n_cases, "encode": enc, "growth": growth}
+
+
+def judge(figures: dict[str, Any], targets: dict[str, Any], markdown: bool = False,
+          check: bool = False) -> int:
+    """Print ``measure_speed``'s figures against ``targets``; with ``check``, 1 when one is missed."""
+    n_cases, enc, growth = figures["cases"], figures["encode"], figures["growth"]
     checks = [Check(f"encoding one demonstration with {targets['encode']['strategy']}, as a multiple "
                     "of the time OpenCV SIFT detectAndCompute takes on its two images",
                     enc["ratio"], float(targets["encode"]["max_ratio"]), "x")]
-    growth = measure(n_cases, targets=max(20, 4 * repeat), config_path=config_path,
-                     serve=serve and json_path is not None)
-    growth["config"] = config_path or "default"
     times = {name: {"ms": s["query_ms_p50"], "prepare_s": s["index_build_s"],
                     "index_mb": s["index_mb"] + s["disk_mb"]}
              for name, s in growth["strategies"].items()}
@@ -116,11 +134,9 @@ def run_bench(n_cases: int = 1000, repeat: int = 5, markdown: bool = False,
                                 float(targets["query_ms"][name]), "ms"))
     checks.append(Check(f"peak memory of the process holding every index of {n_cases} cases",
                         growth["rss_mb"], float(targets["rss_mb"]), "MB"))
-    if json_path:
-        Path(json_path).write_text(json.dumps(growth, indent=2) + "\n")
     w, h = enc["size"]
     item, indent = ("- ", "- ") if markdown else ("", "  ")   # Markdown: a list, then the table
-    print(f"{item}encoding one demonstration ({enc['case']}, {w} x {h}), median of {runs} alternating "
+    print(f"{item}encoding one demonstration ({enc['case']}, {w} x {h}), median of {enc['runs']} alternating "
           f"runs: {targets['encode']['strategy']} {enc['strategy_ms']:.1f} ms, OpenCV SIFT on its two "
           f"images {enc['sift_ms']:.1f} ms")
     for name, t in times.items():
