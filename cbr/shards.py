@@ -24,17 +24,19 @@ process): a sharded memory prepares its shards at start. docs/scaling.md sizes i
 from __future__ import annotations
 
 import itertools
+import logging
 import re
 import threading
 from typing import Any, Sequence
 
 import numpy as np
 
-from cbr.errors import InputError
+from cbr.errors import InputError, StoreError
 from cbr.protocols import Representation, SegmentPrepared
 from cbr.segments import Fetch, Segment, StrategyIndex
 
 CHUNK = 64      # representations sent to a worker at a time
+log = logging.getLogger(__name__)
 
 
 def _prepare_on_worker(strategy: Any, chunks: Sequence[Sequence[Representation]], base: Any) -> Any:
@@ -105,6 +107,18 @@ class ShardedIndex(StrategyIndex):
 
     def scores(self, rep: Representation, digests: Sequence[str], fetch: Fetch) -> np.ndarray:
         segments = self.update(digests, fetch)
+        if self._lost(segments):
+            segments = self._recover(digests, fetch)
+        try:
+            return self._gather(rep, segments)
+        except InputError:
+            raise
+        except Exception:      # a worker died while it scored: its shards went with it
+            if not self._lost(segments):
+                raise
+            return self._gather(rep, self._recover(digests, fetch))
+
+    def _gather(self, rep: Representation, segments: Sequence[Segment]) -> np.ndarray:
         # each segment scored where it is kept (never moved): the target goes to those workers
         futures = [self.client.submit(_score_on_worker, self.strategy, rep, seg.prepared, pure=False,
                                       workers=[self._worker_of(seg)], allow_other_workers=False)
@@ -119,6 +133,30 @@ class ShardedIndex(StrategyIndex):
         if not np.isfinite(out).all():
             raise InputError(f"strategy {self.strategy.name}: NaN or infinite scores from a shard")
         return out
+
+    def _live(self) -> list[str]:
+        return sorted(self.client.scheduler_info()["workers"])
+
+    def _lost(self, segments: Sequence[Segment]) -> bool:
+        """Whether a segment's worker has left the cluster (or its object is gone): a score sent
+        there would wait for that worker for ever."""
+        live = set(self._live())
+        return any(self._worker_of(seg) not in live or seg.prepared.status != "finished"
+                   for seg in segments)
+
+    def _recover(self, digests: Sequence[str], fetch: Fetch) -> list[Segment]:
+        """The shards prepared again on the workers left (a worker restarted by its nanny is a
+        new one), from the representations this process reads from the cache: nothing is lost
+        while one worker answers; with none, one line (503 in the service)."""
+        live = self._live()
+        if not live:
+            raise StoreError(f"strategy {self.strategy.name}: the Dask cluster has no worker left "
+                             "to hold its shards")
+        log.warning(f"strategy {self.strategy.name}: a worker holding its shards left the cluster; "
+                    f"they are prepared again on the {len(live)} workers left")
+        self.workers, self._next, self._home = live, itertools.cycle(live), {}
+        self._rebuild(list(digests), fetch)
+        return self.segments
 
 
 def connect(address: str, timeout: float = 30.0) -> Any:

@@ -164,6 +164,49 @@ def test_sharded_retrieval_ranks_as_one_process_through_retains_and_removals(ser
         assert _ranking(many, t) == _ranking(one, t)
 
 
+def _until(check, seconds=60.0):
+    import time
+
+    end = time.monotonic() + seconds
+    while not check():
+        assert time.monotonic() < end, "the cluster did not change in time"
+        time.sleep(0.2)
+
+
+def test_a_worker_that_dies_has_its_shards_prepared_again_on_the_workers_left(serve_template):
+    """Its own cluster (the module's stays whole): a worker killed, the next retrieval ranks as one
+    process (its shards prepared again on the workers left); no worker left, one line."""
+    import os
+
+    distributed = pytest.importorskip("distributed")
+    from cbr.errors import StoreError
+    from cbr.shards import shard
+
+    lib = serve_template.copy()
+    config = Config.from_dict(SHARDED)
+    one = CaseMemory.open(lib, config=config, show_progress=False)
+    many = CaseMemory.open(lib, config=config, show_progress=False)
+    target = Demonstration.from_paths(*serve_template.target("pouring", "a"))
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None, silence_logs=50) as c, \
+            distributed.Client(c) as client:
+        shard(many, client)
+        assert _ranking(many, target) == _ranking(one, target)
+        victim = sorted(client.scheduler_info()["workers"])[0]
+        try:
+            client.run(os._exit, 1, workers=[victim])
+        except Exception:      # the worker's connection closes under the call  # noqa: S110
+            pass
+        _until(lambda: victim not in client.scheduler_info()["workers"])
+        assert _ranking(many, target) == _ranking(one, target)
+        index = many.retriever.indexes["fractal"]
+        assert victim not in {index._worker_of(seg) for seg in index.segments}
+        c.scale(0)
+        _until(lambda: not client.scheduler_info()["workers"])
+        with pytest.raises(StoreError, match="no worker left"):
+            many.retrieve(target)
+
+
 def test_vcbr_serve_scheduler_answers_as_one_process_and_counts_in_metrics(serve_template, cluster,
                                                                           tmp_path):
     c, _ = cluster
