@@ -15,7 +15,10 @@ demonstrations of one skill with different objects can look alike. Per demonstra
 2. The *changed region* M: pixels whose blurred colour differs by more than ``diff_threshold``
    (with ``tolerance`` t px: by more than that outside the other image's range within t px, so a
    residual misregistration or blur difference of an edge is no change), opened, small regions (< ``min_region`` px) dropped; with ``border: drop`` the regions that
-   touch the image border too (an arm or hand reaching in from an edge is not the skill).
+   touch the image border too (an arm or hand reaching in from an edge is not the skill); with
+   ``border: body`` only the demonstrator's body in S_f (``body_mask`` of
+   cbr/strategies/change.py: changed pixels reaching in from the border that look like the body
+   where it enters, as change-graph drops it), so a change the arm touches or covers is kept.
 3. Inside M, *departure* (the pixel became more like the table: something left) and *arrival*
    (it became less like the table: something came), measured against the table colour, the
    median colour outside M; and dense optical flow (OpenCV's DIS) of S_i -> S_f.
@@ -45,7 +48,7 @@ import numpy as np
 from cbr.case import Case, Demonstration, to_grey
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from cbr.strategies.change import changed_pixels, changed_region, registered_states
+from cbr.strategies.change import body_mask, changed_pixels, changed_region, registered_states
 from cbr.strategies.figures import as_bgr, banner, draw_arrows, side_by_side, stacked
 
 #: the descriptor, in order; the group decides which weight applies
@@ -77,7 +80,7 @@ class ChangeFlowStrategy(StrategyBase):
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
     min_region: int = ranged(20, 1, 100000)
-    border: str = choice("drop", ("drop", "keep"))
+    border: str = choice("drop", ("drop", "keep", "body"))
     register: str = choice("shake", ("shake", "similarity", "direct"))
     colour: str = choice("none", ("none", "match"))
     tolerance: int = ranged(0, 0, 5)
@@ -107,6 +110,8 @@ class ChangeFlowStrategy(StrategyBase):
         arrows = np.zeros((0, 4), np.float32)
         mask = changed_region(a, b, self.diff_threshold, self.min_region, self.border == "drop",
                               self.tolerance)
+        if self.border == "body" and mask.any():
+            mask &= ~body_mask(a, b, mask)
         area = int(mask.sum())
         if area == 0:
             vec[DIM - 1] = 1.0
