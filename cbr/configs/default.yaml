@@ -8,7 +8,10 @@ strategies:
   fractal: {register: dominant}   # measured choice (docs/fractal.md); the paper's method: none
   sift-matching: {sigma: 2.0, normalise: meanstd}   # camera-robust, chosen on the development splits (docs/camera.md)
   sift-transformation: {}
-  change-flow: {colour: match, register: direct}   # added on robot-sim r1-r3; camera parameters: docs/camera.md
+  # added on robot-sim r1-r3; camera parameters: docs/camera.md; border: body (the demonstrator's
+  # body left out, not every region at the border) chosen on the development splits of all three
+  # libraries (docs/results.md, "Third round")
+  change-flow: {colour: match, register: direct, border: body}
   # how the scene changed, as a graph, and what the changed region looks like, the demonstrator's
   # body left out (docs/change-graph.md); added on the development splits of all three libraries
   # (robot-families f1-f4, robot-sim r1-r3, tabletop p1-p6: docs/results.md, "Analogy across tasks")

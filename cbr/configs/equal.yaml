@@ -4,7 +4,7 @@ strategies:
   fractal: {register: dominant}
   sift-matching: {sigma: 2.0, normalise: meanstd}
   sift-transformation: {}
-  change-flow: {colour: match, register: direct}
+  change-flow: {colour: match, register: direct, border: body}
   change-graph: {}
   change-look: {}
   motion: {}
