@@ -75,3 +75,29 @@ def test_a_change_touching_the_border_is_dropped_or_kept_as_configured():
     drop = changed_region(a, b, 30.0, 20, True)
     keep = changed_region(a, b, 30.0, 20, False)
     assert drop[90, 160] and not drop[90, 20] and keep[90, 20]
+
+
+def _with_arm(img: np.ndarray, tip) -> np.ndarray:
+    """A grey arm reaching up from the bottom border to ``tip`` (x, y), 18 px wide."""
+    out = img.copy()
+    cv2.line(out, (int(tip[0]), img.shape[0] - 1), (int(tip[0]), int(tip[1])), (215, 215, 215), 18)
+    return out
+
+
+def test_border_body_keeps_a_change_the_arm_touches_and_drops_only_the_arm():
+    """The arm left in S_f touching the slid object: ``border: drop`` drops the object's arrival
+    with the arm (one region reaching the border), so the slide reads as a thing that left;
+    ``border: body`` keeps it, so the slide reads as the same slide without the arm, and the arm
+    alone reads as no change."""
+    slid = _demo("slide", 16, (40, 40, 200), "box", 4)
+    touched = Demonstration(slid.initial.image, _with_arm(slid.final.image, (165, 106)))
+    only_arm = Demonstration(slid.initial.image, _with_arm(slid.initial.image, (40, 60)))
+    balance, unchanged = 0, DIM - 1
+    drop, body = ChangeFlowStrategy(border="drop"), ChangeFlowStrategy(border="body")
+    dropped = drop.encode(touched)["descriptor"]
+    clean, kept = (body.encode(d)["descriptor"] for d in (slid, touched))
+    assert dropped[balance] > 0.9 and abs(clean[balance]) < 0.2       # only the departure is left
+    assert abs(kept[balance] - clean[balance]) < 0.2 and kept[unchanged] == 0.0
+    assert np.abs(kept - clean).sum() < 0.5 * np.abs(dropped - clean).sum()
+    assert kept[2] > 0.5 and clean[2] > 0.5                            # still a slide to the right
+    assert body.encode(only_arm)["descriptor"][unchanged] == 1.0
