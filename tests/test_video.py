@@ -121,6 +121,22 @@ def test_frames_named_without_padding_are_read_in_their_numbers_order(tmp_path, 
     assert (k.initial, k.final) == (si, sf)
 
 
+def test_a_folder_with_an_empty_frame_two_frames_of_one_number_or_hidden_files(tmp_path):
+    """An empty frame is a one-line refusal (it was an OpenCV assertion, exit 70), so are frame1
+    beside frame01 (no order between them); a hidden ._frame3.png (macOS) is not a frame."""
+    frames, [(si, sf)] = episode()
+    src = write_folder(frames, tmp_path / "f", "frame{}.png")
+    (src / "._frame3.png").write_bytes(b"\x00\x05\x16\x07 not an image")
+    assert (find_keyframes(src).initial, find_keyframes(src).final) == (si, sf)
+    (src / "frame3.png").write_bytes(b"")
+    with pytest.raises(InputError, match=r"cannot decode frame frame3.png \(an empty file\)"):
+        find_keyframes(src)
+    same = write_folder(frames, tmp_path / "g", "frame{}.png")
+    cv2.imwrite(str(same / "frame01.png"), frames[1])
+    with pytest.raises(InputError, match="frame01.png and frame1.png have the same number"):
+        find_keyframes(same)
+
+
 def test_the_keyframes_do_not_depend_on_the_noise_level(tmp_path):
     """The thresholds are the recording's own noise: a noisier camera, the same frames."""
     frames, [(si, sf)] = episode()
@@ -165,6 +181,12 @@ def test_bad_files_and_limits_are_refused(tmp_path, monkeypatch):
     monkeypatch.setattr(reader, "MAX_SECONDS", 2.0)
     with pytest.raises(InputError, match="longer than 2 s"):
         read_recording(video)
+    # a time-lapse slower than 0.1 fps keeps its own rate (it was replaced by 10 fps, so a longer
+    # recording than the limit passed): its 32 frames at 0.09 fps are 356 s
+    monkeypatch.setattr(reader, "MAX_SECONDS", 300.0)
+    slow = write_video(frames, tmp_path / "slow.avi", fps=0.09)
+    with pytest.raises(InputError, match="longer than 300 s"):
+        read_recording(slow)
     monkeypatch.setattr(reader, "MAX_VIDEO_BYTES", 100)
     with pytest.raises(InputError, match="bytes, more than"):
         read_recording(video)
@@ -278,7 +300,7 @@ def test_the_service_retrieves_from_a_video_field_and_bounds_it(tmp_path, toy_li
             assert r.status_code == status and words in r.text, r.text
         monkeypatch.setattr(uploads, "VIDEO_MAX_FRAMES", 10)
         r = post({"video": ("v.avi", video)})
-        assert r.status_code == 413 and "more than 10 frames" in r.text, r.text
+        assert r.status_code == 413 and "more than 10 frames" in r.text and "VCBR_" not in r.text, r.text
         limits = httpx.get(f"{server.url}/info", headers={"Authorization": "Bearer t"}).json()["limits"]
         assert limits["max_video_frames"] == 10 and limits["max_video_seconds"] == uploads.VIDEO_MAX_SECONDS
     finally:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 import struct
 import tempfile
 
@@ -183,7 +184,8 @@ def video_keyframes(data: bytes, field: str, max_pixels: int) -> tuple[bytes, by
         rec = read_recording(name, bounds=Bounds(VIDEO_MAX_FRAMES, VIDEO_MAX_SECONDS, max_pixels))
         k = find_keyframes(rec)
     except InputError as exc:
-        message = str(exc).replace(f"video {name}", "the video")
+        # the service's own limits apply, not the command line's variables the message names
+        message = re.sub(r" \(VCBR_MAX_VIDEO_\w+\)", "", str(exc).replace(f"video {name}", "the video"))
         status = 413 if "more than" in message or "longer than" in message else 422
         raise UploadError(f"field '{field}': {message}", status) from None
     finally:

@@ -155,6 +155,8 @@ def _file_rate(path: Path) -> float:
         rate = float(cap.get(cv2.CAP_PROP_FPS) or 0.0) if cap.isOpened() else 0.0
     finally:
         cap.release()
+    if 0 < rate < 0.1:       # a slow time-lapse: its own rate, so its length is bounded as it is
+        return rate
     return rate if 0.1 <= rate <= 1000 else FOLDER_FPS
 
 
@@ -196,18 +198,26 @@ def _file_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
 def frame_order(name: str) -> tuple:
     """A frame file's place in its folder: its name with each run of digits read as a number, so
     that frame2.png comes before frame10.png whether or not the numbers are padded."""
-    return tuple((0, int(part), part) if part.isdigit() else (1, 0, part)
-                 for part in re.split(r"(\d+)", name) if part)
+    return tuple((0, int(part)) if part.isdigit() else (1, part) for part in re.split(r"(\d+)", name) if part)
 
 
 def _folder_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
-    names = sorted((p for p in path.iterdir() if p.suffix.lower() in FRAME_SUFFIXES),
-                   key=lambda p: frame_order(p.name))
+    # hidden files (a macOS ._frame3.png beside frame3.png) are not frames
+    names = sorted((p for p in path.iterdir() if p.suffix.lower() in FRAME_SUFFIXES
+                    and not p.name.startswith(".")), key=lambda p: (frame_order(p.name), p.name))
     if len(names) > b.frames:
         raise InputError(f"video {path}: more than {b.frames} frames (VCBR_MAX_VIDEO_FRAMES)")
+    for a, c in zip(names, names[1:]):
+        if frame_order(a.name) == frame_order(c.name):
+            raise InputError(f"video {path}: frames {a.name} and {c.name} have the same number, so "
+                             "their order is not known")
     for name in names:
         data = read_file(name, MAX_FRAME_BYTES, "frame", InputError)
-        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
+        try:
+            img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR) if data else None
+        except cv2.error:
+            img = None
         if img is None:
-            raise InputError(f"video {path}: cannot decode frame {name.name}")
+            raise InputError(f"video {path}: cannot decode frame {name.name}"
+                             + ("" if data else " (an empty file)"))
         yield img
