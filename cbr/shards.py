@@ -31,11 +31,12 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from cbr.errors import InputError, StoreError
+from cbr.errors import InputError, StoreError, VCBRError
 from cbr.protocols import Representation, SegmentPrepared
 from cbr.segments import Fetch, Segment, StrategyIndex
 
 CHUNK = 64      # representations sent to a worker at a time
+SCORE_TIMEOUT = 60.0   # seconds a query waits for a worker's scores
 log = logging.getLogger(__name__)
 
 
@@ -61,7 +62,9 @@ class ShardedIndex(StrategyIndex):
     def _remote(self, reps: Sequence[Representation], base: Any, worker: str) -> Any:
         from distributed import wait
 
-        chunks = [self.client.scatter(list(reps[i:i + CHUNK]), workers=[worker])
+        # hash=False: two chunks of equal content (duplicate cases) would share one key, and the
+        # first released would cancel the other's task ("lost dependencies")
+        chunks = [self.client.scatter(list(reps[i:i + CHUNK]), workers=[worker], hash=False)
                   for i in range(0, len(reps), CHUNK)]
         prepared = self.client.submit(_prepare_on_worker, self.strategy, chunks, base,
                                       workers=[worker], pure=False)
@@ -111,7 +114,7 @@ class ShardedIndex(StrategyIndex):
             segments = self._recover(digests, fetch)
         try:
             return self._gather(rep, segments)
-        except InputError:
+        except VCBRError:
             raise
         except Exception:      # a worker died while it scored: its shards went with it
             if not self._lost(segments):
@@ -120,9 +123,16 @@ class ShardedIndex(StrategyIndex):
 
     def _gather(self, rep: Representation, segments: Sequence[Segment]) -> np.ndarray:
         # each segment scored where it is kept (never moved): the target goes to those workers
+        from distributed import wait
+
         futures = [self.client.submit(_score_on_worker, self.strategy, rep, seg.prepared, pure=False,
                                       workers=[self._worker_of(seg)], allow_other_workers=False)
                    for seg in segments]
+        try:                   # a worker stopped (still connected) would hold the query for ever
+            wait(futures, timeout=SCORE_TIMEOUT)
+        except TimeoutError:
+            raise StoreError(f"strategy {self.strategy.name}: a worker of the Dask cluster did not "
+                             f"answer in {SCORE_TIMEOUT:g} s") from None
         parts = []
         for seg, s in zip(segments, self.client.gather(futures)):
             if s.shape != (seg.rows,):
@@ -135,7 +145,15 @@ class ShardedIndex(StrategyIndex):
         return out
 
     def _live(self) -> list[str]:
-        return sorted(self.client.scheduler_info()["workers"])
+        try:
+            workers = self.client.scheduler_info().get("workers")
+        except Exception as exc:  # noqa: BLE001 - any failure to reach it is the same answer
+            workers, why = None, f" ({type(exc).__name__})"
+        else:
+            why = ""
+        if workers is None:    # the scheduler is gone: the client has no word of its workers
+            raise StoreError(f"strategy {self.strategy.name}: the Dask scheduler does not answer{why}")
+        return sorted(workers)
 
     def _lost(self, segments: Sequence[Segment]) -> bool:
         """Whether a segment's worker has left the cluster (or its object is gone): a score sent

@@ -101,3 +101,17 @@ def test_border_body_keeps_a_change_the_arm_touches_and_drops_only_the_arm():
     assert np.abs(kept - clean).sum() < 0.5 * np.abs(dropped - clean).sum()
     assert kept[2] > 0.5 and clean[2] > 0.5                            # still a slide to the right
     assert body.encode(only_arm)["descriptor"][unchanged] == 1.0
+
+
+def test_a_case_scores_the_same_bits_whatever_rows_it_is_prepared_with():
+    """As a shard of a sharded memory holds some rows and one process all: the score of a case is
+    the same to the last bit (a matrix product summed each row in an order that depends on the
+    number of rows, and a sharded ranking differed from one process's)."""
+    s = ChangeFlowStrategy()
+    rng = np.random.default_rng(0)
+    reps = [{"descriptor": rng.uniform(-1, 1, DIM).astype(np.float32), "arrows": np.zeros((0, 4), np.float32)}
+            for _ in range(37)]
+    target = {"descriptor": rng.uniform(-1, 1, DIM).astype(np.float32)}
+    whole = s.similarity(target, s.prepare(reps))
+    for lo, hi in ((0, 1), (5, 9), (3, 37), (36, 37)):
+        assert np.array_equal(s.similarity(target, s.prepare(reps[lo:hi])), whole[lo:hi])

@@ -19,7 +19,8 @@ from cbr.strategies.fractal.postings import Postings
 from cbr.strategies.sift_matching import SiftMatchingStrategy, distinctive
 from tests.serving import FAST, Server, write_config
 
-SHARDED = {**FAST, "strategies": {"sift-matching": {}, "fractal": {"levels": 4, "working_size": [150, 90]}}}
+SHARDED = {**FAST, "strategies": {"sift-matching": {}, "fractal": {"levels": 4, "working_size": [150, 90]},
+                                   "change-flow": {}}}
 
 
 def _reps(rng, n, levels=3):
@@ -157,9 +158,13 @@ def test_sharded_retrieval_ranks_as_one_process_through_retains_and_removals(ser
         assert _ranking(many, t) == _ranking(one, t)
     si, sf = serve_template.target("box-closing", "novel")
     many.retain(Case.from_paths(si, sf, id="shard/1", label="box-closing"))
+    # a byte-identical twin: its chunk of the same content must not share the first's Dask key,
+    # and the two tie to the last bit as in one process
+    many.retain(Case.from_paths(si, sf, id="shard/2", label="box-closing"))
     many.remove(many.cases[0].id)
     one.refresh()
-    assert len(one) == len(many) == 6 and sum(s.n_alive for s in index.segments) == 6
+    assert len(one) == len(many) == 7          # the index holds the twins' one content once
+    assert sum(s.n_alive for s in index.segments) == len({c.digest() for c in many.cases}) == 6
     for t in targets:
         assert _ranking(many, t) == _ranking(one, t)
 
@@ -255,3 +260,24 @@ def test_a_scheduler_address_of_the_wrong_form_is_refused_at_once(address):
     with pytest.raises(InputError, match="not a scheduler address"):
         check_address(address)
     check_address("tcp://127.0.0.1:8786")
+
+
+def test_a_scheduler_that_is_gone_is_one_line_not_an_internal_error():
+    """The client of a killed scheduler knows no workers (its scheduler_info has none, or raises):
+    a query is one StoreError line (503 in the service), not KeyError 'workers' (500)."""
+    from cbr.errors import StoreError
+    from cbr.shards import ShardedIndex
+
+    class Gone:
+        def __init__(self, fail):
+            self.fail = fail
+
+        def scheduler_info(self):
+            if self.fail:
+                raise OSError("Timed out trying to connect")
+            return {}
+
+    for fail in (False, True):
+        index = ShardedIndex(SiftMatchingStrategy(), Gone(fail), ["tcp://127.0.0.1:1"])
+        with pytest.raises(StoreError, match="the Dask scheduler does not answer"):
+            index._live()

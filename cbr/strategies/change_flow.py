@@ -180,8 +180,11 @@ class ChangeFlowStrategy(StrategyBase):
         return np.stack([r["descriptor"] for r in case_reprs]).astype(np.float32)
 
     def similarity(self, target_repr: Representation, prepared: np.ndarray) -> np.ndarray:
-        d = np.abs(prepared - target_repr["descriptor"][None, :]) @ self.weights()
-        return 1.0 / (1.0 + d.astype(np.float64))
+        # a sum per row, not a matrix product: BLAS sums a row in an order that depends on how
+        # many rows there are, so a case scored in a shard differed in its last bits
+        diff = np.abs(prepared.astype(np.float64) - target_repr["descriptor"].astype(np.float64)[None, :])
+        d = (diff * np.asarray(self.weights(), np.float64)[None, :]).sum(axis=1)
+        return 1.0 / (1.0 + d)
 
     def diagnose(self, rep: Representation) -> list[str]:
         if rep["descriptor"][DIM - 1] > 0.5:
