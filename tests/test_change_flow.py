@@ -115,3 +115,18 @@ def test_a_case_scores_the_same_bits_whatever_rows_it_is_prepared_with():
     whole = s.similarity(target, s.prepare(reps))
     for lo, hi in ((0, 1), (5, 9), (3, 37), (36, 37)):
         assert np.array_equal(s.similarity(target, s.prepare(reps[lo:hi])), whole[lo:hi])
+
+
+def test_border_body_drops_what_still_reaches_the_border_after_the_body(monkeypatch):
+    """What the body mask misses (here: all of it, the mask found nothing) and still touches the
+    border goes as with ``border: drop``, so an arm left in S_f away from the object, or a strip a
+    camera's motion leaves along an edge, is no change; the slide is read as without it."""
+    import cbr.strategies.change_flow as change_flow
+
+    slid = _demo("slide", 16, (40, 40, 200), "box", 4)
+    away = Demonstration(slid.initial.image, _with_arm(slid.final.image, (40, 60)))
+    body, drop, keep = (ChangeFlowStrategy(border=b) for b in ("body", "drop", "keep"))
+    monkeypatch.setattr(change_flow, "body_mask", lambda a, b, changed: np.zeros(changed.shape, bool))
+    got, dropped = body.encode(away)["descriptor"], drop.encode(away)["descriptor"]
+    np.testing.assert_array_equal(got, dropped)
+    assert np.abs(got - keep.encode(away)["descriptor"]).sum() > 0.1     # the arm counted there

@@ -49,7 +49,13 @@ def changed_region(a: np.ndarray, b: np.ndarray, threshold: float, min_region: i
     mask = (diff > threshold).astype(np.uint8)
     mask[:3], mask[-3:], mask[:, :3], mask[:, -3:] = 0, 0, 0, 0     # registration border
     mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    return regions(mask > 0, min_region, drop_border)
+
+
+def regions(mask: np.ndarray, min_region: int, drop_border: bool) -> np.ndarray:
+    """The connected parts of ``mask`` of at least ``min_region`` px, with ``drop_border`` only
+    those that stay more than 4 px from the picture's border."""
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     h, w = mask.shape
     x, y = stats[:, cv2.CC_STAT_LEFT], stats[:, cv2.CC_STAT_TOP]
     cw, ch = stats[:, cv2.CC_STAT_WIDTH], stats[:, cv2.CC_STAT_HEIGHT]

@@ -16,9 +16,10 @@ demonstrations of one skill with different objects can look alike. Per demonstra
    (with ``tolerance`` t px: by more than that outside the other image's range within t px, so a
    residual misregistration or blur difference of an edge is no change), opened, small regions (< ``min_region`` px) dropped; with ``border: drop`` the regions that
    touch the image border too (an arm or hand reaching in from an edge is not the skill); with
-   ``border: body`` only the demonstrator's body in S_f (``body_mask`` of
+   ``border: body`` the demonstrator's body in S_f first (``body_mask`` of
    cbr/strategies/change.py: changed pixels reaching in from the border that look like the body
-   where it enters, as change-graph drops it), so a change the arm touches or covers is kept.
+   where it enters, as change-graph drops it), then what still touches the border, so a change
+   the arm touches is kept and a strip the camera's motion leaves along an edge is not.
 3. Inside M, *departure* (the pixel became more like the table: something left) and *arrival*
    (it became less like the table: something came), measured against the table colour, the
    median colour outside M; and dense optical flow (OpenCV's DIS) of S_i -> S_f.
@@ -48,7 +49,7 @@ import numpy as np
 from cbr.case import Case, Demonstration, to_grey
 from cbr.protocols import Field, Figure, Layout, Representation, StrategyBase
 from cbr.registry import check_params, choice, ranged
-from cbr.strategies.change import body_mask, changed_pixels, changed_region, registered_states
+from cbr.strategies.change import body_mask, changed_pixels, changed_region, regions, registered_states
 from cbr.strategies.figures import as_bgr, banner, draw_arrows, side_by_side, stacked
 
 #: the descriptor, in order; the group decides which weight applies
@@ -75,7 +76,7 @@ class ChangeFlowStrategy(StrategyBase):
     (docs/change-flow.md)."""
 
     name: ClassVar[str] = "change-flow"
-    version: ClassVar[str] = "10"
+    version: ClassVar[str] = "11"
     score_params: ClassVar[tuple[str, ...]] = ("w_motion", "w_shape", "w_flow")
     working_size: list = ranged([300, 180], 32, 2048, length=(2, 2))
     diff_threshold: float = ranged(30.0, 1.0, 255.0)
@@ -111,7 +112,9 @@ class ChangeFlowStrategy(StrategyBase):
         mask = changed_region(a, b, self.diff_threshold, self.min_region, self.border == "drop",
                               self.tolerance)
         if self.border == "body" and mask.any():
-            mask &= ~body_mask(a, b, mask)
+            # the body taken out; what still reaches the border after it (a strip the camera's
+            # motion left along an edge, an arm the mask missed) goes too, as with drop
+            mask = regions(mask & ~body_mask(a, b, mask), self.min_region, True)
         area = int(mask.sum())
         if area == 0:
             vec[DIM - 1] = 1.0
