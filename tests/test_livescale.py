@@ -193,7 +193,7 @@ def test_a_worker_that_dies_has_its_shards_prepared_again_on_the_workers_left(se
     many = CaseMemory.open(lib, config=config, show_progress=False)
     target = Demonstration.from_paths(*serve_template.target("pouring", "a"))
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=50) as c, \
+                                  dashboard_address=":0", silence_logs=50) as c, \
             distributed.Client(c) as client:
         shard(many, client)
         assert _ranking(many, target) == _ranking(one, target)
