@@ -304,15 +304,17 @@ class Demonstration:
         return cls(ImageSource(initial), ImageSource(final), **kw)
 
     @classmethod
-    def from_video(cls, path: str | Path, fps: float | None = None, **kw: Any) -> "Demonstration":
+    def from_video(cls, path: str | Path, fps: float | None = None, trajectory: Any = None,
+                   **kw: Any) -> "Demonstration":
         """S_i and S_f picked from a recording (a video file or a folder of frames): the scene
         before the demonstrator acts and after it left and the objects settled; one-line
-        ``InputError`` when there are none. ``cbr.video.find_keyframes`` gives the choice with
-        its reasons (docs/video.md)."""
+        ``InputError`` when there are none. ``trajectory``, the action model the robot logged
+        while filming (one row per frame), becomes the demonstration's, cut to the rows from S_i
+        to S_f. ``cbr.video.find_keyframes`` gives the choice with its reasons (docs/video.md)."""
         from cbr.video import find_keyframes
 
-        k = find_keyframes(path, fps)
-        return cls(ImageSource(k.initial_image), ImageSource(k.final_image), **kw)
+        k = find_keyframes(path, fps, trajectory)
+        return cls(ImageSource(k.initial_image), ImageSource(k.final_image), trajectory=k.trajectory, **kw)
 
     def load(self) -> "Demonstration":
         """Decode both images now (a clear error at once rather than at first use)."""

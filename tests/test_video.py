@@ -219,10 +219,58 @@ def test_segment_cuts_where_the_arm_leaves_and_where_it_waits(tmp_path):
         def to_dict(self):
             return {"label": self.label}
 
-    seg.label(lambda si, sf: R())
+    seg.label(lambda si, sf, traj: R())
     assert [s.label for s in seg.spans] == ["push", "rotate", "stack"]
     assert [s["label"] for s in seg.to_dict()["spans"]] == ["push", "rotate", "stack"]
+    assert all(s.trajectory is None for s in seg.spans)          # no log given: none made up
 
+
+def _log(n: int) -> np.ndarray:
+    """An action model of one row per frame whose rows say which frame they are."""
+    return np.c_[np.arange(n, dtype=float), np.zeros(n), np.full(n, 0.1), np.zeros(n)]
+
+
+def test_the_logged_action_model_is_cut_to_each_span_and_to_the_keyframes(tmp_path):
+    frames, truth = episode(skills=3, stay=(1,), seed=3)
+    folder = write_folder(frames, tmp_path / "f")
+    seg = segment(folder, trajectory=_log(len(frames)))
+    got = []
+    seg.label(lambda si, sf, traj: got.append(traj[:, 0].tolist()) or type("R", (), {"abstained": False, "label": "x"})())
+    assert got == [list(map(float, range(a, b + 1))) for a, b in truth]
+    one, one_truth = episode(skills=1, seed=2)
+    k = find_keyframes(write_folder(one, tmp_path / "g"), trajectory=_log(len(one)))
+    assert k.trajectory[[0, -1], 0].tolist() == [float(one_truth[0][0]), float(one_truth[0][1])]
+    demo = Demonstration.from_video(tmp_path / "g", trajectory=_log(len(one)))
+    assert demo.trajectory.shape == (one_truth[0][1] - one_truth[0][0] + 1, 4)
+
+
+@pytest.mark.parametrize("bad, said", [("short", "has 5 rows and the recording"), ("nan", "finite"),
+                                       ("flat", "shape")])
+def test_an_action_model_that_is_not_one_row_per_frame_is_refused_in_one_line(tmp_path, bad, said):
+    frames, _ = episode(skills=1, seed=2)
+    log = {"short": _log(5), "nan": np.where(_log(len(frames)) == 0.1, np.nan, 0.0),
+           "flat": np.arange(len(frames), dtype=float)}[bad]
+    folder = write_folder(frames, tmp_path / "f")
+    for call in (find_keyframes, segment):
+        with pytest.raises(InputError, match=said) as err:
+            call(folder, trajectory=log)
+        assert "\n" not in str(err.value)
+
+
+def test_the_command_line_takes_the_logged_action_model_with_a_video(tmp_path, toy_library, capsys):
+    frames, truth = episode(skills=1, seed=2)
+    folder = write_folder(frames, tmp_path / "f")
+    log, cfg = tmp_path / "log.csv", tmp_path / "toy.yaml"
+    cfg.write_text("strategies: {test-histogram: {}}\n")
+    np.savetxt(log, _log(len(frames)), delimiter=",", header="x,y,z,gripper", comments="")
+    status, out, err = vcbr(capsys, "retain", toy_library, "--video", folder, "--trajectory", log,
+                            "--label", "push", "--id", "from-video", "--config", cfg)
+    assert status == 0, err
+    rows = np.loadtxt(toy_library / "retained" / "from-video" / "trajectory.csv", delimiter=",", skiprows=1)
+    assert rows[[0, -1], 0].tolist() == [float(truth[0][0]), float(truth[0][1])]
+    np.savetxt(log, _log(3), delimiter=",", header="x,y,z,gripper", comments="")
+    status, _, err = vcbr(capsys, "retrieve", toy_library, "--video", folder, "--trajectory", log, "--config", cfg)
+    assert status == 2 and "has 3 rows and the recording" in err and len(err.strip().splitlines()) == 1, err
 
 def test_a_short_wait_in_view_does_not_cut(tmp_path):
     frames, truth = episode(skills=2, stay=(0,), pause=5, seed=4)

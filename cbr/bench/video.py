@@ -8,13 +8,15 @@ against the truth the simulator knows (docs/video.md).
    error is |found - true| frames for S_i and S_f.
 2. **Accuracy.** The ensemble's top-1 accuracy on the library's leave-one-out
    (configs/protocols/robot-sim-loo.yaml), targets the reported participants' complete
-   demonstrations: ``given`` with the library's photographs, ``auto`` with the keyframes found
-   in the videos, their action models as they are (a refused video counts as wrong), each
-   target's own case left out. The spans of 3. have no action model.
+   demonstrations: ``given`` with the library's photographs and action models, ``auto`` with
+   the keyframes found in the videos and the action model the robot logged while filming (one
+   row per frame) cut to them (a refused video counts as wrong), each target's own case left out.
 3. **Segmentation.** Recordings of 2-4 skills on one scene (the arm leaving or waiting in view
-   between them) are cut by ``segment``; each span is retrieved from the whole library. A span
-   is right when both ends lie within ``TOLERANCE`` frames of a true span's (F1), and labelled
-   right when its retrieval answers the true skill (label accuracy, per true span).
+   between them) are cut by ``segment``; each span is retrieved from the whole library with its
+   rows of the logged action model. A span is right when both ends lie within ``TOLERANCE``
+   frames of a true span's (F1), and labelled right when its retrieval answers the true skill
+   (label accuracy, per true span); ``label_accuracy_images`` is the same without the action
+   model (a recording with no robot log: only the images speak).
 
 Splits: participants r1-r3 and sequence seed ``DEV_SEED`` are the development split (the only
 data any keyframe or segmentation parameter was looked at on); the reported figures are
@@ -66,11 +68,11 @@ class VideoTargets:
         self.found = found
 
     def demonstration(self, case: Case) -> Case:
-        images = self.found.get(case.id)
-        initial, final = (ImageSource(images[0]), ImageSource(images[1])) if images is not None else \
-            (case.initial, case.final)
+        found = self.found.get(case.id)
+        initial, final, traj = (ImageSource(found[0]), ImageSource(found[1]), found[2]) if found is not None \
+            else (case.initial, case.final, case.trajectory)
         return Case(initial, final, list(case.objects), dict(case.object_features), dict(case.parameters),
-                    case.trajectory, id=case.id + self.suffix, label=case.label, group=case.group,
+                    traj, id=case.id + self.suffix, label=case.label, group=case.group,
                     metadata=dict(case.metadata))
 
 
@@ -85,8 +87,8 @@ def _film_case(job: tuple[str, str]) -> dict[str, Any]:
     path = ep.write(Path(folder) / (case_id.replace("/", "_") + ".avi"))
     out: dict[str, Any] = {"id": case_id, "initial": ep.initial, "final": ep.final, "frames": len(ep.frames)}
     try:
-        k = find_keyframes(path)
-        out.update(found=(k.initial, k.final), images=(k.initial_image, k.final_image))
+        k = find_keyframes(path, trajectory=ep.trajectory)
+        out.update(found=(k.initial, k.final), images=(k.initial_image, k.final_image, k.trajectory))
     except VCBRError as exc:
         out["refused"] = str(exc)
     path.unlink()
@@ -102,8 +104,8 @@ def _film_sequence(job: tuple[int, int, tuple[int, ...], str]) -> dict[str, Any]
     path = ep.write(Path(folder) / f"sequence-{seed}-{index}.avi")
     out: dict[str, Any] = {"name": ep.name, "truth": ep.spans, "frames": len(ep.frames)}
     try:
-        seg = segment(path)
-        out["spans"] = [(s.start, s.end, s.initial_image, s.final_image) for s in seg.spans]
+        seg = segment(path, trajectory=ep.trajectory)
+        out["spans"] = [(s.start, s.end, s.initial_image, s.final_image, s.trajectory) for s in seg.spans]
     except VCBRError as exc:
         out["spans"], out["refused"] = [], str(exc)
     path.unlink()
@@ -162,11 +164,13 @@ def measure(memory, split: str = "test", sequences: int = SEQUENCES, workers: in
     video = replace(protocol, name=protocol.name + "+video", camera=VideoTargets(found))
     results = evaluate_memory(memory, [protocol, video])
     given, auto = (_ensemble(r, found if r.protocol.camera else None) for r in results)
-    recs = []
+    recs, images = [], []
     for s in tqdm(seqs, desc="retrieve spans", unit="sequence", disable=not show_progress):
-        labelled = [(a, b, _label(memory, si, sf)) for a, b, si, sf in s["spans"]]
-        recs.append((labelled, [(t["start"], t["end"], t["label"]) for t in s["truth"]]))
+        truth = [(t["start"], t["end"], t["label"]) for t in s["truth"]]
+        recs.append(([(a, b, _label(memory, si, sf, tr)) for a, b, si, sf, tr in s["spans"]], truth))
+        images.append(([(a, b, _label(memory, si, sf, None)) for a, b, si, sf, _ in s["spans"]], truth))
     seg = span_scores(recs, TOLERANCE)
+    seg["label_accuracy_images"] = span_scores(images, TOLERANCE)["label_accuracy"]
     ok = [f for f in films if "found" in f]
     return {
         "library": memory.name, "split": split, "participants": groups, "sequence_seed": seq_seed,
@@ -191,10 +195,10 @@ def _ensemble(result, found: dict | None) -> float:
     return right / len(col.outcomes) if col.outcomes else 0.0
 
 
-def _label(memory, initial: np.ndarray, final: np.ndarray) -> str | None:
+def _label(memory, initial: np.ndarray, final: np.ndarray, trajectory: np.ndarray | None) -> str | None:
     from cbr.case import Demonstration
 
-    r = memory.retrieve(Demonstration(initial, final), k=1)
+    r = memory.retrieve(Demonstration(initial, final, trajectory=trajectory), k=1)
     return None if r.abstained else r.label
 
 
@@ -220,7 +224,8 @@ def run_video_bench(library: str | None, config: str | None, json_path: str | No
     print(f"segmentation of {s['sequences']} recordings ({s['true']} skills): F1 {s['f1']:.3f} within "
           f"{s['tolerance_frames']} frames (target 0.9: {'met' if s['f1'] >= 0.9 else 'missed'}), "
           f"label accuracy {s['label_accuracy']:.1%} (target >= given - 5 points: "
-          f"{'met' if s['label_accuracy'] >= a['given'] - 0.05 else 'missed'})")
+          f"{'met' if s['label_accuracy'] >= a['given'] - 0.05 else 'missed'}); from the images "
+          f"alone (no logged action model) {s['label_accuracy_images']:.1%}")
     print(f"took {d['seconds']['total']:.0f} s ({d['seconds']['filming']:.0f} s filming)")
     if json_path:
         Path(json_path).write_text(json.dumps(d, indent=2))

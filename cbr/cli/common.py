@@ -42,7 +42,7 @@ def read_target(args: argparse.Namespace) -> Demonstration:
             raise InputError(f"--{key}: image not found: {path}")
         if not path.is_file():      # never opened: a FIFO would block, /dev/zero never end
             raise InputError(f"--{key}: {path} is not a regular file ({file_kind(path.stat().st_mode)})")
-    demo = Demonstration(ImageSource(args.initial), ImageSource(args.final))
+    demo = Demonstration(ImageSource(args.initial), ImageSource(args.final), trajectory=read_action_model(args))
     return demo.load()
 
 
@@ -51,6 +51,20 @@ def add_video_args(p: argparse.ArgumentParser) -> None:
                    "and S_f are picked from it instead of --initial and --final (docs/video.md)")
     p.add_argument("--fps", type=float, help="--video: frames a second of a folder of frames (default 10)")
     p.add_argument("--keyframes", metavar="PNG", help="--video: also draw the keyframes' figure there")
+    add_trajectory_arg(p)
+
+
+def add_trajectory_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--trajectory", metavar="CSV", help="the action model (a header line, then x,y[,...] "
+                   "rows, x, y in the images' pixels): the demonstration's as it is; with --video the one "
+                   "logged while filming, one row per frame, cut to the frames of S_i to S_f")
+
+
+def read_action_model(args: argparse.Namespace):
+    """The ``--trajectory`` CSV as an array, or None."""
+    from cbr.library import read_trajectory
+
+    return read_trajectory(Path(args.trajectory)) if getattr(args, "trajectory", None) else None
 
 
 def read_demonstration(args: argparse.Namespace) -> Demonstration:
@@ -60,14 +74,14 @@ def read_demonstration(args: argparse.Namespace) -> Demonstration:
             raise InputError("give --video, or --initial and --final, not both")
         from cbr.video import find_keyframes
 
-        k = find_keyframes(args.video, args.fps)
+        k = find_keyframes(args.video, args.fps, read_action_model(args))
         if not args.quiet:
             print(f"keyframes: {k.reason}", file=sys.stderr)
         if args.keyframes:
             from cbr.visualisation.video import keyframes_figure
 
             Path(args.keyframes).write_bytes(keyframes_figure(k))
-        return Demonstration(k.initial_image, k.final_image)
+        return Demonstration(k.initial_image, k.final_image, trajectory=k.trajectory)
     if not args.initial or not args.final:
         raise InputError("give --initial and --final (the two state images), or --video")
     return read_target(args)

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
 from cbr.case import Case
 from cbr.cli.common import add_config_arg, add_demo_args, add_video_args, open_memory, read_demonstration
@@ -19,23 +18,19 @@ def _add_retain(sub) -> None:
     add_demo_args(p, required=False)
     add_video_args(p)
     p.add_argument("--label", required=True)
-    p.add_argument("--id", help="case id (default: retained/<first 12 hex digits of the images' "
+    p.add_argument("--id", help="case id (default: retained/<first 12 hex digits of the demonstration's "
                    "content hash>, unique without coordination between processes)")
     p.add_argument("--group", help="who demonstrated (participant)")
     p.add_argument("--objects", nargs="*", default=[], help="objects involved")
-    p.add_argument("--trajectory", help="action model CSV (header line, then x,y[,...] rows)")
     add_config_arg(p)
     p.set_defaults(handler=cmd_retain)
 
 
 def cmd_retain(args: argparse.Namespace) -> int:
-    from cbr.library import read_trajectory
-
     demo = read_demonstration(args)
     memory = open_memory(args)
     cid = args.id if args.id is not None else f"retained/{demo.digest()[:12]}"
-    traj = read_trajectory(Path(args.trajectory)) if args.trajectory else None
-    case = memory.retain(Case(demo.initial, demo.final, objects=list(args.objects), trajectory=traj,
+    case = memory.retain(Case(demo.initial, demo.final, objects=list(args.objects), trajectory=demo.trajectory,
                               id=cid, label=args.label, group=args.group))
     print(f"retained {case.id} ({case.label}); the library now holds {len(memory)} cases")
     return 0

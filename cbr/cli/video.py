@@ -10,7 +10,7 @@ import json
 from pathlib import Path
 
 from cbr.case import Demonstration
-from cbr.cli.common import add_config_arg, open_memory
+from cbr.cli.common import add_config_arg, add_trajectory_arg, open_memory, read_action_model
 from cbr.cli.retrieval import json_document
 
 
@@ -19,6 +19,7 @@ def _add_segment(sub) -> None:
     p.add_argument("library")
     p.add_argument("--video", required=True, help="a video file OpenCV reads, or a folder of frames")
     p.add_argument("--fps", type=float, help="frames a second of a folder of frames (default 10)")
+    add_trajectory_arg(p)
     p.add_argument("--figure", metavar="PNG", help="draw the timeline with the keyframes and labels")
     add_config_arg(p)
     p.add_argument("--json", action="store_true", help='print JSON: {"provenance", "config", "results": '
@@ -30,9 +31,9 @@ def _add_segment(sub) -> None:
 def cmd_segment(args: argparse.Namespace) -> int:
     from cbr.video import segment
 
-    seg = segment(args.video, args.fps)
+    seg = segment(args.video, args.fps, trajectory=read_action_model(args))
     memory = open_memory(args)
-    seg.label(lambda si, sf: memory.retrieve(Demonstration(si, sf), k=1))
+    seg.label(lambda si, sf, traj: memory.retrieve(Demonstration(si, sf, trajectory=traj), k=1))
     if args.figure:
         from cbr.visualisation.video import timeline_figure
 

@@ -32,6 +32,7 @@ import numpy as np
 from cbr.datasets.robot_sim import (H, KINDS, SKILLS, W, _pybullet, _Recorder, _Scene, leave,
                                     participant_style, perform)
 from cbr.errors import InputError
+from cbr.library import write_trajectory
 
 FPS = 10.0
 STILL = (6, 12)            # frames of the still opening and ending
@@ -50,6 +51,9 @@ class Episode:
     spans: list[dict] = field(default_factory=list)       # {"start", "end", "label", "complete"}
     fps: float = FPS
     meta: dict = field(default_factory=dict)
+    #: the action model as the robot logs it while filmed: one row per frame, x, y in the
+    #: frames' pixels, height (m) and gripper (1 closed), as the library's trajectories
+    trajectory: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def initial(self) -> int:
@@ -64,7 +68,8 @@ class Episode:
                 "initial": self.initial, "final": self.final, "spans": self.spans, **self.meta}
 
     def write(self, path: str | Path) -> Path:
-        """The episode as an MJPG ``.avi`` at ``path`` and its truth beside it (``.json``)."""
+        """The episode as an MJPG ``.avi`` at ``path``, its truth beside it (``.json``) and its
+        action model, one row per frame (``.trajectory.csv``, as ``--trajectory`` reads it)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), self.fps, (W, H))
@@ -75,6 +80,8 @@ class Episode:
             writer.write(frame)
         writer.release()
         path.with_suffix(".json").write_text(json.dumps(self.truth(), indent=1))
+        if self.trajectory is not None:
+            write_trajectory(path.with_suffix(".trajectory.csv"), self.trajectory)
         return path
 
 
@@ -86,6 +93,8 @@ class _Film:
         self.frames: list[np.ndarray] = []
         self.visible: list[bool] = []
         self.render: list[int] = []          # per frame, which render (equal renders share one)
+        self.rows: list[list[float]] = []    # per frame, the end effector (world) and gripper
+        self.recorder = None                 # the _Recorder moving the arm (its gripper)
         self._clean: np.ndarray | None = None
         self._seen, self._id = False, 0
 
@@ -102,6 +111,7 @@ class _Film:
         self._clean = clean
         self._seen = bool((np.asarray(seg).reshape(H, W) == s.robot).any())
         self._id = self._id if same else len(self.render)
+        self._row = [*s.ee(), self.recorder.grip if self.recorder is not None else 0.0]
         self.hold(1)
 
     def hold(self, n: int) -> None:
@@ -111,6 +121,12 @@ class _Film:
             self.frames.append(cv2.cvtColor(rgb.clip(0, 255).astype(np.uint8), cv2.COLOR_RGB2BGR))
             self.visible.append(self._seen)
             self.render.append(self._id)
+            self.rows.append(self._row)
+
+    def trajectory(self) -> np.ndarray:
+        """The rows as the library's action models are: pixels x, y, height, gripper."""
+        rows = np.array(self.rows, np.float64)
+        return np.c_[self.scene.to_pixels(rows[:, :3]), rows[:, 2], rows[:, 3]]
 
     def last(self) -> int:
         return len(self.frames) - 1
@@ -159,17 +175,19 @@ def case_episode(seed: int, participant: int, skill: str, kind: str, repetition:
         film.hold(frng.integers(*STILL) - 1)
         start = film.last()
         rec = _Recorder(scene, rng)
-        rec.on_step = film.shoot
+        rec.on_step, film.recorder = film.shoot, rec
         _, ok = perform(scene, skill, rng, arm_final, rec)
         if arm_final:
             film.hold(frng.integers(*PAUSE))
             leave(scene, rec)
         film.hold(frng.integers(*STILL))
+        traj = film.trajectory()
     finally:
         scene.close()
     spans = _spans(film, [start, film.last()], [(skill, ok)])
     return Episode(f"{skill}/r{participant}/{kind}-{repetition}", film.frames, film.visible, spans,
-                   meta={"arm_final": arm_final, "complete": ok, "kind": kind, "group": f"r{participant}"})
+                   meta={"arm_final": arm_final, "complete": ok, "kind": kind, "group": f"r{participant}"},
+                   trajectory=traj)
 
 
 def sequence_plan(rng: np.random.Generator) -> list[str]:
@@ -197,7 +215,7 @@ def sequence_episode(seed: int, index: int, participants: tuple[int, ...] = (1, 
         film.hold(frng.integers(*STILL) - 1)
         rests.append(film.last())
         rec = _Recorder(scene, rng)
-        rec.on_step = film.shoot
+        rec.on_step, film.recorder = film.shoot, rec
         for j, skill in enumerate(plan):
             stay = j < len(plan) - 1 and bool(rng.random() < 0.5)
             _, ok = perform(scene, skill, rng, stay, rec)
@@ -207,9 +225,10 @@ def sequence_episode(seed: int, index: int, participants: tuple[int, ...] = (1, 
             rests.append(film.last())
             labels.append((skill, ok))
             stays.append(stay)
+        traj = film.trajectory()
     finally:
         scene.close()
     spans = _spans(film, rests, labels)
     return Episode(f"sequence-{seed}-{index}", film.frames, film.visible, spans,
                    meta={"group": f"r{participant}", "kind": kind, "plan": plan,
-                         "arm_stays": stays[:-1]})
+                         "arm_stays": stays[:-1]}, trajectory=traj)

@@ -240,6 +240,7 @@ class _Recorder:
             self._drag(pos, yaw_k)
             ee = self.s.ee()
             self.rows.append([*ee, g])
+            self.grip = g            # what a film of this step records (episodes.py)
             if self.on_step:
                 self.on_step()
         self.at, self.yaw, self.grip = xyz, y1, g

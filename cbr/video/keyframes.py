@@ -7,6 +7,10 @@
   recording must end with a rest, and in it nothing connected to the frame's edge may differ
   from the opening scene (the demonstrator came from outside the view and left).
 - **Something changed**: S_f must differ from S_i inside the view.
+- **The action model**, when the robot logged one while filming (``trajectory``: one row per
+  frame, x, y in the frames' pixels, then whatever columns it logs, as a library's
+  trajectories), is cut to the rows of S_i to S_f: the demonstration's own. A log of another
+  length is refused: rows cannot be matched to frames without times.
 
 Nothing here is tuned to a dataset: the thresholds are the recording's own noise (motion.py);
 a rest is ``MIN_REST`` frames, the smallest run in which "nothing moves" can be seen twice.
@@ -40,6 +44,7 @@ class Keyframes:
     reason: str
     initial_image: np.ndarray = field(repr=False)
     final_image: np.ndarray = field(repr=False)
+    trajectory: np.ndarray | None = field(default=None, repr=False)   # rows initial..final
 
     def to_dict(self) -> dict:
         """The choice as JSON: the indices, their times, the curves, the reason."""
@@ -50,22 +55,42 @@ class Keyframes:
                 "presence": [round(float(v), 4) for v in self.presence]}
 
 
-def open_recording(source: str | Path | Recording, fps: float | None = None) -> tuple[Recording, Motion]:
-    """The recording (read when a path) and its motion analysis, refused when too short or
-    still throughout."""
+def per_frame(trajectory, rec: Recording) -> np.ndarray | None:
+    """``trajectory`` (None, or an action model of one row per frame of ``rec``) as a float
+    array; refused in one line when it is not one."""
+    if trajectory is None:
+        return None
+    arr = np.asarray(trajectory, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[1] < 2 or not np.isfinite(arr).all():
+        raise InputError(f"video {rec.source}: its action model must be rows of finite x, y[, ...], "
+                         f"not an array of shape {arr.shape}")
+    if len(arr) != len(rec):
+        raise InputError(f"video {rec.source}: its action model has {len(arr)} rows and the recording "
+                         f"{len(rec)} frames; give one row per frame")
+    return arr
+
+
+def open_recording(source: str | Path | Recording, fps: float | None = None,
+                   trajectory=None) -> tuple[Recording, Motion, np.ndarray | None]:
+    """The recording (read when a path), its motion analysis and its action model (one row
+    per frame, or None), refused when too short, still throughout, or the rows are not the
+    frames."""
     rec = source if isinstance(source, Recording) else read_recording(source, fps)
+    rows = per_frame(trajectory, rec)
     if len(rec) < MIN_FRAMES:
         raise InputError(f"video {rec.source}: too short ({len(rec)} frames; a demonstration needs "
                          f"at least {MIN_FRAMES}: a still scene, the action, a still scene)")
     motion = analyse(rec.small)
     if not motion.motion.any():
         raise InputError(f"video {rec.source}: nothing changed (no motion in {len(rec)} frames)")
-    return rec, motion
+    return rec, motion, rows
 
 
-def find_keyframes(source: str | Path | Recording, fps: float | None = None) -> Keyframes:
-    """S_i and S_f of the recording at ``source`` (a video file or a folder of frames)."""
-    rec, motion = open_recording(source, fps)
+def find_keyframes(source: str | Path | Recording, fps: float | None = None,
+                   trajectory=None) -> Keyframes:
+    """S_i and S_f of the recording at ``source`` (a video file or a folder of frames), with
+    ``trajectory`` (one row per frame) cut to theirs."""
+    rec, motion, rows = open_recording(source, fps, trajectory)
     first, last = opening_rest(rec, motion), ending_rest(rec, motion)
     presence = motion.presence(motion.still(first))
     if presence[last.start] > 0:
@@ -83,7 +108,7 @@ def find_keyframes(source: str | Path | Recording, fps: float | None = None) -> 
               f"ending (frames {f}-{last.end}) with nothing reaching in from the edge; "
               f"{change:.1%} of the view changed between them")
     return Keyframes(i, f, len(rec), rec.fps, motion.motion, presence, change, reason,
-                     images[i], images[f])
+                     images[i], images[f], None if rows is None else rows[i:f + 1])
 
 
 def opening_rest(rec: Recording, motion: Motion) -> Rest:

@@ -49,6 +49,7 @@ class Span:
     change: float
     initial_image: np.ndarray = field(repr=False)
     final_image: np.ndarray = field(repr=False)
+    trajectory: np.ndarray | None = field(default=None, repr=False)   # rows start..end
     label: str | None = None
     abstained: bool = False
     retrieval: Any = field(default=None, repr=False)
@@ -74,11 +75,12 @@ class Segmentation:
     cuts: list[tuple[int, int]]
     spans: list[Span]
 
-    def label(self, retrieve: Callable[[np.ndarray, np.ndarray], Any]) -> "Segmentation":
-        """Label every span by ``retrieve(initial_image, final_image)`` (a Retrieval: its
-        ``label`` and ``abstained`` are read); returns self."""
+    def label(self, retrieve: Callable[[np.ndarray, np.ndarray, np.ndarray | None], Any]) -> "Segmentation":
+        """Label every span by ``retrieve(initial_image, final_image, trajectory)`` (a
+        Retrieval: its ``label`` and ``abstained`` are read; the trajectory is the span's rows of
+        the recording's action model, or None); returns self."""
         for span in self.spans:
-            r = retrieve(span.initial_image, span.final_image)
+            r = retrieve(span.initial_image, span.final_image, span.trajectory)
             span.retrieval, span.abstained = r, bool(r.abstained)
             span.label = None if r.abstained else r.label
         return self
@@ -91,9 +93,10 @@ class Segmentation:
 
 
 def segment(source: str | Path | Recording, fps: float | None = None,
-            pause_seconds: float = PAUSE_SECONDS) -> Segmentation:
-    """The spans of the recording at ``source``; refused when it has none."""
-    rec, motion = open_recording(source, fps)
+            pause_seconds: float = PAUSE_SECONDS, trajectory=None) -> Segmentation:
+    """The spans of the recording at ``source``, each with its rows of ``trajectory`` (the
+    action model logged while filming, one row per frame) when given; refused when it has none."""
+    rec, motion, rows = open_recording(source, fps, trajectory)
     first, last = opening_rest(rec, motion), ending_rest(rec, motion)
     presence = motion.presence(motion.still(first))
     cuts = [r for r in motion.rests
@@ -111,7 +114,8 @@ def segment(source: str | Path | Recording, fps: float | None = None,
         initial = images[s]
         if presence[s] > 0 and presence[e] <= 0:
             initial = _without_demonstrator(motion, initial, images[e], s, e)
-        spans.append(Span(s, e, bool(presence[s] > 0), bool(presence[e] > 0), c, initial, images[e]))
+        spans.append(Span(s, e, bool(presence[s] > 0), bool(presence[e] > 0), c, initial, images[e],
+                          None if rows is None else rows[s:e + 1]))
     return Segmentation(str(rec.source), len(rec), rec.fps, motion.motion, presence,
                         [(r.start, r.end) for r in cuts], spans)
 
