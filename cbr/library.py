@@ -54,7 +54,16 @@ def read_trajectory(path: Path, root: str | None = None) -> np.ndarray:
     """An action model from CSV: a header line of column names, then one row per time step.
     A regular file of at most ``MAX_TRAJECTORY_BYTES``; with ``root`` (a library folder), one
     that resolves inside it (cbr/files.py)."""
-    text = read_text(path, MAX_TRAJECTORY_BYTES, "trajectory", InputError, inside=root)
+    return parse_trajectory(read_text(path, MAX_TRAJECTORY_BYTES, "trajectory", InputError, inside=root),
+                            f"trajectory {path}")
+
+
+def parse_trajectory(text: str, where: str) -> np.ndarray:
+    """The action model of CSV ``text`` (as ``read_trajectory``); ``where`` names it in errors.
+
+    >>> parse_trajectory("x,y\\n1,2\\n3,4\\n", "t").tolist()
+    [[1.0, 2.0], [3.0, 4.0]]
+    """
     try:
         try:  # the plain case parsed directly (np.loadtxt costs ~1 ms a file: a library's open)
             rows = [[float(v) for v in line.split(",")]
@@ -69,11 +78,11 @@ def read_trajectory(path: Path, root: str | None = None) -> np.ndarray:
             warnings.simplefilter("ignore")
             arr = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
     except ValueError as exc:
-        raise InputError(f"cannot read trajectory {path}: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
+        raise InputError(f"cannot read {where}: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
     if arr.shape[1] < 2 or len(arr) == 0:
-        raise InputError(f"trajectory {path} must have a header and rows of x, y[, ...]")
+        raise InputError(f"{where} must have a header and rows of x, y[, ...]")
     if not np.isfinite(arr).all():
-        raise InputError(f"trajectory {path} holds NaN or infinite values")
+        raise InputError(f"{where} holds NaN or infinite values")
     return arr
 
 

@@ -397,3 +397,41 @@ def test_an_empty_path_and_a_symlink_loop_are_refused_in_one_line(tmp_path):
         with pytest.raises(InputError, match=said) as err:
             read_recording(path)
         assert "\n" not in str(err.value)
+
+
+def test_the_service_takes_the_logged_action_model_with_a_video_and_with_a_case(tmp_path, toy_library):
+    """``trajectory`` on POST /retrieve (with a video: one row per frame, cut to S_i..S_f) and
+    on POST /cases reaches the strategy that reads it: motion scores a retained stroke > 0
+    against the video's, 0 without one; a log of another length is a 422 naming its rows."""
+    pytest.importorskip("fastapi")
+    from cbr.memory import CaseMemory
+    from cbr.service.app import create_app
+    from cbr.service.client import Client, ServiceError
+    from cbr.service.state import ServiceState
+    from tests.serving import InProcess
+
+    frames, truth = episode(skills=1, seed=2)
+    video = write_video(frames, tmp_path / "v.avi")
+    log = _log(len(frames))
+    log[:, 1] = np.sin(np.arange(len(frames)) / 3.0) * 5            # a stroke with a shape
+    state = ServiceState(CaseMemory.open(toy_library, {"strategies": {"test-histogram": {}, "motion": {}}}),
+                         token="t")
+    server = InProcess(create_app(state))
+    try:
+        with Client(server.url, token="t") as client:
+            a, b = truth[0]
+            case = client.add_case(frames[a], frames[b], "push", id="logged", trajectory=log[a:b + 1])
+            assert case["has_trajectory"] is True
+            with_log = client.retrieve(video=video, trajectory=log, k=10)
+            without = client.retrieve(video=video, k=10)
+            motion = {r["id"]: r["scores"]["motion"] for r in with_log["candidates"]}
+            assert motion["logged"] > 0 and with_log["candidates"][0]["id"] == "logged"
+            assert all(r["scores"]["motion"] == 0 for r in without["candidates"])
+            with pytest.raises(ServiceError) as err:
+                client.retrieve(video=video, trajectory=log[:5])
+            assert err.value.status == 422 and "5 rows" in err.value.detail
+            with pytest.raises(ServiceError) as err:
+                client.retrieve(frames[a], frames[b], trajectory=tmp_path / "v.avi")   # not CSV
+            assert err.value.status == 422 and "trajectory" in err.value.detail
+    finally:
+        server.stop()

@@ -48,6 +48,18 @@ def _file(image: Any, name: str) -> tuple[str, bytes, str]:
     raise TypeError(f"{name}: an image is a path, bytes or a numpy array, not {type(image).__name__}")
 
 
+def _trajectory(traj: Any) -> tuple[str, bytes, str]:
+    """An action model as the ``trajectory`` field: a CSV path, or an N x k array."""
+    if isinstance(traj, (str, Path)):
+        return Path(traj).name, Path(traj).read_bytes(), "text/csv"
+    rows = np.asarray(traj, dtype=np.float64)
+    if rows.ndim != 2:
+        raise ValueError(f"trajectory: an N x k array, not one of shape {rows.shape}")
+    cols = ",".join(["x", "y", "z", "gripper"][:rows.shape[1]] + [f"c{i}" for i in range(4, rows.shape[1])])
+    text = cols + "\n" + "\n".join(",".join(repr(float(v)) for v in row) for row in rows) + "\n"
+    return "trajectory.csv", text.encode(), "text/csv"
+
+
 class Client:
     """The endpoints of ``vcbr serve`` (docs/serve.md)."""
 
@@ -88,12 +100,21 @@ class Client:
         return self._json("GET", "/info")
 
     # -- retrievals ---------------------------------------------------------------------------
-    def retrieve(self, initial: Any, final: Any, k: int = 3, strategy: str | None = None) -> dict[str, Any]:
+    def retrieve(self, initial: Any = None, final: Any = None, k: int = 3, strategy: str | None = None,
+                 trajectory: Any = None, video: str | Path | bytes | None = None) -> dict[str, Any]:
+        """The k cases nearest a demonstration: two images, or ``video`` (a recording's path or
+        bytes); ``trajectory`` its action model (with a video: one row per frame)."""
         data = {"k": str(k)}
         if strategy:
             data["strategy"] = strategy
-        return self._json("POST", "/retrieve", data=data,
-                          files={"initial": _file(initial, "initial"), "final": _file(final, "final")})
+        if video is not None:
+            body = Path(video).read_bytes() if isinstance(video, (str, Path)) else bytes(video)
+            files = {"video": ("video", body, "application/octet-stream")}
+        else:
+            files = {"initial": _file(initial, "initial"), "final": _file(final, "final")}
+        if trajectory is not None:
+            files["trajectory"] = _trajectory(trajectory)
+        return self._json("POST", "/retrieve", data=data, files=files)
 
     def retrieve_batch(self, targets: Iterable[tuple[Any, Any]], k: int = 3,
                        strategy: str | None = None) -> list[dict[str, Any]]:
@@ -125,7 +146,8 @@ class Client:
 
     # -- cases --------------------------------------------------------------------------------
     def add_case(self, initial: Any, final: Any, label: str, id: str | None = None,
-                 group: str | None = None, metadata: dict[str, Any] | None = None) -> dict[str, Any]:
+                 group: str | None = None, metadata: dict[str, Any] | None = None,
+                 trajectory: Any = None) -> dict[str, Any]:
         data = {"label": label}
         if id is not None:
             data["id"] = id
@@ -133,8 +155,10 @@ class Client:
             data["group"] = group
         if metadata is not None:
             data["metadata"] = json.dumps(metadata)
-        return self._json("POST", "/cases", data=data,
-                          files={"initial": _file(initial, "initial"), "final": _file(final, "final")})
+        files = {"initial": _file(initial, "initial"), "final": _file(final, "final")}
+        if trajectory is not None:
+            files["trajectory"] = _trajectory(trajectory)
+        return self._json("POST", "/cases", data=data, files=files)
 
     def cases(self, offset: int = 0, limit: int = 100, label: str | None = None) -> dict[str, Any]:
         params: dict[str, Any] = {"offset": offset, "limit": limit}

@@ -169,9 +169,11 @@ def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
     return check_upload(data, field, max_pixels).image
 
 
-def video_keyframes(data: bytes, field: str, max_pixels: int) -> tuple[bytes, bytes, str]:
-    """S_i and S_f of an uploaded recording as PNG bytes, and why those frames (cbr/video/);
-    an ``UploadError`` naming the field when it is no video, too large or has no keyframes."""
+def video_keyframes(data: bytes, field: str, max_pixels: int,
+                    trajectory: np.ndarray | None = None) -> tuple[bytes, bytes, str, np.ndarray | None]:
+    """S_i and S_f of an uploaded recording as PNG bytes, why those frames (cbr/video/) and the
+    rows of ``trajectory`` (logged one per frame) from S_i to S_f; an ``UploadError`` naming the
+    field when it is no video, too large, has no keyframes or the rows are not its frames."""
     from cbr.video import find_keyframes
     from cbr.video.reader import Bounds, read_recording
 
@@ -182,7 +184,7 @@ def video_keyframes(data: bytes, field: str, max_pixels: int) -> tuple[bytes, by
         with os.fdopen(fd, "wb") as f:
             f.write(data)
         rec = read_recording(name, bounds=Bounds(VIDEO_MAX_FRAMES, VIDEO_MAX_SECONDS, max_pixels))
-        k = find_keyframes(rec)
+        k = find_keyframes(rec, trajectory=trajectory)
     except InputError as exc:
         # the service's own limits apply, not the command line's variables the message names
         message = re.sub(r" \(VCBR_MAX_VIDEO_\w+\)", "", str(exc).replace(f"video {name}", "the video"))
@@ -191,4 +193,4 @@ def video_keyframes(data: bytes, field: str, max_pixels: int) -> tuple[bytes, by
     finally:
         os.unlink(name)
     pngs = [cv2.imencode(".png", img)[1].tobytes() for img in (k.initial_image, k.final_image)]
-    return pngs[0], pngs[1], k.reason
+    return pngs[0], pngs[1], k.reason, k.trajectory

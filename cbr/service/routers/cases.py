@@ -11,8 +11,8 @@ from cbr.case import Case, image_size
 from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
-from cbr.service.routers.common import (case_out, json_field, metadata_field, once, read_upload,
-                                        service, target_from, text_field)
+from cbr.service.routers.common import (TRAJECTORY_HELP, case_out, json_field, metadata_field, once,
+                                        read_upload, service, target_from, text_field, trajectory_field)
 
 router = APIRouter(tags=["cases"])
 
@@ -27,17 +27,18 @@ def list_cases(request: Request, offset: int = Query(0, ge=0), limit: int = Quer
 
 
 @router.post("/cases", response_model=CaseOut, status_code=201, summary="Retain a labelled demonstration",
-             dependencies=[once("initial", "final", "label", "id", "group", "metadata")])
+             dependencies=[once("initial", "final", "trajectory", "label", "id", "group", "metadata")])
 def add_case(request: Request, response: Response,
                    initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
                    final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
                    label: str = Form(..., min_length=1),
                    id: str | None = Form(None, description="Case id (default: retained/<n>)"),
                    group: str | None = Form(None, description="Who demonstrated"),
-                   metadata: str | None = Form(None, description="A JSON object of free metadata")) -> CaseOut:
+                   metadata: str | None = Form(None, description="A JSON object of free metadata"),
+                   trajectory: UploadFile | None = File(None, description=TRAJECTORY_HELP)) -> CaseOut:
     state = service(request)
-    target = target_from(read_upload(initial, "initial", state),
-                         read_upload(final, "final", state), state)
+    target = target_from(read_upload(initial, "initial", state), read_upload(final, "final", state), state,
+                         trajectory=trajectory_field(trajectory, state))
     meta = metadata_field(json_field(metadata, "metadata")) or {}
     text_field(label, "label")
     stored = _retain(state, target, label, text_field(id or None, "id", "id"), text_field(group or None, "group"),
@@ -59,7 +60,8 @@ def _retain(state, target, label, case_id, group, meta) -> Case:
         with state.writing() as memory:
             for attempt in range(20):
                 cid = case_id or _next_id(memory, attempt)
-                case = Case(target.initial, target.final, id=cid, label=label, group=group, metadata=meta)
+                case = Case(target.initial, target.final, trajectory=target.trajectory, id=cid, label=label,
+                            group=group, metadata=meta)
                 try:
                     return memory.retain(case)
                 except InputError as exc:

@@ -11,7 +11,7 @@ from starlette.datastructures import UploadFile
 from cbr.case import MAX_ID, MAX_LABEL, Case, Demonstration, check_text
 from cbr.errors import InputError
 from cbr.files import load_json
-from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON, plain
+from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON, parse_trajectory, plain
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
@@ -47,11 +47,30 @@ def read_upload(upload: Any, field: str, state: ServiceState) -> bytes:
 
 
 def target_from(initial: bytes, final: bytes, state: ServiceState,
-                names: tuple[str, str] = ("initial", "final")) -> Demonstration:
+                names: tuple[str, str] = ("initial", "final"), trajectory=None) -> Demonstration:
     """The uploaded pair as a target whose images are the bytes received, their headers checked;
     they are decoded under ``state.decoding.use`` (``target.load()`` there: a 415 at once)."""
     return Demonstration(check_upload(initial, names[0], state.limits.max_pixels),
-                         check_upload(final, names[1], state.limits.max_pixels))
+                         check_upload(final, names[1], state.limits.max_pixels), trajectory=trajectory)
+
+
+TRAJECTORY_HELP = ("The action model: a CSV as `--trajectory` reads it (a header line, then x, y[, ...] "
+                   "rows, x and y in the images' pixels); with a video, the one logged while filming, one "
+                   "row per frame, cut to S_i..S_f")
+
+
+def trajectory_field(upload: Any, state: ServiceState, field: str = "trajectory"):
+    """The action model of an upload field (CSV, cbr/library.py ``parse_trajectory``), or None
+    when it was not sent; 422 naming the field when it is not one."""
+    if upload is None:
+        return None
+    data = read_upload(upload, field, state)
+    try:
+        return parse_trajectory(data.decode("utf-8"), f"field '{field}'")
+    except UnicodeDecodeError as exc:
+        raise ServiceError(422, f"field '{field}': not UTF-8 text (byte {exc.start})") from None
+    except InputError as exc:
+        raise ServiceError(422, str(exc)) from None
 
 
 #: a case id ending so would have the URL of another case's image (GET /cases/{id}/images/{which})

@@ -16,8 +16,8 @@ from cbr.fusion import weights_used
 from cbr.memory import Retrieval
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
                                 ReuseIn, ReuseOut, ReviseIn, ReviseOut, StrategyBestOut, StrategyOut)
-from cbr.service.routers.common import (case_out, case_url, once, read_upload, service, target_from,
-                                        text_field)
+from cbr.service.routers.common import (TRAJECTORY_HELP, case_out, case_url, once, read_upload, service,
+                                        target_from, text_field, trajectory_field)
 from cbr.service.state import Kept, ServiceState
 from cbr.service.uploads import video_keyframes
 
@@ -95,8 +95,8 @@ def _retrieval_out(rid: str, kept: Kept) -> RetrievalOut:
 
 
 def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strategy: str | None,
-              names: tuple[str, str] = ("initial", "final")) -> RetrievalOut:
-    target = target_from(initial, final, state, names)
+              names: tuple[str, str] = ("initial", "final"), trajectory=None) -> RetrievalOut:
+    target = target_from(initial, final, state, names, trajectory)
     with state.decoding.use([target.initial, target.final]):
         target.load()                       # a 415 before any lock
         with state.reading() as memory:
@@ -114,29 +114,32 @@ def _retrieve(state: ServiceState, initial: bytes, final: bytes, k: int, strateg
 
 
 @router.post("/retrieve", response_model=RetrievalOut, summary="The k cases most similar to a demonstration",
-             dependencies=[once("initial", "final", "video", "k", "strategy")])
+             dependencies=[once("initial", "final", "video", "trajectory", "k", "strategy")])
 def retrieve(request: Request,
              initial: UploadFile | None = File(None, description="Initial-state image S_i (PNG or JPEG)"),
              final: UploadFile | None = File(None, description="Final-state image S_f (PNG or JPEG)"),
              video: UploadFile | None = File(None, description="Instead of initial and final: a recording "
                                              "(a video file OpenCV reads, within the request's size, 900 "
                                              "frames and 120 s); S_i and S_f are picked from it (docs/video.md)"),
+             trajectory: UploadFile | None = File(None, description=TRAJECTORY_HELP),
              k: int = Form(3, description=K_HELP),
              strategy: str | None = Form(None, description=STRATEGY_HELP)) -> RetrievalOut:
     state = service(request)
     _check_k(state, k)
+    traj = trajectory_field(trajectory, state)
     if video is not None:
         if initial is not None or final is not None:
             raise ServiceError(422, "field 'video': send a video or the images initial and final, not both")
-        si, sf, reason = video_keyframes(read_upload(video, "video", state), "video", state.limits.max_pixels)
-        out = _retrieve(state, si, sf, k, strategy or None)
+        si, sf, reason, traj = video_keyframes(read_upload(video, "video", state), "video",
+                                               state.limits.max_pixels, traj)
+        out = _retrieve(state, si, sf, k, strategy or None, trajectory=traj)
         out.diagnostics = [f"keyframes: {reason}", *out.diagnostics]
         return out
     if initial is None or final is None:
         raise ServiceError(422, f"field '{'initial' if initial is None else 'final'}': required "
                                 "(or send a video)")
     return _retrieve(state, read_upload(initial, "initial", state), read_upload(final, "final", state),
-                     k, strategy or None)
+                     k, strategy or None, trajectory=traj)
 
 
 @router.post("/retrieve/batch", response_model=BatchOut,
