@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import hashlib
 import os
-import re
-import struct
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,7 +28,7 @@ import cv2  # noqa: E402  (after the environment variable above)
 import numpy as np  # noqa: E402
 
 from cbr.errors import InputError, VCBRError
-from cbr.files import read_file
+from cbr.files import image_size, read_file  # noqa: F401 - image_size: re-exported
 
 __all__ = ["Case", "Demonstration", "ImageSource", "VCBRError", "decode_image", "read_image",
            "to_grey", "to_working_size"]
@@ -169,81 +167,6 @@ def decode_image(data: bytes, what: str = "image") -> np.ndarray:
     return _check_array(img)
 
 
-def image_size(data: bytes) -> tuple[int, int] | None:
-    """(width, height) from an image file's header, or None when the format is not one whose
-    header this reads (or the header is cut short)."""
-    try:
-        if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR":
-            return struct.unpack(">II", data[16:24])
-        if data[:2] == b"\xff\xd8":
-            return _jpeg_size(data)
-        if data[:2] == b"BM":
-            w, h = struct.unpack("<ii", data[18:26])
-            return abs(w), abs(h)
-        if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
-            return _webp_size(data)
-        if data[:4] in (b"II*\x00", b"MM\x00*"):
-            return _tiff_size(data)
-        if data[:6] in (b"GIF87a", b"GIF89a"):
-            return struct.unpack("<HH", data[6:10])
-        if data[:4] == b"\x59\xa6\x6a\x95":  # Sun raster
-            return struct.unpack(">II", data[4:12])
-        m = re.match(rb"P[1-7Ff](?:\s+|#[^\n]*\n)+(\d+)(?:\s+|#[^\n]*\n)+(\d+)", data[:512])
-        if m:
-            return int(m.group(1)), int(m.group(2))
-    except struct.error:
-        return None
-    return None
-
-
-def _jpeg_size(data: bytes) -> tuple[int, int] | None:
-    i = 2
-    while i + 4 <= len(data):
-        if data[i] != 0xFF:
-            return None
-        marker = data[i + 1]
-        if marker == 0xFF:  # fill byte
-            i += 1
-            continue
-        if marker in (0x01, *range(0xD0, 0xD8)):  # markers without a length
-            i += 2
-            continue
-        (length,) = struct.unpack(">H", data[i + 2:i + 4])
-        if marker in (0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF):
-            h, w = struct.unpack(">HH", data[i + 5:i + 9])
-            return (w, h) if w and h else None
-        if marker in (0xD9, 0xDA) or length < 2:  # end of image, start of scan: no frame header
-            return None
-        i += 2 + length
-    return None
-
-
-def _webp_size(data: bytes) -> tuple[int, int] | None:
-    kind = data[12:16]
-    if kind == b"VP8X":
-        return (int.from_bytes(data[24:27], "little") + 1, int.from_bytes(data[27:30], "little") + 1)
-    if kind == b"VP8L":
-        bits = int.from_bytes(data[21:25], "little")
-        return (bits & 0x3FFF) + 1, ((bits >> 14) & 0x3FFF) + 1
-    if kind == b"VP8 ":
-        w, h = struct.unpack("<HH", data[26:30])
-        return w & 0x3FFF, h & 0x3FFF
-    return None
-
-
-def _tiff_size(data: bytes) -> tuple[int, int] | None:
-    order = "<" if data[:2] == b"II" else ">"
-    (ifd,) = struct.unpack(order + "I", data[4:8])
-    (n,) = struct.unpack(order + "H", data[ifd:ifd + 2])
-    found: dict[int, int] = {}
-    for k in range(min(n, 512)):
-        tag, typ, _count = struct.unpack(order + "HHI", data[ifd + 2 + 12 * k:ifd + 10 + 12 * k])
-        raw = data[ifd + 10 + 12 * k:ifd + 14 + 12 * k]
-        if tag in (256, 257) and typ in (3, 4):
-            found[tag] = struct.unpack(order + ("H" if typ == 3 else "I"), raw[:2 if typ == 3 else 4])[0]
-    return (found[256], found[257]) if len(found) == 2 else None
-
-
 def to_grey(img: np.ndarray) -> np.ndarray:
     """Luminance (OpenCV's BT.601 weights) of a BGR or grey image."""
     return img if img.ndim == 2 else cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
@@ -259,6 +182,10 @@ def to_working_size(img: np.ndarray, size: tuple[int, int]) -> np.ndarray:
         return img
     shrink = img.shape[1] * img.shape[0] > w * h
     return cv2.resize(img, (w, h), interpolation=cv2.INTER_AREA if shrink else cv2.INTER_LINEAR)
+
+
+#: the largest magnitude in an action model: pixels and metres; beyond it a square overflows
+MAX_TRAJECTORY_VALUE = 1e9
 
 
 @dataclass
@@ -297,6 +224,9 @@ class Demonstration:
                                  f"{traj.shape}")
             if not np.isfinite(traj).all():
                 raise InputError("a trajectory must hold finite numbers (no NaN or Inf)")
+            if np.abs(traj).max() > MAX_TRAJECTORY_VALUE:
+                raise InputError(f"a trajectory's values must lie within +-{MAX_TRAJECTORY_VALUE:g} (pixels, "
+                                 f"metres), not {np.abs(traj).max():g}")
             self.trajectory = traj
 
     @classmethod

@@ -408,3 +408,79 @@ def _atomic(path: Path, write: Callable[[Any], None], suffix: str = ".tmp") -> N
 
 def _atomic_write(path: Path, data: bytes) -> None:
     _atomic(path, lambda fh: fh.write(data))
+
+
+# -- image headers -----------------------------------------------------------------------------
+def image_size(data: bytes) -> tuple[int, int] | None:
+    """(width, height) from an image file's header, or None when the format is not one whose
+    header this reads (or the header is cut short)."""
+    try:
+        if data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR":
+            return struct.unpack(">II", data[16:24])
+        if data[:2] == b"\xff\xd8":
+            return _jpeg_size(data)
+        if data[:2] == b"BM":
+            w, h = struct.unpack("<ii", data[18:26])
+            return abs(w), abs(h)
+        if data[:4] == b"RIFF" and data[8:12] == b"WEBP":
+            return _webp_size(data)
+        if data[:4] in (b"II*\x00", b"MM\x00*"):
+            return _tiff_size(data)
+        if data[:6] in (b"GIF87a", b"GIF89a"):
+            return struct.unpack("<HH", data[6:10])
+        if data[:4] == b"\x59\xa6\x6a\x95":  # Sun raster
+            return struct.unpack(">II", data[4:12])
+        m = re.match(rb"P[1-7Ff](?:\s+|#[^\n]*\n)+(\d+)(?:\s+|#[^\n]*\n)+(\d+)", data[:512])
+        if m:
+            return int(m.group(1)), int(m.group(2))
+    except struct.error:
+        return None
+    return None
+
+
+def _jpeg_size(data: bytes) -> tuple[int, int] | None:
+    i = 2
+    while i + 4 <= len(data):
+        if data[i] != 0xFF:
+            return None
+        marker = data[i + 1]
+        if marker == 0xFF:  # fill byte
+            i += 1
+            continue
+        if marker in (0x01, *range(0xD0, 0xD8)):  # markers without a length
+            i += 2
+            continue
+        (length,) = struct.unpack(">H", data[i + 2:i + 4])
+        if marker in (0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF):
+            h, w = struct.unpack(">HH", data[i + 5:i + 9])
+            return (w, h) if w and h else None
+        if marker in (0xD9, 0xDA) or length < 2:  # end of image, start of scan: no frame header
+            return None
+        i += 2 + length
+    return None
+
+
+def _webp_size(data: bytes) -> tuple[int, int] | None:
+    kind = data[12:16]
+    if kind == b"VP8X":
+        return (int.from_bytes(data[24:27], "little") + 1, int.from_bytes(data[27:30], "little") + 1)
+    if kind == b"VP8L":
+        bits = int.from_bytes(data[21:25], "little")
+        return (bits & 0x3FFF) + 1, ((bits >> 14) & 0x3FFF) + 1
+    if kind == b"VP8 ":
+        w, h = struct.unpack("<HH", data[26:30])
+        return w & 0x3FFF, h & 0x3FFF
+    return None
+
+
+def _tiff_size(data: bytes) -> tuple[int, int] | None:
+    order = "<" if data[:2] == b"II" else ">"
+    (ifd,) = struct.unpack(order + "I", data[4:8])
+    (n,) = struct.unpack(order + "H", data[ifd:ifd + 2])
+    found: dict[int, int] = {}
+    for k in range(min(n, 512)):
+        tag, typ, _count = struct.unpack(order + "HHI", data[ifd + 2 + 12 * k:ifd + 10 + 12 * k])
+        raw = data[ifd + 10 + 12 * k:ifd + 14 + 12 * k]
+        if tag in (256, 257) and typ in (3, 4):
+            found[tag] = struct.unpack(order + ("H" if typ == 3 else "I"), raw[:2 if typ == 3 else 4])[0]
+    return (found[256], found[257]) if len(found) == 2 else None

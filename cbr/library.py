@@ -21,11 +21,9 @@ manifest is refused when a library is loaded or a case retained, before anything
 from __future__ import annotations
 
 import datetime
-import io
 import math
 import os
 import tempfile
-import warnings
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -64,26 +62,36 @@ def parse_trajectory(text: str, where: str) -> np.ndarray:
     >>> parse_trajectory("x,y\\n1,2\\n3,4\\n", "t").tolist()
     [[1.0, 2.0], [3.0, 4.0]]
     """
-    try:
-        try:  # the plain case parsed directly (np.loadtxt costs ~1 ms a file: a library's open)
-            rows = [[float(v) for v in line.split(",")]
-                    for line in text.splitlines()[1:] if line.strip()]
-            if rows and len({len(r) for r in rows}) == 1 and len(rows[0]) >= 2:
-                arr = np.array(rows, dtype=np.float64)
-                if np.isfinite(arr).all():
-                    return arr
-        except ValueError:
-            pass
-        with warnings.catch_warnings():   # "input contained no data": said below, once
-            warnings.simplefilter("ignore")
-            arr = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
-    except ValueError as exc:
-        raise InputError(f"cannot read {where}: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
-    if arr.shape[1] < 2 or len(arr) == 0:
-        raise InputError(f"{where} must have a header and rows of x, y[, ...]")
+    lines = text.splitlines()
+    names = lines[0].split(",") if lines else []
+    if len(names) < 2 or all(_number(v) is not None for v in names):
+        raise InputError(f"{where} must have a header line naming its columns (x, y[, ...]), then rows")
+    rows = []
+    for n, line in enumerate(lines[1:], 2):          # line numbers as an editor shows them
+        if not line.strip():
+            continue
+        parts = line.split(",")
+        if len(parts) != len(names):
+            raise InputError(f"{where}: line {n} has {len(parts)} value{'s' * (len(parts) != 1)}; the header "
+                             f"names {len(names)} columns")
+        row = [_number(v) for v in parts]
+        if None in row:
+            bad = parts[row.index(None)].strip()
+            raise InputError(f"{where}: line {n}: {bad[:24]!r} is not a number")
+        rows.append(row)
+    if not rows:
+        raise InputError(f"{where} has a header but no rows")
+    arr = np.array(rows, dtype=np.float64)
     if not np.isfinite(arr).all():
         raise InputError(f"{where} holds NaN or infinite values")
     return arr
+
+
+def _number(text: str) -> float | None:
+    try:
+        return float(text)
+    except ValueError:
+        return None
 
 
 #: metadata given as JSON text (``vcbr relabel --metadata``, the service's form field): at most

@@ -628,13 +628,15 @@ def manifest_cases() -> list[Hostile]:
         return setup
 
     finite = r"holds NaN or infinite values"
-    header = r"must have a header and rows of x, y"
+    header = r"must have a header line naming its columns \(x, y\[, \.\.\.\]\), then rows"
     for name, (text, says) in {"NaN": ("x,y\n1,2\nnan,3\n", finite),
-                               "text": ("x,y\na,b\n", r"cannot read trajectory .*could not convert string 'a'"),
+                               "text": ("x,y\na,b\n", r"trajectory .*: line 2: 'a' is not a number"),
                                "one column": ("x\n1\n2\n", header), "empty": ("", header),
-                               "header only": ("x,y\n", header), "Inf": ("x,y\n1,inf\n", finite),
-                               "ragged": ("x,y\n1,2\n3\n", r"cannot read trajectory .*number of columns changed")
-                               }.items():
+                               "header only": ("x,y\n", r"has a header but no rows"), "Inf": ("x,y\n1,inf\n", finite),
+                               "ragged": ("x,y\n1,2\n3\n", r"trajectory .*: line 3 has 1 value; the header names 2"),
+                               "no header": ("1,2\n3,4\n", header),
+                               "header of other width": ("x,y,z,gripper\n1,2\n", r"line 2 has 2 values; the header "
+                                                         "names 4 columns")}.items():
         cases.append(Hostile("manifest", f"trajectory: {name}", command("info"), setup=trajectory(text),
                              says=r"case dark/000: field 'trajectory': .*" + says))
     empty = lambda lib, tmp: (lib / "cases.yaml").write_text("")  # noqa: E731

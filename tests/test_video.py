@@ -429,9 +429,90 @@ def test_the_service_takes_the_logged_action_model_with_a_video_and_with_a_case(
             assert all(r["scores"]["motion"] == 0 for r in without["candidates"])
             with pytest.raises(ServiceError) as err:
                 client.retrieve(video=video, trajectory=log[:5])
-            assert err.value.status == 422 and "5 rows" in err.value.detail
+            assert err.value.status == 422 and "field 'trajectory'" in err.value.detail and "5 rows" in err.value.detail
             with pytest.raises(ServiceError) as err:
                 client.retrieve(frames[a], frames[b], trajectory=tmp_path / "v.avi")   # not CSV
             assert err.value.status == 422 and "trajectory" in err.value.detail
     finally:
         server.stop()
+
+
+@pytest.mark.parametrize("light", ["flicker", "drift", "gain"])
+def test_keyframes_hold_when_the_light_changes_over_the_recording(tmp_path, light):
+    """A lamp that flickers (+20 grey levels every other frame), a slow drift (20 levels over the
+    recording) or an automatic exposure (x1.25 from the middle on) changes every pixel: the
+    keyframes are still the true ones, not a frame with the arm, "nothing changed" or "never left"."""
+    frames, truth = episode(seed=5)
+    n = len(frames)
+    change = {"flicker": lambda t, f: f + 20.0 * (t % 2), "drift": lambda t, f: f + 20.0 * t / n,
+              "gain": lambda t, f: f * (1.25 if t >= n // 2 else 1.0)}[light]
+    lit = [np.clip(change(t, f.astype(np.float32)), 0, 255).astype(np.uint8) for t, f in enumerate(frames)]
+    k = find_keyframes(write_folder(lit, tmp_path / "f"))
+    assert (k.initial, k.final) == truth[0]
+
+
+def test_a_visit_that_changes_nothing_is_no_skill_for_segment_either(tmp_path):
+    """The arm comes in, waits still in view, and leaves without touching anything: keyframes say
+    "nothing changed", and segment, which keeps spans that end with the arm in view (it may hide
+    a change), refuses it as well."""
+    rng = np.random.default_rng(7)
+    table, block = _table(7), (30, 28)
+    arm = [None] * 8 + [(int(x), 29) for x in np.linspace(4, 20, 5)] + [(20, 29)] * 14 + \
+          [(int(x), 29) for x in np.linspace(20, 0, 5)[1:-1]] + [None] * 8
+    frames = [_frame(table, block, a, rng) for a in arm]
+    folder = write_folder(frames, tmp_path / "f")
+    for call in (find_keyframes, segment):
+        with pytest.raises(InputError, match="nothing changed"):
+            call(folder)
+
+
+def test_a_frame_over_the_pixel_limit_and_gif_frames_in_a_folder(tmp_path):
+    from cbr.video.reader import Bounds
+
+    frames, truth = episode(seed=2)
+    with pytest.raises(InputError, match=r"frame 0000.png is 64 x 64 px, more than 1000 pixels"):
+        read_recording(write_folder(frames, tmp_path / "f"), bounds=Bounds(pixels=1000))
+    gifs = write_folder(frames, tmp_path / "g", "{:04d}.gif")          # GIF is an image format read
+    assert len(read_recording(gifs)) == len(frames)                    # (were skipped: no frame)
+
+
+def test_fps_is_for_a_folder_and_the_video_flags_go_with_video(tmp_path, toy_library, capsys):
+    frames, _ = episode(seed=2)
+    video = write_video(frames, tmp_path / "v.avi")
+    with pytest.raises(InputError, match=r"plays at its own rate \(10 fps\); fps is for a folder"):
+        read_recording(video, fps=3)
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text("strategies: {test-histogram: {}}\n")
+    imgs = [str(p) for p in sorted(toy_library.rglob("*.png"))[:2]]
+    for extra, said in ((("--initial", imgs[0], "--final", imgs[1], "--fps", "5"), "--fps goes with --video"),
+                        (("--initial", imgs[0], "--final", imgs[1], "--keyframes", tmp_path / "k.png"),
+                         "--keyframes goes with --video"),
+                        (("--video", video, "--keyframes", tmp_path / "k.txt"), "must name a .png file"),
+                        (("--video", video, "--keyframes", tmp_path / "no" / "k.png"), "folder not found")):
+        status, _, err = vcbr(capsys, "retrieve", toy_library, *extra, "--config", cfg)
+        assert status == 2 and said in err and len(err.strip().splitlines()) == 1, err
+    status, _, err = vcbr(capsys, "segment", toy_library, "--video", video, "--figure", tmp_path / "t.txt",
+                          "--config", cfg)
+    assert status == 2 and "must name a .png file" in err
+
+
+def test_retrieve_json_from_a_video_says_which_frames_and_quiet_is_quiet(tmp_path, toy_library, capsys):
+    frames, truth = episode(seed=2)
+    video = write_video(frames, tmp_path / "v.avi")
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text("strategies: {test-histogram: {}, motion: {}}\n")   # motion notes: no action model
+    status, out, err = vcbr(capsys, "retrieve", toy_library, "--video", video, "--config", cfg, "--json")
+    assert status == 0 and "note: motion" in err, err
+    first = json.loads(out)["results"][0]["diagnostics"][0]
+    assert first.startswith(f"keyframes: S_i = frame {truth[0][0]} "), first
+    status, out, err = vcbr(capsys, "-q", "retrieve", toy_library, "--video", video, "--config", cfg)
+    assert status == 0 and err == "", err
+
+
+def test_an_action_model_given_as_a_path_or_out_of_range_is_refused_in_one_line(tmp_path):
+    frames, _ = episode(seed=2)
+    folder = write_folder(frames, tmp_path / "f")
+    with pytest.raises(InputError, match="read a CSV with cbr.library.read_trajectory"):
+        find_keyframes(folder, trajectory=str(tmp_path / "log.csv"))
+    with pytest.raises(InputError, match=r"within \+-1e\+09"):
+        Demonstration.from_video(folder, trajectory=_log(len(frames)) * 1e300)

@@ -228,5 +228,9 @@ def run_video_bench(library: str | None, config: str | None, json_path: str | No
           f"alone (no logged action model) {s['label_accuracy_images']:.1%}")
     print(f"took {d['seconds']['total']:.0f} s ({d['seconds']['filming']:.0f} s filming)")
     if json_path:
+        from cbr.provenance import provenance
+
+        d["provenance"] = provenance(memory.config)    # the versions the figures ran on
+        d["command"] = f"vcbr bench --video --split {split}" + (f" --library {library}" if library else "")
         Path(json_path).write_text(json.dumps(d, indent=2))
     return 0

@@ -67,14 +67,28 @@ def read_action_model(args: argparse.Namespace):
     return read_trajectory(Path(args.trajectory)) if getattr(args, "trajectory", None) else None
 
 
+def check_png_out(path: str | None, flag: str) -> None:
+    """Refuse, before any work, a figure's path that is not a .png in an existing folder."""
+    if path is None:
+        return
+    out = Path(path)
+    if out.suffix.lower() != ".png":
+        raise InputError(f"{flag}: {path} must name a .png file (the figure is a PNG)")
+    if not out.parent.is_dir():
+        raise InputError(f"{flag}: folder not found: {out.parent}")
+
+
 def read_demonstration(args: argparse.Namespace) -> Demonstration:
-    """The target of ``--video``, or of ``--initial`` and ``--final``; one of the two, whole."""
+    """The target of ``--video``, or of ``--initial`` and ``--final``; one of the two, whole.
+    With ``--video`` the keyframes' reason is kept in ``args.keyframes_reason``."""
     if getattr(args, "video", None):
         if args.initial or args.final:
             raise InputError("give --video, or --initial and --final, not both")
         from cbr.video import find_keyframes
 
+        check_png_out(args.keyframes, "--keyframes")
         k = find_keyframes(args.video, args.fps, read_action_model(args))
+        args.keyframes_reason = k.reason
         if not args.quiet:
             print(f"keyframes: {k.reason}", file=sys.stderr)
         if args.keyframes:
@@ -82,6 +96,9 @@ def read_demonstration(args: argparse.Namespace) -> Demonstration:
 
             Path(args.keyframes).write_bytes(keyframes_figure(k))
         return Demonstration(k.initial_image, k.final_image, trajectory=k.trajectory)
+    for flag in ("fps", "keyframes"):
+        if getattr(args, flag, None) is not None:
+            raise InputError(f"--{flag} goes with --video")
     if not args.initial or not args.final:
         raise InputError("give --initial and --final (the two state images), or --video")
     return read_target(args)

@@ -30,9 +30,11 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
     target = read_demonstration(args)
     memory = open_memory(args)
     retrieval = memory.retrieve(target, k=args.k, strategy=args.strategy)
-    for note in retrieval.diagnostics:
+    for note in retrieval.diagnostics if not args.quiet else ():
         print(f"note: {note}", file=sys.stderr)
     if args.json:
+        if getattr(args, "keyframes_reason", None):      # as the service's first diagnostics line
+            retrieval.diagnostics.insert(0, f"keyframes: {args.keyframes_reason}")
         print(json.dumps(json_document(memory.config, args.config, [retrieval.to_dict()]), indent=2))
         return 0
     if retrieval.abstained:

@@ -10,7 +10,7 @@ import json
 from pathlib import Path
 
 from cbr.case import Demonstration
-from cbr.cli.common import add_config_arg, add_trajectory_arg, open_memory, read_action_model
+from cbr.cli.common import add_config_arg, add_trajectory_arg, check_png_out, open_memory, read_action_model
 from cbr.cli.retrieval import json_document
 
 
@@ -31,6 +31,7 @@ def _add_segment(sub) -> None:
 def cmd_segment(args: argparse.Namespace) -> int:
     from cbr.video import segment
 
+    check_png_out(args.figure, "--figure")
     seg = segment(args.video, args.fps, trajectory=read_action_model(args))
     memory = open_memory(args)
     seg.label(lambda si, sf, traj: memory.retrieve(Demonstration(si, sf, trajectory=traj), k=1))

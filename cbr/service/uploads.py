@@ -189,7 +189,8 @@ def video_keyframes(data: bytes, field: str, max_pixels: int,
         # the service's own limits apply, not the command line's variables the message names
         message = re.sub(r" \(VCBR_MAX_VIDEO_\w+\)", "", str(exc).replace(f"video {name}", "the video"))
         status = 413 if "more than" in message or "longer than" in message else 422
-        raise UploadError(f"field '{field}': {message}", status) from None
+        named = "trajectory" if "its action model" in message else field
+        raise UploadError(f"field '{named}': {message}", status) from None
     finally:
         os.unlink(name)
     pngs = [cv2.imencode(".png", img)[1].tobytes() for img in (k.initial_image, k.final_image)]

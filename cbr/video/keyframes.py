@@ -60,10 +60,19 @@ def per_frame(trajectory, rec: Recording) -> np.ndarray | None:
     array; refused in one line when it is not one."""
     if trajectory is None:
         return None
-    arr = np.asarray(trajectory, dtype=np.float64)
-    if arr.ndim != 2 or arr.shape[1] < 2 or not np.isfinite(arr).all():
-        raise InputError(f"video {rec.source}: its action model must be rows of finite x, y[, ...], "
-                         f"not an array of shape {arr.shape}")
+    if isinstance(trajectory, (str, bytes, Path)):
+        raise InputError(f"video {rec.source}: its action model must be rows (an N x k array), not a "
+                         f"{type(trajectory).__name__}: read a CSV with cbr.library.read_trajectory")
+    try:
+        arr = np.asarray(trajectory, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"video {rec.source}: its action model must be rows of numbers (an N x k "
+                         "array)") from None
+    if arr.ndim != 2 or arr.shape[1] < 2:
+        raise InputError(f"video {rec.source}: its action model must be rows of x, y[, ...], not an "
+                         f"array of shape {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise InputError(f"video {rec.source}: its action model holds NaN or infinite values")
     if len(arr) != len(rec):
         raise InputError(f"video {rec.source}: its action model has {len(arr)} rows and the recording "
                          f"{len(rec)} frames; give one row per frame")

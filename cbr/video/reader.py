@@ -25,7 +25,7 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from cbr.errors import ConfigError, InputError  # noqa: E402
-from cbr.files import file_kind, read_file  # noqa: E402
+from cbr.files import file_kind, image_size, read_file  # noqa: E402
 
 
 def _env_limit(name: str, default: float, cast: type) -> tuple[float, str]:
@@ -50,7 +50,7 @@ MAX_FRAME_PIXELS, _PIXELS_ERROR = _env_limit("VCBR_MAX_IMAGE_PIXELS", 40_000_000
 MAX_FRAME_BYTES = 64 << 20
 ANALYSIS_WIDTH = 160
 FOLDER_FPS = 10.0
-FRAME_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".tif", ".tiff", ".ppm", ".pgm")
+FRAME_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".tif", ".tiff", ".ppm", ".pgm", ".gif")
 
 
 @dataclass(frozen=True)
@@ -123,8 +123,11 @@ def read_recording(path: str | Path, fps: float | None = None, bounds: Bounds | 
         raise InputError(f"video {path}: not a regular file or a folder ({file_kind(st.st_mode)})")
     elif st.st_size > MAX_VIDEO_BYTES:
         raise InputError(f"video {path}: {st.st_size} bytes, more than the limit of {MAX_VIDEO_BYTES}")
+    elif fps is not None:
+        raise InputError(f"video {path}: a video file plays at its own rate ({_file_rate(path):g} fps); "
+                         "fps is for a folder of frames")
     else:
-        rate = float(fps or _file_rate(path))
+        rate = _file_rate(path)
     small, size = [], None
     for frame in _decode(path, rate, bounds):
         if size is None:
@@ -213,6 +216,10 @@ def _folder_frames(path: Path, b: Bounds) -> Iterator[np.ndarray]:
                              "their order is not known")
     for name in names:
         data = read_file(name, MAX_FRAME_BYTES, "frame", InputError)
+        size = image_size(data)
+        if size is not None and size[0] * size[1] > b.pixels:     # refused before it is decoded
+            raise InputError(f"video {path}: frame {name.name} is {size[0]} x {size[1]} px, more than "
+                             f"{b.pixels} pixels")
         try:
             img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR) if data else None
         except cv2.error:

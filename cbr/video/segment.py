@@ -17,7 +17,8 @@ development sequences: on the 12 where the arm waits in view (34 spans) it took 
 accuracy from 68 % to 79 %; replacing S_f's too, or filling from the last scene without the
 demonstrator, did worse (docs/video.md). A span in which nothing changed inside the view (the
 demonstrator came and went) is dropped, unless the demonstrator is in view at one of its ends
-(where it may hide what changed). ``PAUSE_SECONDS`` was chosen on the development seeds of
+(where it may hide what changed) and something changed between the stills around it in which
+the demonstrator is out of view (it came, waited and left without changing anything: no skill). ``PAUSE_SECONDS`` was chosen on the development seeds of
 the simulated sequences only (docs/video.md).
 """
 
@@ -101,10 +102,12 @@ def segment(source: str | Path | Recording, fps: float | None = None,
     presence = motion.presence(motion.still(first))
     cuts = [r for r in motion.rests
             if r in (first, last) or presence[r.start] <= 0 or len(r) / rec.fps >= pause_seconds]
+    away = [r for r in cuts if presence[r.start] <= 0]          # stills with the demonstrator gone
     picked = []
     for a, b in zip(cuts, cuts[1:]):
         change = motion.interior_change(a.end, b.start)
-        if change > 0 or presence[a.end] > 0 or presence[b.start] > 0:   # in view: it may hide a change
+        hidden = (presence[a.end] > 0 or presence[b.start] > 0) and not _nothing_around(motion, away, a, b)
+        if change > 0 or hidden:            # in view at an end, it may hide a change
             picked.append((a.end, b.start, change))
     if not picked:
         raise InputError(f"video {rec.source}: nothing changed between any two still scenes")
@@ -118,6 +121,14 @@ def segment(source: str | Path | Recording, fps: float | None = None,
                           None if rows is None else rows[s:e + 1]))
     return Segmentation(str(rec.source), len(rec), rec.fps, motion.motion, presence,
                         [(r.start, r.end) for r in cuts], spans)
+
+
+def _nothing_around(motion: Motion, away: list, a, b) -> bool:
+    """Whether nothing changed between the last still before rest ``a`` and the first after rest
+    ``b`` in which the demonstrator is out of view (it came, waited, left: no skill)."""
+    before = [r for r in away if r.end <= a.end]
+    after = [r for r in away if r.start >= b.start]
+    return bool(before and after) and motion.interior_change(before[-1].end, after[0].start) <= 0
 
 
 def _without_demonstrator(motion: Motion, img: np.ndarray, final: np.ndarray, t: int, f: int) -> np.ndarray:
