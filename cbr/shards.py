@@ -155,6 +155,15 @@ class ShardedIndex(StrategyIndex):
             raise StoreError(f"strategy {self.strategy.name}: the Dask scheduler does not answer{why}")
         return sorted(workers)
 
+    def problem(self) -> str | None:
+        """Why this index cannot score now (the scheduler gone, no worker left), or None: what
+        GET /health reports."""
+        try:
+            live = self._live()
+        except StoreError as exc:
+            return str(exc)
+        return None if live else f"strategy {self.strategy.name}: the Dask cluster has no worker left"
+
     def _lost(self, segments: Sequence[Segment]) -> bool:
         """Whether a segment's worker has left the cluster (or its object is gone): a score sent
         there would wait for that worker for ever."""

@@ -281,3 +281,36 @@ def test_a_scheduler_that_is_gone_is_one_line_not_an_internal_error():
         index = ShardedIndex(SiftMatchingStrategy(), Gone(fail), ["tcp://127.0.0.1:1"])
         with pytest.raises(StoreError, match="the Dask scheduler does not answer"):
             index._live()
+
+
+def test_health_is_503_while_the_cluster_holding_the_shards_is_gone(toy_library):
+    """GET /health said ok while every retrieval was a 503 (the scheduler gone): a load balancer
+    kept sending robots there. It is 503 "unavailable" with the reason now, and HEAD /metrics
+    answers as GET does (a probe that sends HEAD got 405)."""
+    pytest.importorskip("fastapi")
+    import httpx
+
+    from cbr.memory import CaseMemory
+    from cbr.service.app import create_app
+    from cbr.service.state import ServiceState
+    from cbr.shards import ShardedIndex
+    from tests.serving import InProcess
+
+    class Gone:
+        def scheduler_info(self):
+            raise OSError("Timed out trying to connect")
+
+    memory = CaseMemory.open(toy_library, {"strategies": {"test-histogram": {}}})
+    server = InProcess(create_app(ServiceState(memory, token="t")))
+    auth = {"Authorization": "Bearer t"}
+    try:
+        assert httpx.get(f"{server.url}/health", headers=auth).json()["status"] == "ok"
+        assert httpx.head(f"{server.url}/metrics", headers=auth).status_code == 200
+        memory.retriever.indexes["gone"] = ShardedIndex(SiftMatchingStrategy(), Gone(), ["tcp://127.0.0.1:1"])
+        r = httpx.get(f"{server.url}/health", headers=auth)
+        assert r.status_code == 503 and r.json()["status"] == "unavailable", r.text
+        assert "the Dask scheduler does not answer" in r.json()["reason"]
+        anonymous = httpx.get(f"{server.url}/health")
+        assert anonymous.status_code == 503 and "reason" not in anonymous.json()
+    finally:
+        server.stop()

@@ -14,11 +14,14 @@ class ErrorOut(BaseModel):
 class HealthOut(BaseModel):
     """Answered without the token: nothing here names a path, a case or a label."""
 
-    status: Literal["ok", "degraded"] = Field("ok", description="degraded: some cases are set aside "
-                                              "(GET /info lists them and why); retrievals go on without them")
+    status: Literal["ok", "degraded", "unavailable"] = Field(
+        "ok", description="degraded: some cases are set aside (GET /info lists them and why); retrievals go on "
+        "without them. unavailable (status 503): retrievals would fail, e.g. the Dask cluster holding the "
+        "shards does not answer")
     cases: int = Field(description="Cases in the memory (those set aside not counted)")
     skipped: int | None = Field(None, description="Cases of the manifest set aside: they cannot be read or "
                                 "encoded (left out when the service needs a token and none was sent)")
+    reason: str | None = Field(None, description="Why unavailable (left out without the token)")
 
 
 class IndexInfo(BaseModel):

@@ -26,14 +26,30 @@ def skipped(memory) -> dict[str, str]:
     return {str(k): " ".join(str(v).split()) for k, v in dict(found).items()}
 
 
+def unavailable(memory) -> str | None:
+    """Why retrievals cannot be answered now, or None: an index whose shards sit on a Dask
+    cluster that does not answer, or has no worker left (cbr/shards.py ``ShardedIndex.problem``)."""
+    for index in memory.retriever.indexes.values():
+        problem = getattr(index, "problem", None)
+        why = problem() if problem is not None else None
+        if why:
+            return why
+    return None
+
+
 @public.get("/health", response_model=HealthOut, response_model_exclude_none=True,
-            summary="Alive, how many cases, and (with the token, or none needed) how many are set aside")
-def health(request: Request) -> HealthOut:
+            summary="Alive, how many cases, and (with the token, or none needed) how many are set aside; "
+                    "503 when retrievals cannot be answered (a cluster gone)",
+            responses={503: {"model": HealthOut, "description": "retrievals would fail (a cluster gone)"}})
+def health(request: Request, response: Response) -> HealthOut:
     with service(request).reading() as memory:
         bad = skipped(memory)
         told = getattr(request.state, "authorised", True)
-        return HealthOut(status="degraded" if bad else "ok", cases=len(memory),
-                         skipped=len(bad) if told else None)
+        down = unavailable(memory)
+        if down:
+            response.status_code = 503
+        return HealthOut(status="unavailable" if down else "degraded" if bad else "ok", cases=len(memory),
+                         skipped=len(bad) if told else None, reason=down if told else None)
 
 
 @router.get("/info", response_model=InfoOut, summary="The library, its strategies, config and cache")
@@ -76,8 +92,9 @@ def info(request: Request) -> InfoOut:
             refreshes=state.refreshes)
 
 
-@router.get("/metrics", response_class=Response, summary="Request counts, latency histograms per "
-            "route, the memory's cases and segments, the process's memory (Prometheus text format)")
+@router.api_route("/metrics", methods=["GET", "HEAD"], response_class=Response,
+                  summary="Request counts, latency histograms per route, the memory's cases and segments, "
+                          "the process's memory (Prometheus text format)")
 def metrics(request: Request) -> Response:
     from cbr.service.metrics import CONTENT_TYPE_LATEST
 
