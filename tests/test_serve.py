@@ -426,3 +426,18 @@ def test_api_and_cli_abstain_on_a_blank_target_and_answer_a_real_one(serve_templ
     ok = json.loads(_cli("retrieve", str(lib), "--initial", str(si), "--final", str(sf), "--config",
                          str(serve_template.config), "--json").stdout)["results"][0]
     assert ok["abstained"] is False and ok["label"] == "pouring"
+
+
+def test_sigterm_stops_the_service_and_takes_its_temporary_folder_with_it(serve_template, tmp_path):
+    """uvicorn re-raises SIGTERM after its graceful shutdown; with the default handler the
+    process ended there and left its explanation folder (vcbr-explain-*) in the temporary folder
+    at every stop of a service manager. It exits 0 through its clean-up now."""
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    server = Server(serve_template.copy(), "--config", str(serve_template.config), env={"TMPDIR": str(tmp)})
+    try:
+        assert [p.name[:13] for p in tmp.iterdir()] == ["vcbr-explain-"]
+    finally:
+        server.proc.terminate()
+        assert server.proc.wait(timeout=30) == 0, server.output()
+    assert list(tmp.iterdir()) == []

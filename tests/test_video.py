@@ -516,3 +516,15 @@ def test_an_action_model_given_as_a_path_or_out_of_range_is_refused_in_one_line(
         find_keyframes(folder, trajectory=str(tmp_path / "log.csv"))
     with pytest.raises(InputError, match=r"within \+-1e\+09"):
         Demonstration.from_video(folder, trajectory=_log(len(frames)) * 1e300)
+
+
+def test_a_retain_that_fails_leaves_no_keyframes_figure(tmp_path, toy_library, capsys):
+    frames, _ = episode(seed=2)
+    video = write_video(frames, tmp_path / "v.avi")
+    cfg = tmp_path / "toy.yaml"
+    cfg.write_text("strategies: {test-histogram: {}}\n")
+    args = ("retain", toy_library, "--video", video, "--label", "x", "--id", "twice", "--config", cfg,
+            "--keyframes")
+    assert vcbr(capsys, *args, tmp_path / "first.png")[0] == 0 and (tmp_path / "first.png").exists()
+    status, _, err = vcbr(capsys, *args, tmp_path / "second.png")           # the id is taken
+    assert status == 2 and "twice" in err and not (tmp_path / "second.png").exists(), err

@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+from pathlib import Path
 from typing import Sequence
 
 from cbr import __version__
@@ -67,7 +68,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     level = logging.ERROR if args.quiet else (logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)]
     logging.basicConfig(level=level, format="vcbr: %(levelname)s: %(message)s", stream=sys.stderr)
     try:
-        return args.handler(args)
+        status = args.handler(args)
+        for path, data in getattr(args, "pending_files", []) if status == 0 else []:
+            Path(path).write_bytes(data)        # a figure of a command that failed is not left
+        return status
     except VCBRError as exc:
         print(f"vcbr: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2

@@ -91,10 +91,10 @@ def read_demonstration(args: argparse.Namespace) -> Demonstration:
         args.keyframes_reason = k.reason
         if not args.quiet:
             print(f"keyframes: {k.reason}", file=sys.stderr)
-        if args.keyframes:
+        if args.keyframes:     # written once the command has succeeded (cbr/cli/__init__.py)
             from cbr.visualisation.video import keyframes_figure
 
-            Path(args.keyframes).write_bytes(keyframes_figure(k))
+            args.pending_files = [*getattr(args, "pending_files", []), (args.keyframes, keyframes_figure(k))]
         return Demonstration(k.initial_image, k.final_image, trajectory=k.trajectory)
     for flag in ("fps", "keyframes"):
         if getattr(args, flag, None) is not None:

@@ -8,7 +8,9 @@ import ctypes
 import ctypes.util
 import ipaddress
 import os
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -81,6 +83,10 @@ def build(library: str | Path, config: str | Path | None = None, token: str | No
     return create_app(state, host, network.allow_hosts, network.allow_origins), state
 
 
+def _exit_on_term(signum: int, frame) -> None:
+    raise SystemExit(0)
+
+
 def serve(library: str | Path, config: str | Path | None = None, host: str = "127.0.0.1",
           port: int = 8000, token: str | None = None, limits: Limits | None = None, keep: int = 128,
           access_log: bool = False, network: Network | None = None,
@@ -101,6 +107,11 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
     print(f"vcbr serve: {memory.name} ({len(memory)} cases, {', '.join(memory.strategies)}) warm in "
           f"{time.perf_counter() - t0:.1f} s; http://{host}:{port}/ (API docs /docs)"
           f"{'; bearer token required' if token else ''}", file=sys.stderr, flush=True)
+    if threading.current_thread() is threading.main_thread():
+        # uvicorn shuts down gracefully on SIGTERM, then raises the signal again with the handler
+        # it found: the default one ended the process there, before the finally below (its
+        # explanation folder was left in the temporary folder). Ours exits through it.
+        signal.signal(signal.SIGTERM, _exit_on_term)
     try:
         uvicorn.run(app, host=host, port=port, log_level="warning", access_log=access_log,
                     timeout_graceful_shutdown=5, timeout_keep_alive=network.idle_timeout,

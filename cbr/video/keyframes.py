@@ -103,9 +103,10 @@ def find_keyframes(source: str | Path | Recording, fps: float | None = None,
     first, last = opening_rest(rec, motion), ending_rest(rec, motion)
     presence = motion.presence(motion.still(first))
     if presence[last.start] > 0:
-        raise InputError(f"video {rec.source}: the demonstrator never left (at the end, frames "
-                         f"{last.start}-{last.end}, {presence[last.start]:.1%} of the view "
-                         "reaching in from its edge still differs from the opening scene)")
+        raise InputError(f"video {rec.source}: the demonstrator never left, or was in view at the start "
+                         f"(at the end, frames {last.start}-{last.end}, {presence[last.start]:.1%} of the view "
+                         "reaching in from its edge differs from the opening scene; a recording must begin "
+                         "and end with the demonstrator out of view)")
     i, f = first.end, last.start
     change = motion.interior_change(i, f)
     if change <= 0:

@@ -11,13 +11,12 @@ presence, each over the whole recording in a few vectorised numpy operations.
   noise leaves, so a frame *moved* when any changed blob remains.
 - **Rests** are runs of at least ``MIN_REST`` frames in which nothing moved.
 - **Light that changes** (a flickering lamp, a camera's automatic exposure, a cloud) changes
-  every pixel at once; it is taken out before anything is compared (``steady``): each frame's
-  channels are mapped onto the first frame's by the gain and offset that fit them, robustly
-  (Theil-Sen over the medians of 8 bands of the first frame's values, so a demonstrator or an
-  object covering some of the picture does not move the fit; two bands closer than ``SPREAD``
-  grey levels give no slope, and a channel without two such bands gets an offset only). Where
-  the fit moves no band's value by ``STEADY_LEVELS`` grey levels (a quarter of ``MIN_LEVEL``, the
-  least change that counts), the frame is left as it is.
+  every pixel at once; it is divided out before anything is compared (``steady``): each frame's
+  gain against the first frame is the median over its pixels of their brightness ratio, so a
+  demonstrator or an object covering or moving in less than half of the picture does not move
+  it. A gain within ``STEADY_GAIN`` (1 %: at most 2.6 grey levels, a third of ``MIN_LEVEL``) is
+  left alone, so a recording under steady light is read exactly as it is. A gain is all it
+  takes out: light that changes in one part of the view (a shadow sweeping across) is motion.
 - **Presence**: the demonstrator (a hand, an arm) comes from outside the view, so in any frame
   where it is visible, what differs from the opening still scene includes a region connected to
   the frame's edge. Objects the skill moved lie inside the view. ``presence[t]`` is the share of
@@ -34,8 +33,7 @@ import numpy as np
 NOISE_MULTIPLE = 6.0
 MIN_LEVEL = 8.0
 MIN_REST = 3
-STEADY_LEVELS = 2.0             # a fit that moves no band's value this much is no light change
-SPREAD = 16.0                   # grey levels between two bands' values for their slope to count
+STEADY_GAIN = 0.01              # an exposure within 1 % of the first frame's is left as it is
 CHUNK = 128                     # frames differenced at once (bounds the working memory)
 
 
@@ -84,41 +82,21 @@ class Motion:
         return self.frames[rest.start:rest.end + 1].mean(axis=0).round().astype(np.uint8)
 
 
-def steady(small: np.ndarray, bands: int = 8) -> np.ndarray:
-    """``small`` (T x h x w x 3 uint8) with each frame's light mapped onto the first frame's: per
-    channel, frame ~ gain * first + offset, fitted by Theil-Sen through the median difference in
-    each of ``bands`` bands of the first frame's values, then inverted; frames whose fit moves no
-    band's value by ``STEADY_LEVELS`` are returned as they are."""
+def steady(small: np.ndarray) -> np.ndarray:
+    """``small`` (T x h x w x 3 uint8) with each frame's exposure divided out: its gain against the
+    first frame, the median over the pixels of their ratio (so whatever covers or moves less than
+    half of the picture does not move it). Frames within ``STEADY_GAIN`` of the first's gain are
+    returned as they are."""
+    ref = small[0].astype(np.float32).mean(axis=-1)
+    lit = ref >= 16                      # dark pixels' ratios are noise
+    if lit.sum() < 16:
+        return small
     out = small.copy()
-    ref = small[0].astype(np.float32)
-    pairs = np.array([(i, j) for i in range(bands) for j in range(i + 1, bands)])
-    for c in range(small.shape[-1]):
-        r = ref[..., c].ravel()
-        edges = np.quantile(r, np.linspace(0, 1, bands + 1)[1:-1])
-        band = np.searchsorted(edges, r, side="right")
-        if len(np.unique(band)) < 2:
-            continue                      # a flat first frame: no tone to fit
-        for lo in range(0, len(small), CHUNK):
-            x = small[lo:lo + CHUNK, ..., c].reshape(-1, r.size).astype(np.float32)
-            xs, ys = [], []
-            for b in np.unique(band):
-                m = band == b
-                xs.append(float(r[m].mean()))
-                ys.append(np.median(x[:, m] - r[m], axis=1) + xs[-1])
-            xs_, ys_ = np.array(xs), np.stack(ys, axis=1)                 # bands, T x bands
-            ok = pairs[(pairs < len(xs_)).all(axis=1)]
-            dx = xs_[ok[:, 1]] - xs_[ok[:, 0]]
-            keep = dx >= SPREAD         # bands too close in value say nothing of a gain
-            if keep.any():
-                gain = np.clip(np.median((ys_[:, ok[keep, 1]] - ys_[:, ok[keep, 0]]) / dx[keep], axis=1), 0.2, 5.0)
-            else:                       # a channel of one tone: its offset only
-                gain = np.ones(len(x))
-            offset = np.median(ys_ - gain[:, None] * xs_, axis=1)
-            span = xs_[[0, -1]]         # the fit is read where the frame has values, not beyond
-            moved = np.abs((gain[:, None] - 1) * span + offset[:, None]).max(axis=1)
-            for t in np.flatnonzero(moved >= STEADY_LEVELS):
-                frame = (x[t] - offset[t]) / gain[t]
-                out[lo + t, ..., c] = np.clip(frame.round(), 0, 255).reshape(small.shape[1:3])
+    for lo in range(0, len(small), CHUNK):
+        chunk = small[lo:lo + CHUNK].astype(np.float32)
+        gain = np.median(chunk.mean(axis=-1)[:, lit] / ref[lit], axis=1)
+        for t in np.flatnonzero(np.abs(gain - 1) >= STEADY_GAIN):
+            out[lo + t] = np.clip(chunk[t] / gain[t], 0, 255).round().astype(np.uint8)
     return out
 
 
