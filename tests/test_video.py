@@ -422,6 +422,15 @@ def test_the_service_takes_the_logged_action_model_with_a_video_and_with_a_case(
             a, b = truth[0]
             case = client.add_case(frames[a], frames[b], "push", id="logged", trajectory=log[a:b + 1])
             assert case["has_trajectory"] is True
+            import httpx
+
+            auth = {"Authorization": "Bearer t"}
+            made = client.add_case(video=video, trajectory=log, label="push", id="from-video")
+            assert made["has_trajectory"] is True                               # retained from a video
+            r = httpx.post(f"{server.url}/cases", headers=auth, data={"label": "push"},
+                           files={"video": ("v.avi", video.read_bytes()), "initial": ("i.png", b"x")})
+            assert r.status_code == 422 and "not both" in r.text, r.text
+            client.delete_case("from-video")
             with_log = client.retrieve(video=video, trajectory=log, k=10)
             without = client.retrieve(video=video, k=10)
             motion = {r["id"]: r["scores"]["motion"] for r in with_log["candidates"]}

@@ -60,6 +60,14 @@ def _trajectory(traj: Any) -> tuple[str, bytes, str]:
     return "trajectory.csv", text.encode(), "text/csv"
 
 
+def _demonstration(initial: Any, final: Any, video: Any) -> dict[str, tuple[str, bytes, str]]:
+    """The file fields of a demonstration: ``video`` (a path or bytes), or the two images."""
+    if video is not None:
+        body = Path(video).read_bytes() if isinstance(video, (str, Path)) else bytes(video)
+        return {"video": ("video", body, "application/octet-stream")}
+    return {"initial": _file(initial, "initial"), "final": _file(final, "final")}
+
+
 class Client:
     """The endpoints of ``vcbr serve`` (docs/serve.md)."""
 
@@ -107,11 +115,7 @@ class Client:
         data = {"k": str(k)}
         if strategy:
             data["strategy"] = strategy
-        if video is not None:
-            body = Path(video).read_bytes() if isinstance(video, (str, Path)) else bytes(video)
-            files = {"video": ("video", body, "application/octet-stream")}
-        else:
-            files = {"initial": _file(initial, "initial"), "final": _file(final, "final")}
+        files = _demonstration(initial, final, video)
         if trajectory is not None:
             files["trajectory"] = _trajectory(trajectory)
         return self._json("POST", "/retrieve", data=data, files=files)
@@ -145,9 +149,11 @@ class Client:
         return self._call("GET", url).content
 
     # -- cases --------------------------------------------------------------------------------
-    def add_case(self, initial: Any, final: Any, label: str, id: str | None = None,
+    def add_case(self, initial: Any = None, final: Any = None, label: str = "", id: str | None = None,
                  group: str | None = None, metadata: dict[str, Any] | None = None,
-                 trajectory: Any = None) -> dict[str, Any]:
+                 trajectory: Any = None, video: str | Path | bytes | None = None) -> dict[str, Any]:
+        """Retain a labelled demonstration: two images, or ``video`` (its keyframes), with
+        ``trajectory`` its action model (with a video: one row per frame)."""
         data = {"label": label}
         if id is not None:
             data["id"] = id
@@ -155,7 +161,7 @@ class Client:
             data["group"] = group
         if metadata is not None:
             data["metadata"] = json.dumps(metadata)
-        files = {"initial": _file(initial, "initial"), "final": _file(final, "final")}
+        files = _demonstration(initial, final, video)
         if trajectory is not None:
             files["trajectory"] = _trajectory(trajectory)
         return self._json("POST", "/cases", data=data, files=files)

@@ -12,7 +12,7 @@ from cbr.errors import InputError
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseListOut, CaseOut, CasePatch, DeletedOut
 from cbr.service.routers.common import (TRAJECTORY_HELP, case_out, json_field, metadata_field, once,
-                                        read_upload, service, target_from, text_field, trajectory_field)
+                                        pair_or_video, service, target_from, text_field)
 
 router = APIRouter(tags=["cases"])
 
@@ -27,18 +27,20 @@ def list_cases(request: Request, offset: int = Query(0, ge=0), limit: int = Quer
 
 
 @router.post("/cases", response_model=CaseOut, status_code=201, summary="Retain a labelled demonstration",
-             dependencies=[once("initial", "final", "trajectory", "label", "id", "group", "metadata")])
+             dependencies=[once("initial", "final", "video", "trajectory", "label", "id", "group", "metadata")])
 def add_case(request: Request, response: Response,
-                   initial: UploadFile = File(..., description="Initial-state image S_i (PNG or JPEG)"),
-                   final: UploadFile = File(..., description="Final-state image S_f (PNG or JPEG)"),
+                   initial: UploadFile | None = File(None, description="Initial-state image S_i (PNG or JPEG)"),
+                   final: UploadFile | None = File(None, description="Final-state image S_f (PNG or JPEG)"),
+                   video: UploadFile | None = File(None, description="Instead of initial and final: a recording "
+                                                   "whose S_i and S_f are found in it, as for POST /retrieve"),
                    label: str = Form(..., min_length=1),
                    id: str | None = Form(None, description="Case id (default: retained/<n>)"),
                    group: str | None = Form(None, description="Who demonstrated"),
                    metadata: str | None = Form(None, description="A JSON object of free metadata"),
                    trajectory: UploadFile | None = File(None, description=TRAJECTORY_HELP)) -> CaseOut:
     state = service(request)
-    target = target_from(read_upload(initial, "initial", state), read_upload(final, "final", state), state,
-                         trajectory=trajectory_field(trajectory, state))
+    si, sf, rows, _ = pair_or_video(state, initial, final, video, trajectory)
+    target = target_from(si, sf, state, trajectory=rows)
     meta = metadata_field(json_field(metadata, "metadata")) or {}
     text_field(label, "label")
     stored = _retain(state, target, label, text_field(id or None, "id", "id"), text_field(group or None, "group"),

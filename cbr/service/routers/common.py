@@ -15,7 +15,7 @@ from cbr.library import MAX_METADATA_DEPTH, MAX_METADATA_JSON, parse_trajectory,
 from cbr.service.errors import ServiceError
 from cbr.service.models import CaseOut, ImagesOut
 from cbr.service.state import ServiceState
-from cbr.service.uploads import check_upload
+from cbr.service.uploads import check_upload, video_keyframes
 
 
 def service(request: Request) -> ServiceState:
@@ -57,6 +57,24 @@ def target_from(initial: bytes, final: bytes, state: ServiceState,
 TRAJECTORY_HELP = ("The action model: a CSV as `--trajectory` reads it (a header line, then x, y[, ...] "
                    "rows, x and y in the images' pixels); with a video, the one logged while filming, one "
                    "row per frame, cut to S_i..S_f")
+
+
+def pair_or_video(state: ServiceState, initial: Any, final: Any, video: Any,
+                  trajectory: Any) -> tuple[bytes, bytes, Any, str | None]:
+    """The S_i and S_f bytes of a request that sends ``initial`` and ``final``, or ``video`` (its
+    keyframes), with the ``trajectory`` field's action model (cut to the keyframes' rows with a
+    video) and the keyframes' reason (None for images); 422 naming the field otherwise."""
+    rows = trajectory_field(trajectory, state)
+    if video is not None:
+        if initial is not None or final is not None:
+            raise ServiceError(422, "field 'video': send a video or the images initial and final, not both")
+        si, sf, reason, rows = video_keyframes(read_upload(video, "video", state), "video",
+                                               state.limits.max_pixels, rows)
+        return si, sf, rows, reason
+    if initial is None or final is None:
+        raise ServiceError(422, f"field '{'initial' if initial is None else 'final'}': required "
+                                "(or send a video)")
+    return read_upload(initial, "initial", state), read_upload(final, "final", state), rows, None
 
 
 def trajectory_field(upload: Any, state: ServiceState, field: str = "trajectory"):

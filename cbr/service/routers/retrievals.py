@@ -16,10 +16,9 @@ from cbr.fusion import weights_used
 from cbr.memory import Retrieval
 from cbr.service.models import (BatchOut, CandidateOut, ExplainOut, FigureOut, ImagesOut, RetrievalOut,
                                 ReuseIn, ReuseOut, ReviseIn, ReviseOut, StrategyBestOut, StrategyOut)
-from cbr.service.routers.common import (TRAJECTORY_HELP, case_out, case_url, once, read_upload, service,
-                                        target_from, text_field, trajectory_field)
+from cbr.service.routers.common import (TRAJECTORY_HELP, case_out, case_url, once, pair_or_video, read_upload,
+                                        service, target_from, text_field)
 from cbr.service.state import Kept, ServiceState
-from cbr.service.uploads import video_keyframes
 
 router = APIRouter(tags=["retrievals"])
 
@@ -126,20 +125,11 @@ def retrieve(request: Request,
              strategy: str | None = Form(None, description=STRATEGY_HELP)) -> RetrievalOut:
     state = service(request)
     _check_k(state, k)
-    traj = trajectory_field(trajectory, state)
-    if video is not None:
-        if initial is not None or final is not None:
-            raise ServiceError(422, "field 'video': send a video or the images initial and final, not both")
-        si, sf, reason, traj = video_keyframes(read_upload(video, "video", state), "video",
-                                               state.limits.max_pixels, traj)
-        out = _retrieve(state, si, sf, k, strategy or None, trajectory=traj)
+    si, sf, rows, reason = pair_or_video(state, initial, final, video, trajectory)
+    out = _retrieve(state, si, sf, k, strategy or None, trajectory=rows)
+    if reason is not None:
         out.diagnostics = [f"keyframes: {reason}", *out.diagnostics]
-        return out
-    if initial is None or final is None:
-        raise ServiceError(422, f"field '{'initial' if initial is None else 'final'}': required "
-                                "(or send a video)")
-    return _retrieve(state, read_upload(initial, "initial", state), read_upload(final, "final", state),
-                     k, strategy or None, trajectory=traj)
+    return out
 
 
 @router.post("/retrieve/batch", response_model=BatchOut,
