@@ -338,6 +338,7 @@ def test_the_service_retrieves_from_a_video_field_and_bounds_it(tmp_path, toy_li
         r = post({"video": ("v.avi", video)})
         assert r.status_code == 200, r.text
         assert r.json()["candidates"] and "S_i = frame 7" in r.json()["diagnostics"][0]
+        assert r.json()["keyframes"]["initial"] == 7 and "S_i = frame 7" in r.json()["keyframes"]["reason"]
         still = write_video([frames[0]] * 20, tmp_path / "still.avi").read_bytes()
         for files, status, words in (({"video": ("s.avi", still)}, 422, "nothing changed"),
                                      ({"video": ("x.avi", b"not a video")}, 422, "video"),
@@ -512,8 +513,9 @@ def test_retrieve_json_from_a_video_says_which_frames_and_quiet_is_quiet(tmp_pat
     cfg.write_text("strategies: {test-histogram: {}, motion: {}}\n")   # motion notes: no action model
     status, out, err = vcbr(capsys, "retrieve", toy_library, "--video", video, "--config", cfg, "--json")
     assert status == 0 and "note: motion" in err, err
-    first = json.loads(out)["results"][0]["diagnostics"][0]
-    assert first.startswith(f"keyframes: S_i = frame {truth[0][0]} "), first
+    result = json.loads(out)["results"][0]
+    assert result["diagnostics"][0].startswith(f"keyframes: S_i = frame {truth[0][0]} "), result["diagnostics"]
+    assert (result["keyframes"]["initial"], result["keyframes"]["final"]) == truth[0]
     status, out, err = vcbr(capsys, "-q", "retrieve", toy_library, "--video", video, "--config", cfg)
     assert status == 0 and err == "", err
 

@@ -80,7 +80,7 @@ def check_png_out(path: str | None, flag: str) -> None:
 
 def read_demonstration(args: argparse.Namespace) -> Demonstration:
     """The target of ``--video``, or of ``--initial`` and ``--final``; one of the two, whole.
-    With ``--video`` the keyframes' reason is kept in ``args.keyframes_reason``."""
+    With ``--video`` the keyframes chosen are kept in ``args.keyframes_chosen`` (their summary)."""
     if getattr(args, "video", None):
         if args.initial or args.final:
             raise InputError("give --video, or --initial and --final, not both")
@@ -88,7 +88,7 @@ def read_demonstration(args: argparse.Namespace) -> Demonstration:
 
         check_png_out(args.keyframes, "--keyframes")
         k = find_keyframes(args.video, args.fps, read_action_model(args))
-        args.keyframes_reason = k.reason
+        args.keyframes_chosen = k.summary()
         if not args.quiet:
             print(f"keyframes: {k.reason}", file=sys.stderr)
         if args.keyframes:     # written once the command has succeeded (cbr/cli/__init__.py)

@@ -33,9 +33,12 @@ def cmd_retrieve(args: argparse.Namespace) -> int:
     for note in retrieval.diagnostics if not args.quiet else ():
         print(f"note: {note}", file=sys.stderr)
     if args.json:
-        if getattr(args, "keyframes_reason", None):      # as the service's first diagnostics line
-            retrieval.diagnostics.insert(0, f"keyframes: {args.keyframes_reason}")
-        print(json.dumps(json_document(memory.config, args.config, [retrieval.to_dict()]), indent=2))
+        result = retrieval.to_dict()
+        chosen = getattr(args, "keyframes_chosen", None)
+        if chosen:                  # as the service answers a video: the frames and the reason
+            result["keyframes"] = chosen
+            result["diagnostics"] = [f"keyframes: {chosen['reason']}", *result["diagnostics"]]
+        print(json.dumps(json_document(memory.config, args.config, [result]), indent=2))
         return 0
     if retrieval.abstained:
         print(f"abstained: {retrieval.abstain_reason}")

@@ -178,6 +178,9 @@ class RetrievalOut(BaseModel):
     weights: dict[str, float] = Field(description="Strategy weights fusion used (also in strategies)")
     signals: dict[str, float] = Field(description="The meta-selector's signals of the target")
     diagnostics: list[str] = Field(description="Strategies' notes on the target")
+    keyframes: dict[str, Any] | None = Field(None, description="With a video: the frames chosen as S_i and "
+                                             "S_f (initial, final, their seconds, n_frames, fps, change) and "
+                                             "why (reason)")
 
 
 class BatchOut(BaseModel):

@@ -170,10 +170,11 @@ def decode_upload(data: bytes, field: str, max_pixels: int) -> np.ndarray:
 
 
 def video_keyframes(data: bytes, field: str, max_pixels: int,
-                    trajectory: np.ndarray | None = None) -> tuple[bytes, bytes, str, np.ndarray | None]:
-    """S_i and S_f of an uploaded recording as PNG bytes, why those frames (cbr/video/) and the
-    rows of ``trajectory`` (logged one per frame) from S_i to S_f; an ``UploadError`` naming the
-    field when it is no video, too large, has no keyframes or the rows are not its frames."""
+                    trajectory: np.ndarray | None = None) -> tuple[bytes, bytes, dict, np.ndarray | None]:
+    """S_i and S_f of an uploaded recording as PNG bytes, which frames and why (cbr/video/
+    ``Keyframes.summary``) and the rows of ``trajectory`` (logged one per frame) from S_i to S_f;
+    an ``UploadError`` naming the field when it is no video, too large, has no keyframes or the
+    rows are not its frames."""
     from cbr.video import find_keyframes
     from cbr.video.reader import Bounds, read_recording
 
@@ -194,4 +195,4 @@ def video_keyframes(data: bytes, field: str, max_pixels: int,
     finally:
         os.unlink(name)
     pngs = [cv2.imencode(".png", img)[1].tobytes() for img in (k.initial_image, k.final_image)]
-    return pngs[0], pngs[1], k.reason, k.trajectory
+    return pngs[0], pngs[1], k.summary(), k.trajectory

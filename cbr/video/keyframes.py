@@ -46,12 +46,16 @@ class Keyframes:
     final_image: np.ndarray = field(repr=False)
     trajectory: np.ndarray | None = field(default=None, repr=False)   # rows initial..final
 
-    def to_dict(self) -> dict:
-        """The choice as JSON: the indices, their times, the curves, the reason."""
+    def summary(self) -> dict:
+        """The choice as JSON without the curves: the indices, their times, the change, the reason."""
         return {"initial": self.initial, "final": self.final, "n_frames": self.n_frames,
                 "fps": self.fps, "initial_seconds": round(self.initial / self.fps, 3),
                 "final_seconds": round(self.final / self.fps, 3), "change": round(self.change, 4),
-                "reason": self.reason, "motion": [round(float(v), 4) for v in self.motion],
+                "reason": self.reason}
+
+    def to_dict(self) -> dict:
+        """The choice as JSON: ``summary`` and the curves."""
+        return {**self.summary(), "motion": [round(float(v), 4) for v in self.motion],
                 "presence": [round(float(v), 4) for v in self.presence]}
 
 

@@ -60,17 +60,18 @@ TRAJECTORY_HELP = ("The action model: a CSV as `--trajectory` reads it (a header
 
 
 def pair_or_video(state: ServiceState, initial: Any, final: Any, video: Any,
-                  trajectory: Any) -> tuple[bytes, bytes, Any, str | None]:
+                  trajectory: Any) -> tuple[bytes, bytes, Any, dict | None]:
     """The S_i and S_f bytes of a request that sends ``initial`` and ``final``, or ``video`` (its
     keyframes), with the ``trajectory`` field's action model (cut to the keyframes' rows with a
-    video) and the keyframes' reason (None for images); 422 naming the field otherwise."""
+    video) and the keyframes chosen (``Keyframes.summary``; None for images); 422 naming the
+    field otherwise."""
     rows = trajectory_field(trajectory, state)
     if video is not None:
         if initial is not None or final is not None:
             raise ServiceError(422, "field 'video': send a video or the images initial and final, not both")
-        si, sf, reason, rows = video_keyframes(read_upload(video, "video", state), "video",
+        si, sf, chosen, rows = video_keyframes(read_upload(video, "video", state), "video",
                                                state.limits.max_pixels, rows)
-        return si, sf, rows, reason
+        return si, sf, rows, chosen
     if initial is None or final is None:
         raise ServiceError(422, f"field '{'initial' if initial is None else 'final'}': required "
                                 "(or send a video)")

@@ -125,10 +125,11 @@ def retrieve(request: Request,
              strategy: str | None = Form(None, description=STRATEGY_HELP)) -> RetrievalOut:
     state = service(request)
     _check_k(state, k)
-    si, sf, rows, reason = pair_or_video(state, initial, final, video, trajectory)
+    si, sf, rows, chosen = pair_or_video(state, initial, final, video, trajectory)
     out = _retrieve(state, si, sf, k, strategy or None, trajectory=rows)
-    if reason is not None:
-        out.diagnostics = [f"keyframes: {reason}", *out.diagnostics]
+    if chosen is not None:
+        out.diagnostics = [f"keyframes: {chosen['reason']}", *out.diagnostics]
+        out.keyframes = chosen
     return out
 
 
