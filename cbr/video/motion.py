@@ -95,8 +95,8 @@ def steady(small: np.ndarray) -> np.ndarray:
     for lo in range(0, len(small), CHUNK):
         chunk = small[lo:lo + CHUNK].astype(np.float32)
         gain = np.median(chunk.mean(axis=-1)[:, lit] / ref[lit], axis=1)
-        for t in np.flatnonzero(np.abs(gain - 1) >= STEADY_GAIN):
-            out[lo + t] = np.clip(chunk[t] / gain[t], 0, 255).round().astype(np.uint8)
+        moved = np.flatnonzero(np.abs(gain - 1) >= STEADY_GAIN)
+        out[lo + moved] = np.clip(chunk[moved] / gain[moved, None, None, None], 0, 255).round().astype(np.uint8)
     return out
 
 
