@@ -18,7 +18,8 @@ accuracy from 68 % to 79 %; replacing S_f's too, or filling from the last scene 
 demonstrator, did worse (docs/video.md). A span in which nothing changed inside the view (the
 demonstrator came and went) is dropped, unless the demonstrator is in view at one of its ends
 (where it may hide what changed) and something changed between the stills around it in which
-the demonstrator is out of view (it came, waited and left without changing anything: no skill). ``PAUSE_SECONDS`` was chosen on the development seeds of
+the demonstrator is out of view (it came, waited and left without changing anything: no
+skill). ``PAUSE_SECONDS`` was chosen on the development seeds of
 the simulated sequences only (docs/video.md).
 """
 
