@@ -69,6 +69,8 @@ def test_bad_input_is_one_line_exit_2(toy_library, tmp_path):
         ("retrieve", toy_library, "--initial", si, "--final", sf, "--config", tmp_path / "no.yaml"),
         ("retrieve", toy_library, "--initial", si),
         ("retain", toy_library, "--initial", si, "--final", sf, "--label", "x", "--id", "dark/000", "--config", cfg),
+        ("evaluate", toy_library, "--config", cfg, "--gallery", "3"),             # no --report
+        ("evaluate", toy_library, "--config", cfg, "--report", tmp_path / "rep", "--gallery", "-1"),
         ("nonsense",),
     ]
     for args in cases:

@@ -34,11 +34,15 @@ def small(tmp_path_factory):
                             show_progress=False)
 
 
+#: failures explained per gallery (fewer than the default 8: each is an explanation, ~1 s)
+GALLERY = 3
+
+
 @pytest.fixture(scope="module")
 def cli_report(small, tmp_path_factory):
     out = tmp_path_factory.mktemp("out")
     run = subprocess.run([sys.executable, "-m", "cbr.cli", "evaluate", str(small), "--protocol", "loo",
-                          "aggregate", "--report", str(out / "rep"), "--json", str(out / "r.json")],
+                          "aggregate", "--report", str(out / "rep"), "--gallery", str(GALLERY), "--json", str(out / "r.json")],
                          capture_output=True, text=True, cwd=REPO)
     return run, out
 
@@ -102,12 +106,14 @@ def test_the_gallery_shows_the_target_what_it_retrieved_its_score_and_own_figure
     strategies = {g.stem.removeprefix("failures-loo-") for g in galleries}
     assert strategies <= {*memory.strategies, "ensemble"}
     assert {"fractal", "ensemble"} <= strategies                    # (12 targets: some are wrong)
+    capped = 0
     for gallery in galleries:
         strategy = gallery.stem.removeprefix("failures-loo-")
         wrong = {x["target"]: x for x in docs["loo"]["retrievals"]
                  if x["strategy"] == strategy and not x["correct"]}
         items = _parse(gallery).items
-        assert 0 < len(items) == min(8, len(wrong))
+        assert 0 < len(items) == min(GALLERY, len(wrong))
+        capped += len(wrong) > GALLERY
         for it in items:
             evaluated = wrong[it["target"]]
             assert it["retrieved"] == evaluated["retrieved"]
@@ -129,6 +135,7 @@ def test_the_gallery_shows_the_target_what_it_retrieved_its_score_and_own_figure
                                       page, re.S).group(1))
             if strategy == "ensemble":
                 assert overall == pytest.approx(float(it["score"]), abs=5e-4)
+    assert capped                         # some strategy had more failures than --gallery shows
 
 
 def test_a_failing_report_leaves_the_old_one_untouched(small, tmp_path, monkeypatch):
@@ -147,12 +154,12 @@ def test_a_failing_report_leaves_the_old_one_untouched(small, tmp_path, monkeypa
 
     monkeypatch.setattr(report, "confusion_chart", broken)     # fails after accuracy.png is drawn
     with pytest.raises(RuntimeError, match="disk full"):
-        report.write_report(results, memory, out, galleries=False)
+        report.write_report(results, memory, out, galleries=0)
     assert sorted(p.name for p in out.iterdir()) == ["index.html", "notes.txt"]
     assert (out / "index.html").read_text() == "old report"
     assert [p.name for p in tmp_path.iterdir()] == ["rep"]        # the temporary folder is gone
     monkeypatch.undo()
-    index = report.write_report(results, memory, out, galleries=False)
+    index = report.write_report(results, memory, out, galleries=0)
     assert "old report" not in index.read_text() and (out / "accuracy.png").is_file()
     assert (out / "notes.txt").read_text() == "the user's own file"
 

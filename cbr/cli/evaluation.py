@@ -38,6 +38,9 @@ def _add_evaluate(sub) -> None:
                    help="also evaluate the combination of each of these configs, a column each "
                    "named after the file")
     p.add_argument("--report", help="write PNG charts and index.html to this folder (needs the viz extra)")
+    p.add_argument("--gallery", type=int, metavar="N",
+                   help="with --report: explain each strategy's first N failures per protocol "
+                   "(default 8; 0: no galleries; each explanation takes about a second)")
     p.add_argument("--no-ensemble", action="store_true", help="skip the combined ensemble")
     p.add_argument("--camera", nargs="*", metavar="KIND", help="see each protocol's targets through "
                    "another camera (docs/camera.md), the library clean: one protocol per value, "
@@ -55,6 +58,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from cbr.memory import CaseMemory
 
     tables = check_tables(args.table or DEFAULT_TABLES)
+    if args.gallery is not None and args.gallery < 0:
+        raise InputError(f"--gallery: a number of failures, 0 or more, not {args.gallery}")
+    if args.gallery is not None and not args.report:
+        raise InputError("--gallery needs --report (the galleries are pages of the report)")
     if args.report:
         from cbr.visualisation._optional import require
 
@@ -85,7 +92,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.report:
         from cbr.visualisation.report import write_report
 
-        index = write_report(results, memory, Path(args.report))
+        index = write_report(results, memory, Path(args.report), galleries=8 if args.gallery is None else args.gallery)
         print(f"wrote {index}", file=sys.stderr)
     return 0
 

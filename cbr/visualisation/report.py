@@ -16,6 +16,7 @@ from typing import Sequence
 import cv2
 import numpy as np
 
+from cbr.errors import InputError
 from cbr.evaluation.tables import rows
 from cbr.visualisation._optional import templates
 from cbr.visualisation.charts import accuracy_chart, confusion_chart
@@ -25,9 +26,12 @@ def _slug(s: str) -> str:
     return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in s)
 
 
-def write_report(results: Sequence, memory, out: Path, galleries: bool = True) -> Path:
+def write_report(results: Sequence, memory, out: Path, galleries: int = 8) -> Path:
     """Write the accuracy chart, a confusion matrix per protocol and strategy, (per strategy) a
-    gallery of explained failures and index.html into ``out``; returns the index's path."""
+    gallery of its first ``galleries`` failures explained (none with 0: each costs an
+    explanation, about a second) and index.html into ``out``; returns the index's path."""
+    if isinstance(galleries, bool) or not isinstance(galleries, int) or galleries < 0:
+        raise InputError(f"galleries: a whole number of failures per gallery, 0 or more, not {galleries!r}")
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", suffix=".partial", dir=out.parent))
@@ -50,7 +54,7 @@ def _install(tmp: Path, out: Path) -> None:
         os.replace(entry, dest)
 
 
-def _write(results: Sequence, memory, out: Path, galleries: bool) -> None:
+def _write(results: Sequence, memory, out: Path, galleries: int) -> None:
     names = [r.strategy for r in results[0].results] if results else []
     summaries = [[r.summary() for r in pr.results] for pr in results]
     with_targets = [i for i, s in enumerate(summaries) if s and s[0]["targets"]]
@@ -83,7 +87,7 @@ def _write(results: Sequence, memory, out: Path, galleries: bool) -> None:
     if galleries:
         from cbr.visualisation.explain import failure_galleries  # noqa: PLC0415 - only with galleries
 
-        links = failure_galleries(results, memory, out)
+        links = failure_galleries(results, memory, out, per_strategy=galleries)
     page = templates().get_template("report.html.j2").render(
         library=memory.name, n_cases=len(memory), config=str(memory.config.source), names=names,
         accuracy=accuracy, empty=empty, table=table, sections=sections, galleries=links)
