@@ -139,3 +139,57 @@ def test_change_look_finds_the_same_thing_changed_in_another_scene():
     assert int(np.argmax(sim)) == 0, sim
     nothing = s.encode(Demonstration(_table(5), _table(5)))
     assert not nothing["before"].any() and s.diagnose(nothing)
+
+
+def _rotation_gain_by_loop(ga, gb, thing, changed, valid, step=20, pad=4):
+    """rotation_gain as first written: one cv2.warpAffine per shift and per rotation."""
+    import cv2
+
+    ys, xs = np.nonzero(thing | changed)
+    if len(xs) < 10:
+        return 0.0
+    x0, x1 = max(xs.min() - pad, 0), min(xs.max() + pad + 1, ga.shape[1])
+    y0, y1 = max(ys.min() - pad, 0), min(ys.max() + pad + 1, ga.shape[0])
+    pa, pb = ga[y0:y1, x0:x1], gb[y0:y1, x0:x1]
+    region = ((thing | changed) & valid)[y0:y1, x0:x1]
+    if region.sum() < 10:
+        return 0.0
+    base = float(np.abs(pa - pb)[region].mean()) + 1e-6
+    oy, ox = np.nonzero(thing[y0:y1, x0:x1])
+    if len(ox) == 0:
+        return 0.0
+
+    def error(m):
+        moved = cv2.warpAffine(pa, m, (pa.shape[1], pa.shape[0]), borderMode=cv2.BORDER_REPLICATE)
+        return float(np.abs(moved - pb)[region].mean())
+
+    reach = max(3, int(0.5 * np.sqrt(len(ox))))
+    shifted = min([error(np.float32([[1, 0, dx], [0, 1, dy]]))
+                   for dx in range(-reach, reach + 1, 3) for dy in range(-reach, reach + 1, 3)])
+    qs = (0.2, 0.5, 0.8)
+    pivots = {(float(np.quantile(ox, qx)), float(np.quantile(oy, qy))) for qx in qs for qy in qs}
+    turned = min(error(cv2.getRotationMatrix2D(centre, angle, 1.0)) for centre in sorted(pivots)
+                 for angle in range(-180 + step, 180, step) if angle != 0)
+    return max(0.0, (min(base, shifted) - turned) / base)
+
+
+def test_the_rotation_search_gives_exactly_what_one_warp_per_candidate_gave():
+    import cv2
+
+    from cbr.strategies.change_graph.parse import rotation_gain
+
+    rng = np.random.default_rng(0)
+    for trial in range(60):
+        h, w = (int(v) for v in rng.integers(20, 160, 2))
+        ga = cv2.GaussianBlur(rng.uniform(0, 255, (h, w)).astype(np.float32), (0, 0), 2.0)
+        if trial % 2:
+            gb = cv2.warpAffine(ga, cv2.getRotationMatrix2D((w / 2, h / 2), float(rng.uniform(-90, 90)), 1.0), (w, h))
+        else:
+            gb = np.roll(ga, (int(rng.integers(-6, 7)), int(rng.integers(-6, 7))), (0, 1))
+        gb = gb + rng.normal(0, 2, (h, w)).astype(np.float32)
+        thing = np.zeros((h, w), bool)
+        y0, x0 = int(rng.integers(0, h // 2)), int(rng.integers(0, w // 2))
+        thing[y0:y0 + int(rng.integers(3, h // 2 + 3)), x0:x0 + int(rng.integers(3, w // 2 + 3))] = True
+        changed, valid = rng.uniform(size=(h, w)) < 0.1, rng.uniform(size=(h, w)) < 0.9
+        assert rotation_gain(ga, gb, thing, changed, valid) == \
+            _rotation_gain_by_loop(ga, gb, thing, changed, valid), trial

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+import pytest
 
 from cbr.case import Demonstration
 from cbr.strategies.change import blurred_difference, changed_region, tolerant_difference
@@ -193,3 +194,54 @@ def test_change_flow_register_direct_undoes_a_bump_that_shake_leaves():
         a, b = s._states(demo)
         changed[register] = s._changed_pixels(a, b)
     assert changed["direct"] < 0.6 * changed["shake"]
+
+
+def test_recent_fits_compute_once_for_the_same_content_even_side_by_side():
+    import threading
+    import time
+
+    from cbr.strategies.registration import RecentFits
+
+    calls = []
+
+    def slow(x: np.ndarray, k: int) -> np.ndarray:
+        calls.append(k)
+        time.sleep(0.2)
+        out = x * k
+        out.setflags(write=False)
+        return out
+
+    fits = RecentFits(size=2)
+    a = np.arange(6.0)
+    got = []
+    threads = [threading.Thread(target=lambda: got.append(fits(slow, a.copy(), 2))) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert calls == [2] and all(g is got[0] for g in got)            # three callers, one call
+    assert fits(slow, a + 1, 2)[0] == 2 and calls == [2, 2]          # other content: computed
+    fits(slow, a, 3), fits(slow, a, 4)                               # the first falls out (size 2)
+    fits(slow, a.copy(), 2)
+    assert calls == [2, 2, 3, 4, 2]
+
+    def failing(x: np.ndarray) -> None:
+        calls.append("fail")
+        raise ValueError("no fit")
+
+    for _ in range(2):                                               # a failure is not kept
+        with pytest.raises(ValueError):
+            fits(failing, a)
+    assert calls[-2:] == ["fail", "fail"]
+
+
+def test_the_shared_direct_fit_is_the_fit_and_cannot_be_changed():
+    from cbr.strategies.registration import fit_direct_similarity
+
+    si, sf = _texture(3), _texture(3)
+    sf = cv2.warpAffine(sf, cv2.getRotationMatrix2D((150, 90), 2.0, 1.02), (300, 180),
+                        borderMode=cv2.BORDER_REFLECT)
+    shared, again = direct_similarity(_grey(si), _grey(sf)), direct_similarity(_grey(si), _grey(sf))
+    assert shared is again and np.array_equal(shared, fit_direct_similarity(_grey(si), _grey(sf)))
+    with pytest.raises(ValueError):
+        shared[0, 0] = 0.0

@@ -27,12 +27,20 @@ images (docs/camera.md, "Registration beyond translation").
   pyramid) of ``ga(x) ~ alpha gb(T x) + beta``, the gain and offset fitted jointly with the
   geometry. It needs no texture to sample and no flow that holds across an exposure change, so
   it holds on plain scenes where the flow fit is refused; the moved object and an arm are the
-  outliers the weights drop. ``register_direct`` warps ``b`` by it.
+  outliers the weights drop. ``register_direct`` warps ``b`` by it. The last few fits are
+  kept by the content of their inputs (``FITS``): change-graph and change-look register a
+  demonstration the same way, one after the other or side by side on threads, and the second
+  gets the first's fit (the same matrix) instead of fitting it again.
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+import threading
+from collections import OrderedDict
+from concurrent.futures import Future
+from typing import Callable
 
 import cv2
 import numpy as np
@@ -214,9 +222,65 @@ def register_similarity(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.nda
     return warp(b, model)
 
 
+class RecentFits:
+    """The results of the last ``size`` calls of a pure function of arrays, by the arrays'
+    content (dtype, shape, bytes) and the other arguments; a call whose twin is running on
+    another thread waits for it instead of computing it again. Results are shared: callers
+    must not change them (a fit's matrix is used read-only)."""
+
+    def __init__(self, size: int = 16) -> None:
+        self.size = size
+        self._lock = threading.Lock()
+        self._done: OrderedDict[tuple, Future] = OrderedDict()
+
+    @staticmethod
+    def key(*args: object) -> tuple:
+        def part(x: object) -> object:
+            if isinstance(x, np.ndarray):
+                x = np.ascontiguousarray(x)
+                return (x.dtype.str, x.shape, hashlib.sha1(x.data).hexdigest())
+            return x
+        return tuple(part(a) for a in args)
+
+    def __call__(self, fn: Callable[..., object], *args: object) -> object:
+        key = (fn.__name__, *self.key(*args))
+        with self._lock:
+            future = self._done.get(key)
+            mine = future is None
+            if mine:
+                future = self._done[key] = Future()
+                while len(self._done) > self.size:
+                    self._done.popitem(last=False)
+            else:
+                self._done.move_to_end(key)
+        if not mine:
+            return future.result()
+        try:
+            future.set_result(fn(*args))
+        except BaseException as exc:
+            with self._lock:
+                self._done.pop(key, None)       # not kept: the next call tries again
+            future.set_exception(exc)
+            raise
+        return future.result()
+
+
+#: the last direct fits (``direct_similarity``), by the content of their inputs
+FITS = RecentFits()
+
+
 def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),
                       levels: int = 4, iterations: int = 30, blur: float = 2.0,
                       robust: float = 4.685) -> np.ndarray | None:
+    """``fit_direct_similarity``, its result shared by calls with the same inputs (``FITS``);
+    the matrix returned is read-only."""
+    return FITS(fit_direct_similarity, ga, gb, tuple(float(v) for v in pixel), int(levels),
+                int(iterations), float(blur), float(robust))
+
+
+def fit_direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float] = (1.0, 1.0),
+                          levels: int = 4, iterations: int = 30, blur: float = 2.0,
+                          robust: float = 4.685) -> np.ndarray | None:
     """2 x 3 matrix T with ``ga(x) ~ alpha * gb(T x) + beta`` over the pixels that agree (the
     static scene), or ``None`` when the fit left the range of a camera bump (rotation, scale, the
     image centre moved by over 15 % of the longer side) or the gain left [0.5, 2] (a fit that
@@ -263,7 +327,9 @@ def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float]
             xi, yi = x[inside], y[inside]
             r = p[4] * bw + p[5] - a[inside]
             gu, gv = p[4] * gu, p[4] * gv
-            jac = np.stack([gu * xi + gv * yi, gv * xi - gu * yi, gu, gv, bw, np.ones_like(bw)], 1)
+            jac = np.empty((len(r), 6))
+            jac[:, 0], jac[:, 1] = gu * xi + gv * yi, gv * xi - gu * yi
+            jac[:, 2], jac[:, 3], jac[:, 4], jac[:, 5] = gu, gv, bw, 1.0
             sigma = 1.4826 * float(np.median(np.abs(r - np.median(r)))) + 1e-3
             c = robust * sigma * (3.0 if level == levels - 1 and step < 5 else 1.0)
             u = r / c
@@ -287,7 +353,9 @@ def direct_similarity(ga: np.ndarray, gb: np.ndarray, pixel: tuple[float, float]
         return None
     native = np.array([[p[0], -p[1], p[2]], [p[1], p[0], p[3]], [0.0, 0.0, 1.0]])
     to_camera = np.diag([d[0], d[1], 1.0])
-    return (np.linalg.inv(to_camera) @ native @ to_camera)[:2]
+    model = (np.linalg.inv(to_camera) @ native @ to_camera)[:2]
+    model.setflags(write=False)
+    return model
 
 
 def register_direct(a: np.ndarray, b: np.ndarray, ga: np.ndarray, gb: np.ndarray,

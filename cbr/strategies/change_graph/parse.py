@@ -68,15 +68,28 @@ def rotation_gain(ga: np.ndarray, gb: np.ndarray, thing: np.ndarray, changed: np
     oy, ox = np.nonzero(thing[y0:y1, x0:x1])
     if len(ox) == 0:
         return 0.0
-    def error(m: np.ndarray) -> float:
-        moved = cv2.warpAffine(pa, m, (pa.shape[1], pa.shape[0]), borderMode=cv2.BORDER_REPLICATE)
-        return float(np.abs(moved - pb)[region].mean())
+    ry, rx = np.nonzero(region)
+    after = pb[ry, rx]
 
+    def errors(moved: np.ndarray) -> np.ndarray:
+        """Mean absolute error over ``region`` of each of K moved patches (K x n values)."""
+        return np.abs(moved - after).mean(axis=1)
+
+    # an integer shift with a replicated border is a window of the edge-padded patch (what
+    # cv2.warpAffine gives for it, exactly); dx outer, dy inner, as the search always ran
     reach = max(3, int(0.5 * np.sqrt(len(ox))))          # shifts up to half the thing's size
-    shifted = min([error(np.float32([[1, 0, dx], [0, 1, dy]]))
-                   for dx in range(-reach, reach + 1, 3) for dy in range(-reach, reach + 1, 3)])
+    steps = np.arange(-reach, reach + 1, 3)
+    dx, dy = np.repeat(steps, len(steps)), np.tile(steps, len(steps))
+    padded = np.pad(pa, reach, mode="edge").ravel()
+    at = ry * (pa.shape[1] + 2 * reach) + rx                       # region pixels, flat, unshifted
+    offsets = (reach - dy) * (pa.shape[1] + 2 * reach) + (reach - dx)
+    shifted = min(float(errors(padded[offsets[k:k + 16, None] + at]).min())
+                  for k in range(0, len(offsets), 16))           # 16 shifts at a time: in cache
     qs = (0.2, 0.5, 0.8)
     pivots = {(float(np.quantile(ox, qx)), float(np.quantile(oy, qy))) for qx in qs for qy in qs}
-    turned = min(error(cv2.getRotationMatrix2D(centre, angle, 1.0)) for centre in sorted(pivots)
-                 for angle in range(-180 + step, 180, step) if angle != 0)
+    size = (pa.shape[1], pa.shape[0])
+    turned = float(errors(np.stack([
+        cv2.warpAffine(pa, cv2.getRotationMatrix2D(centre, angle, 1.0), size,
+                       borderMode=cv2.BORDER_REPLICATE)[ry, rx]
+        for centre in sorted(pivots) for angle in range(-180 + step, 180, step) if angle != 0])).min())
     return max(0.0, (min(base, shifted) - turned) / base)
