@@ -56,6 +56,8 @@ class CaseSet:
         #: manifest entries left out because they do not load (read while running): key -> why,
         #: the key the entry's id (or ``#N``); ``"manifest"`` when the whole file did not parse
         self.refused: dict[str, str] = {}
+        #: the cases of the entries this set's writer last wrote, by the entry's repr
+        self._parsed: dict[str, Case] = {}
         for case in cases:
             self.add(case)
 
@@ -177,10 +179,16 @@ class CaseSet:
             return None
         return self._take(entries)
 
-    def _take(self, entries: list) -> Mapping:
-        """``replace`` with the cases of these manifest entries, those that do not load refused."""
+    def _take(self, entries: list, own: bool = False) -> Mapping:
+        """``replace`` with the cases of these manifest entries, those that do not load refused.
+        ``own``: entries this set's writer wrote, parsed again only where they changed since
+        the last write (a manifest read from disk is parsed whole: its files checked again)."""
         refused: dict[str, str] = {}
-        cases = parse_cases(self.root, entries, check_images=False, refused=refused)   # type: ignore[arg-type]
+        known = self._parsed if own else {}
+        cases = parse_cases(self.root, entries, check_images=False, refused=refused,  # type: ignore[arg-type]
+                            known=known)
+        keep = {repr(e) for e in entries} if len(known) > len(cases) else None
+        self._parsed = known if keep is None else {k: c for k, c in known.items() if k in keep}
         self.refused = refused
         self._forget_skipped({c.id for c in cases})     # a set-aside entry taken out of the manifest
         return self.replace(cases)
@@ -226,7 +234,7 @@ class CaseSet:
             change(self.writer)
             st, entries = self.writer.written            # type: ignore[misc]
         self._signature = (st.st_ino, st.st_size, st.st_mtime_ns)
-        return self._take(entries)
+        return self._take(entries, own=True)
 
 
 def _signature(path: Path) -> tuple[int, int, int] | None:

@@ -290,19 +290,27 @@ def read_manifest(library_dir: str | Path) -> dict[str, Any]:
 
 
 def parse_cases(root: Path, entries: list[Any], check_images: bool = True,
-                refused: dict[str, str] | None = None) -> list[Case]:
+                refused: dict[str, str] | None = None,
+                known: dict[str, Case] | None = None) -> list[Case]:
     """Cases from manifest entries; every problem raises ``InputError`` naming case and field.
 
     With ``refused`` (a dict), an entry that does not load is left out instead and recorded
     there: its id (``#N``, its position, when it has no usable id) -> the one-line reason. A
     running memory reads a manifest edited under it so: one bad entry is reported, not a wedge.
+    ``known`` (an entry's ``repr`` -> its case) gives the cases of entries parsed before, and
+    gets those parsed now: a writer reading back the manifest it wrote parses what it changed.
     """
     cases: list[Case] = []
     seen: set[str] = set()
     real: dict[str, str] = {}
     for i, entry in enumerate(entries):
         try:
-            case = case_from_entry(root, entry, i, check_images, real=real)
+            key = repr(entry) if known is not None else ""
+            case = known.get(key) if known is not None else None
+            if case is None:
+                case = case_from_entry(root, entry, i, check_images, real=real)
+                if known is not None:
+                    known[key] = case
             if case.id in seen:
                 raise InputError(f"case {case.id}: field 'id' is a duplicate")
         except InputError as exc:
@@ -388,16 +396,41 @@ def case_entry(case: Case, root: Path) -> dict[str, Any]:
     return entry
 
 
-def write_manifest(root: Path, name: str, entries: list[dict[str, Any]],
-                   description: Any = None) -> None:
-    """Write ``cases.yaml`` atomically: a crash leaves either the old or the new manifest."""
-    root.mkdir(parents=True, exist_ok=True)
-    doc: dict[str, Any] = {"name": name}
-    if description is not None:
-        doc["description"] = description
-    doc["cases"] = entries
-    text = yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=True,
+class ManifestText:
+    """cases.yaml's text, with each entry's YAML kept from the last call by the entry's content
+    (its ``repr``): a writer that adds one case to a manifest of 10,000 dumps one entry, not
+    10,000 (2.4 s). The text is the one ``yaml.dump`` gives for the whole manifest."""
+
+    def __init__(self) -> None:
+        self._entries: dict[str, str] = {}
+
+    def __call__(self, name: str, entries: list[Any], description: Any = None) -> str:
+        doc: dict[str, Any] = {"name": name}
+        if description is not None:
+            doc["description"] = description
+        head = _dump({**doc, "cases": []})
+        if not entries or not head.endswith("cases: []\n"):
+            return _dump({**doc, "cases": entries})
+        kept, parts = {}, []
+        for entry in entries:
+            key = repr(entry)
+            text = kept[key] = self._entries.get(key) or kept.get(key) or _dump([entry])
+            parts.append(text)
+        self._entries = kept
+        return head[:-len(" []\n")] + "\n" + "".join(parts)
+
+
+def _dump(doc: Any) -> str:
+    return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, allow_unicode=True,
                      default_flow_style=None, width=100)
+
+
+def write_manifest(root: Path, name: str, entries: list[dict[str, Any]],
+                   description: Any = None, text: ManifestText | None = None) -> None:
+    """Write ``cases.yaml`` atomically: a crash leaves either the old or the new manifest.
+    ``text``: a writer's ``ManifestText``, which dumps only the entries it has not dumped."""
+    root.mkdir(parents=True, exist_ok=True)
+    text = (text or ManifestText())(name, entries, description)
     fd, tmp = tempfile.mkstemp(dir=root, prefix=".cases.", suffix=".yaml.tmp")
     try:
         os.fchmod(fd, 0o644)  # mkstemp creates 0600; a manifest is meant to be shared

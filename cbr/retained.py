@@ -43,7 +43,7 @@ from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
 from cbr.files import ALLOW_OUTSIDE, under, within
 from cbr.library import (MANIFEST, case_from_entry, case_entry, entry_key, parse_cases, plain,
-                         read_manifest, write_manifest, write_trajectory)
+                         ManifestText, read_manifest, write_manifest, write_trajectory)
 
 log = logging.getLogger(__name__)
 LOCK_NAME = ".vcbr.lock"
@@ -87,6 +87,9 @@ class LibraryWriter:
         self.lock = FileLock(str(self.root / LOCK_NAME), timeout=LOCK_TIMEOUT)
         #: (os.stat of the manifest, its entries) as this writer last wrote them
         self.written: tuple[os.stat_result, list[dict[str, Any]]] | None = None
+        #: the manifest as last written (name, entries, description), and its entries' YAML
+        self._doc: tuple[str, list[Any], Any] | None = None
+        self._text = ManifestText()
         #: whether this library had a manifest when the writer was made (or has been written):
         #: one missing later was moved or deleted, and is not started again from nothing
         self.had_manifest = os.path.lexists(self.root / MANIFEST)
@@ -114,7 +117,10 @@ class LibraryWriter:
         written atomically. An exception leaves the manifest as it was. Only new or edited
         entries are checked again: the others were checked when they were written."""
         with self.locked():
-            if os.path.lexists(self.root / MANIFEST):
+            doc = self._as_written()
+            if doc is not None:
+                pass                               # no one wrote it since: not read again
+            elif os.path.lexists(self.root / MANIFEST):
                 doc = read_manifest(self.root)     # a FIFO, a folder, an empty file: refused
             elif self.had_manifest or self._holds_retained():
                 raise StoreError(f"{self.root}: {MANIFEST} is missing (moved or deleted?); nothing "
@@ -132,9 +138,30 @@ class LibraryWriter:
             if _repeated_ids(manifest.entries) > repeated:
                 raise InputError("the change would give two cases the same id")
             parse_cases(self.root, changed, check_images=False)
-            write_manifest(self.root, manifest.name, manifest.entries, manifest.description)
+            self._doc = None
+            write_manifest(self.root, manifest.name, manifest.entries, manifest.description,
+                           self._text)
             self.written = ((self.root / MANIFEST).stat(), manifest.entries)
+            self._doc = (manifest.name, [dict(e) if isinstance(e, dict) else e      # the entries
+                                         for e in manifest.entries], manifest.description)  # as written
             self.had_manifest = True
+
+    def _as_written(self) -> dict[str, Any] | None:
+        """The manifest as this writer last wrote it (each entry a copy: a transaction may
+        change them), when the file on disk is still that one (inode, size, time); else None."""
+        if self._doc is None or self.written is None:
+            return None
+        try:
+            now = (self.root / MANIFEST).stat()
+        except OSError:
+            return None
+        was = self.written[0]
+        if (now.st_ino, now.st_size, now.st_mtime_ns, now.st_dev) != \
+                (was.st_ino, was.st_size, was.st_mtime_ns, was.st_dev):
+            return None
+        name, entries, description = self._doc
+        return {"name": name, "description": description,
+                "cases": [dict(e) if isinstance(e, dict) else e for e in entries]}
 
     def retain(self, case: Case) -> Case:
         """Write ``case``'s files and add it to the manifest; returns the case as stored. A

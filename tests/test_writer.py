@@ -316,3 +316,65 @@ def test_metadata_that_is_not_valid_text_is_refused_in_one_line(toy_library, tmp
         assert "\n" not in str(exc.value)
         str(exc.value).encode("utf-8")          # the error itself is printable text
     assert (toy_library / MANIFEST).read_bytes() == before
+
+
+def test_the_manifest_text_is_the_whole_dump_and_a_write_dumps_only_new_entries(monkeypatch):
+    import cbr.library as library
+
+    entries = [{"id": f"c/{i}", "label": "é" if i % 2 else "x", "initial": f"c/{i}-i.png",
+                "final": f"c/{i}-f.png", "group": i, "objects": ["a", "b"] if i % 3 else [],
+                "metadata": {"note": "two\nlines", "n": 1.5, "flag": True, "none": None}}
+               for i in range(12)]
+    kw = dict(Dumper=library._Dumper, sort_keys=False, allow_unicode=True, default_flow_style=None,
+              width=100)
+    text = library.ManifestText()
+    for description in (None, "a library\nof two lines"):
+        doc = {"name": "lib"} | ({"description": description} if description else {})
+        assert text("lib", entries, description) == yaml.dump(doc | {"cases": entries}, **kw)
+        assert text("lib", [], description) == yaml.dump(doc | {"cases": []}, **kw)
+    text("lib", entries)
+    dumped = []
+    monkeypatch.setattr(library, "_dump", lambda doc: dumped.append(doc) or yaml.dump(doc, **kw))
+    relabelled = [dict(e) for e in entries] + [{"id": "new", "label": "y", "initial": "n.png",
+                                               "final": "m.png"}]
+    relabelled[3]["label"] = "z"
+    assert text("lib", relabelled) == yaml.dump({"name": "lib", "cases": relabelled}, **kw)
+    assert [d for d in dumped if isinstance(d, list)] == [[relabelled[3]], [relabelled[-1]]]
+
+
+def test_a_writer_reads_the_manifest_again_only_when_another_wrote_it(toy_library, monkeypatch):
+    import cbr.retained as retained
+
+    reads = []
+    real = retained.read_manifest
+    monkeypatch.setattr(retained, "read_manifest", lambda root: reads.append(root) or real(root))
+    mine, other = LibraryWriter(toy_library, "toy"), LibraryWriter(toy_library, "toy")
+    mine.relabel("dark/000", "a")
+    mine.relabel("dark/001", "b")                      # its own manifest: not read again
+    assert len(reads) == 1
+    other.relabel("dark/002", "c")
+    mine.remove("bright/000")                          # another writer's manifest: read
+    assert len(reads) == 3
+    labels = {c["id"]: c["label"] for c in _doc(toy_library)["cases"]}
+    assert labels["dark/000"] == "a" and labels["dark/001"] == "b" and labels["dark/002"] == "c"
+    assert "bright/000" not in labels
+    (toy_library / MANIFEST).write_text((toy_library / MANIFEST).read_text().replace("label: b", "label: d"))
+    mine.relabel("dark/000", "e")                      # an edit by hand is seen too
+    assert {c["id"]: c["label"] for c in _doc(toy_library)["cases"]}["dark/001"] == "d"
+
+
+def test_a_memory_parses_again_only_the_entries_its_writes_changed(toy_library, monkeypatch):
+    import cbr.library as library
+
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.relabel("dark/000", "first")                # the first write parses every entry
+    parsed = []
+    real = library.case_from_entry
+    monkeypatch.setattr(library, "case_from_entry",
+                        lambda root, entry, *a, **k: parsed.append(entry["id"]) or real(root, entry, *a, **k))
+    memory.relabel("dark/001", "second")
+    memory.retain(Case(scene(3, 40), scene(4, 40), id="new/1", label="dark"))
+    assert set(parsed) == {"dark/001", "new/1"}        # (each checked, then taken in)
+    assert {c.id: c.label for c in memory.cases}["dark/001"] == "second"
+    again = CaseMemory.open(toy_library, config=TOY)
+    assert [(c.id, c.label) for c in again.cases] == [(c.id, c.label) for c in memory.cases]
