@@ -224,8 +224,7 @@ class CaseMemory:
         """Do ahead what retaining ``demonstration`` will need, without changing the cases: its
         representations (cached as a target's) and, with abstention on, its calibration score.
         A server does this under its shared lock, so the exclusive part of a retain stays short."""
-        reps = self.cache.encode_target(demonstration, list(self.strategies))
-        self.retriever.calibrate(demonstration.digest(), reps)
+        self.retriever.calibrate(demonstration)
 
     # -- retrieve ---------------------------------------------------------------------------
     def retrieve(self, target: Demonstration, k: int = 1,

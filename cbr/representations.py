@@ -29,7 +29,7 @@ from __future__ import annotations
 import logging
 import os
 from concurrent.futures import ThreadPoolExecutor
-from typing import Iterable, Iterator, Mapping, Sequence
+from typing import Any, Callable, Iterable, Iterator, Mapping, Sequence
 
 from tqdm import tqdm
 
@@ -121,11 +121,24 @@ class RepresentationCache:
         """The target's representation for each strategy; the encodings run side by side on
         threads (numpy and OpenCV release the GIL: a cold retrieval waits for the slowest one,
         not for their sum). Each strategy encodes on one thread at a time here."""
+        return {n: rep for n, (rep, _) in self.encode_target_then(target, names).items()}
+
+    def encode_target_then(self, target: Demonstration, names: Sequence[str],
+                           then: Callable[[str, Representation], Any] | None = None
+                           ) -> dict[str, tuple[Representation, Any]]:
+        """``encode_target``, and ``then(name, representation)`` run on the thread that encoded
+        it, right after (a retrieval scores each strategy there while the other thread encodes
+        the next one, instead of scoring them all one after another at the end):
+        name -> (representation, what ``then`` returned, or None)."""
+        def one(name: str) -> tuple[Representation, Any]:
+            rep = self.encode(target, name)
+            return rep, (then(name, rep) if then is not None else None)
+
         if len(names) < 2 or (os.cpu_count() or 1) < 2:
-            return {n: self.encode(target, n) for n in names}
+            return {n: one(n) for n in names}
         target.load()
         with ThreadPoolExecutor(max_workers=min(len(names), os.cpu_count() or 1)) as pool:
-            futures = {n: pool.submit(self.encode, target, n) for n in names}
+            futures = {n: pool.submit(one, n) for n in names}
             return {n: futures[n].result() for n in names}
 
     def cached_encode(self, encoder: Encoder,

@@ -146,11 +146,15 @@ class Retriever:
             bar.close()
         return out[np.isfinite(out)]
 
-    def calibrate(self, digest: str, reps: Mapping[str, Representation]) -> None:
-        """A demonstration's calibration score, ahead of its retain (its best score now)."""
-        if self.config.abstain is not None and len(self.cases):
-            for name, rep in reps.items():
-                self.calibrations[name].put(digest, float(np.max(self.similarity(name, rep))))
+    def calibrate(self, demonstration: Demonstration) -> None:
+        """A demonstration's representations (cached as a target's) and, with abstention on,
+        its calibration score ahead of its retain (its best score now, each strategy scored on
+        the thread that encoded it)."""
+        score = self.similarity if self.config.abstain is not None and len(self.cases) else None
+        done = self.reps.encode_target_then(demonstration, list(self.strategies), score)
+        if score is not None:
+            for name, (_, s) in done.items():
+                self.calibrations[name].put(demonstration.digest(), float(np.max(s)))
 
     def judge(self, retrieval: Retrieval, best: dict[str, float], names: Sequence[str]) -> Retrieval:
         """Set the abstention verdict from each strategy's best score (config ``abstain``)."""
@@ -185,8 +189,9 @@ class Retriever:
         if strategy is None and self.config.pipeline is not None:
             return self._staged(target, k, idx)
         names = [strategy] if strategy is not None else list(self.strategies)
-        reps = self.reps.encode_target(target, names)
-        sub = {n: s[idx] for n, s in self.scores(reps).items()}
+        done = self.reps.encode_target_then(target, names, self.similarity)
+        reps = {n: rep for n, (rep, _) in done.items()}
+        sub = {n: s[idx] for n, (_, s) in done.items()}
         if strategy is not None:
             weights, signals = {strategy: 1.0}, {}
             ranked = rank(sub, idx, CombineSpec("single", strategy))
