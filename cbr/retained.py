@@ -261,7 +261,6 @@ class LibraryWriter:
         ``_named_folders``), older than ``ORPHAN_AGE`` seconds and holding
         only what a retain writes (``initial.*``, ``final.*``, ``trajectory.csv``, all regular
         files). Everything by descriptor: nothing outside the library, no symlink followed."""
-        named = self._named_folders(entries)
         now = time.time()
         for tmp in self.root.glob(".cases.*.yaml.tmp"):   # a manifest write killed midway
             try:
@@ -274,9 +273,17 @@ class LibraryWriter:
             if fd is None:
                 return
             with os.scandir(fd) as found:
-                candidates = [d.name for d in found if d.name not in named
-                              and d.is_dir(follow_symlinks=False)
+                candidates = [d.name for d in found if d.is_dir(follow_symlinks=False)
                               and now - d.stat(follow_symlinks=False).st_mtime > ORPHAN_AGE]
+            # a folder an entry names in its text is kept without resolving anything (keeping
+            # is the safe side); only the others are decided by resolved paths (10,000 entries:
+            # 0.2 s of every write)
+            if candidates:
+                by_text = _named_by_text(entries)
+                candidates = [c for c in candidates if c not in by_text]
+            if candidates:
+                named = self._named_folders(entries)
+                candidates = [c for c in candidates if c not in named]
             for name in candidates:
                 try:
                     _remove_orphan(fd, name)
@@ -401,6 +408,19 @@ def _checked_metadata(case_id: str, metadata: dict | None) -> dict:
         plain(key, f"case {case_id}: metadata key")      # valid text (no lone surrogate)
     return {k: None if v is None else plain(v, f"case {case_id}: metadata {k!r}")
             for k, v in metadata.items()}
+
+
+def _named_by_text(entries: list[Any]) -> set[str]:
+    """The folders ``retained/NAME/...`` that entries' file fields name as text."""
+    named = set()
+    prefix = RETAINED + "/"
+    for entry in entries:
+        if isinstance(entry, dict):
+            for key in ("initial", "final", "trajectory"):
+                value = entry.get(key)
+                if isinstance(value, str) and value.startswith(prefix):
+                    named.add(value[len(prefix):].split("/", 1)[0])
+    return named
 
 
 def relabelled(case: Case, label: str | None = None, metadata: dict | None = None) -> Case:

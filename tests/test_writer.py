@@ -378,3 +378,26 @@ def test_a_memory_parses_again_only_the_entries_its_writes_changed(toy_library, 
     assert {c.id: c.label for c in memory.cases}["dark/001"] == "second"
     again = CaseMemory.open(toy_library, config=TOY)
     assert [(c.id, c.label) for c in again.cases] == [(c.id, c.label) for c in memory.cases]
+
+
+def test_folders_the_manifest_names_are_kept_without_resolving_every_entry(toy_library, monkeypatch):
+    from cbr.retained import ORPHAN_AGE
+
+    writer = LibraryWriter(toy_library, "toy")
+    writer.retain(Case(scene(3, 40), scene(4, 40), id="kept/1", label="dark"))
+    old = time.time() - ORPHAN_AGE - 10
+    for folder in (toy_library / RETAINED).iterdir():
+        os.utime(folder, (old, old))
+    resolved = []
+    real = LibraryWriter._named_folders
+    monkeypatch.setattr(LibraryWriter, "_named_folders",
+                        lambda self, entries: resolved.append(1) or real(self, entries))
+    writer.relabel("dark/000", "x")
+    assert resolved == [] and (toy_library / RETAINED / escape_id("kept/1")).is_dir()
+    orphan = toy_library / RETAINED / "orphan"
+    orphan.mkdir()
+    (orphan / "initial.png").write_bytes(b"x")
+    os.utime(orphan, (old, old))
+    writer.relabel("dark/000", "y")
+    assert resolved == [1] and not orphan.exists()
+    assert (toy_library / RETAINED / escape_id("kept/1")).is_dir()
