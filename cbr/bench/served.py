@@ -14,8 +14,11 @@ always does (indexes loaded, the abstention and confidence calibrations made and
   (``POST /cases``: encoded, its files and the manifest written under the library's lock, each
   strategy's index given a segment and saved, as the service always does).
 
-Targets and retained demonstrations are rendered with another seed than the library's. The
-service's peak resident memory (``/metrics``) is reported too.
+Targets and retained demonstrations are rendered with another seed than the library's, a new
+one for every request: the service caches a target's encodings by content, so a target sent
+twice would be scored without being encoded, and a retain of a demonstration just retrieved
+would find its encodings made. The service's peak resident memory (``/metrics``) is reported
+too.
 """
 
 from __future__ import annotations
@@ -146,16 +149,19 @@ def measure_service(url: str, targets: Sequence[tuple[Path, Path]],
     """The figures of the module docstring from the service at ``url``."""
     import httpx
 
+    need = 1 + repeat + clients * (repeat // 2)
+    if len(targets) < need:
+        raise ValueError(f"{need} targets are needed (each request its own), not {len(targets)}")
     with httpx.Client(base_url=url, timeout=600) as http:
         _retrieve(http, targets[0])                                  # the first-request costs
-        one = [_retrieve(http, targets[i % len(targets)]) for i in range(1, repeat + 1)]
+        one = [_retrieve(http, targets[i]) for i in range(1, repeat + 1)]
     done, errors = [], []
 
     def client(c: int) -> None:
         with httpx.Client(base_url=url, timeout=600) as http:
             for i in range(repeat // 2):
                 try:
-                    done.append(_retrieve(http, targets[(c * 7 + i) % len(targets)]))
+                    done.append(_retrieve(http, targets[1 + repeat + c * (repeat // 2) + i]))
                 except (RuntimeError, httpx.HTTPError) as exc:
                     errors.append(str(exc))
 
@@ -204,13 +210,20 @@ def measure(lib: Path, n_cases: int, index_folder: Path, config: str | None,
         t = time.perf_counter()
         served = served_library(lib, n_cases, index_folder, work / "lib")
         copy_s = time.perf_counter() - t
-        held = load_library(generate_library(work / "heldout", seed=20240, participants=1,
+        # every request its own demonstration (the service caches a target's encodings by
+        # content, so a repeated target would be scored, not encoded); the retained ones were
+        # never sent before either
+        clients = 4
+        need = 1 + repeat + clients * (repeat // 2) + retains
+        per = 36                                      # a participant of generate_library
+        held = load_library(generate_library(work / "heldout", seed=20240,
+                                             participants=-(-(need + 1) // per),
                                              show_progress=False))[1]
-        targets = [(c.initial.path, c.final.path) for c in held]
-        new = [(c.initial.path, c.final.path, c.label) for c in held[::-1][:retains]]
+        targets = [(c.initial.path, c.final.path) for c in held[:need - retains]]
+        new = [(c.initial.path, c.final.path, c.label) for c in held[need - retains:need]]
         server = Served(served, config)
         try:
-            out = measure_service(server.url, targets, new, repeat=repeat)
+            out = measure_service(server.url, targets, new, repeat=repeat, clients=clients)
         finally:
             server.stop()
         out["warm_s"], out["copy_s"] = round(server.warm_s, 1), round(copy_s, 1)
