@@ -428,3 +428,16 @@ def test_a_case_image_swapped_under_the_server_is_never_served_as_it_is_now(swap
     assert response.status_code == 404 and b"SECRET" not in response.content, (kind, response.text[:200])
     one_line(response)
     assert httpx.get(f"{server.url}/health").status_code == 200
+
+
+def test_the_service_runs_opencv_and_blas_on_one_thread_each():
+    import subprocess
+    import sys
+
+    code = ("from cbr.service.server import one_library_thread; one_library_thread(); "
+            "import cv2, threadpoolctl; print(cv2.getNumThreads(), "
+            "sorted({i['num_threads'] for i in threadpoolctl.threadpool_info()}))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "OMP_NUM_THREADS": "2", "OPENBLAS_NUM_THREADS": "2"})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split(None, 1) == ["1", "[1]\n"]

@@ -83,6 +83,19 @@ def build(library: str | Path, config: str | Path | None = None, token: str | No
     return create_app(state, host, network.allow_hosts, network.allow_origins), state
 
 
+def one_library_thread() -> None:
+    """OpenCV's and BLAS's own thread pools down to one thread in this process. The service
+    already runs each request on a thread of its own and a retrieval's strategies side by side
+    (cbr/representations.py); those pools on top of that oversubscribed the two cores, their
+    idle threads spinning: a served retrieval took about 1.3 s of CPU, 1.0 s without them
+    (docs/serve.md)."""
+    import cv2
+    from threadpoolctl import threadpool_limits
+
+    cv2.setNumThreads(1)
+    threadpool_limits(limits=1)
+
+
 def _exit_on_term(signum: int, frame) -> None:
     raise SystemExit(0)
 
@@ -97,6 +110,7 @@ def serve(library: str | Path, config: str | Path | None = None, host: str = "12
 
     network = network or Network()
     map_large_blocks()          # before any worker thread has its heap
+    one_library_thread()
     t0 = time.perf_counter()
     app, state = build(library, config, token, limits, keep, host=host, network=network,
                        scheduler=scheduler)
