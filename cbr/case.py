@@ -42,7 +42,7 @@ class ImageSource:
     (8, 8, 3)
     """
 
-    __slots__ = ("path", "root", "_array", "_digest")
+    __slots__ = ("path", "root", "_array", "_digest", "_stat")
 
     def __init__(self, image: str | Path | np.ndarray, root: str | None = None):
         #: the library folder a file named by a manifest must stay in when it is read (resolved)
@@ -56,6 +56,7 @@ class ImageSource:
         else:
             raise InputError(f"an image must be a path or a numpy array, not {type(image).__name__}")
         self._digest: str | None = None
+        self._stat: tuple[int, ...] | None = None     # the file's as its digest was taken
 
     def release(self) -> None:
         """Forget the decoded pixels of an image read from a file (it is decoded again when
@@ -85,7 +86,9 @@ class ImageSource:
         if self._digest is None:
             h = hashlib.sha1()
             if self.path is not None:
+                stat = _file_id(self.path)             # before the read: a later change shows
                 h.update(_read_bytes(self.path, self.root))
+                self._stat = stat
             else:
                 arr = self.image
                 h.update(str(arr.shape).encode())
@@ -93,8 +96,22 @@ class ImageSource:
             self._digest = h.hexdigest()
         return self._digest
 
+    def unchanged(self) -> bool:
+        """Whether the file is still the one the digest was taken of (inode, size, modification
+        and change times); True before any digest and for an array. A case removed and retained
+        again under the same id has new files at the same paths."""
+        return self._stat is None or self.path is None or _file_id(self.path) == self._stat
+
     def __repr__(self) -> str:
         return f"ImageSource({str(self.path) if self.path else 'array'})"
+
+
+def _file_id(path: Path) -> tuple[int, ...] | None:
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns)
 
 
 def _check_array(arr: np.ndarray) -> np.ndarray:

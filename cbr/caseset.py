@@ -27,6 +27,8 @@ import os
 from pathlib import Path
 from typing import Callable, Iterator, Sequence
 
+import numpy as np
+
 from cbr.case import Case
 from cbr.errors import InputError
 from cbr.library import MANIFEST, parse_cases, read_manifest
@@ -233,8 +235,9 @@ class CaseSet:
         with self.writer.lock:          # reentrant: the manifest as written, before anyone else
             change(self.writer)
             st, entries = self.writer.written            # type: ignore[misc]
+            own = not self.writer.reread                 # no one else wrote in between
         self._signature = (st.st_ino, st.st_size, st.st_mtime_ns)
-        return self._take(entries, own=True)
+        return self._take(entries, own=own)
 
 
 def _signature(path: Path) -> tuple[int, int, int] | None:
@@ -247,13 +250,19 @@ def _signature(path: Path) -> tuple[int, int, int] | None:
 
 
 def _same_files(a: Case, b: Case) -> bool:
+    """Whether ``b`` names ``a``'s files, and they are still the files ``a`` read."""
     def same(x, y) -> bool:
         if x.path is None or y.path is None:
             return x is y
-        return x.path == y.path or x.path.resolve() == y.path.resolve()
+        return (x.path == y.path or x.path.resolve() == y.path.resolve()) and x.unchanged()
     return same(a.initial, b.initial) and same(a.final, b.final)
 
 
 def _same_entry(a: Case, b: Case) -> bool:
-    return (a.label, a.group, list(a.objects), a.object_features, a.parameters, a.metadata) == \
-        (b.label, b.group, list(b.objects), b.object_features, b.parameters, b.metadata)
+    """The same fields, compared by ``repr`` (1 and True are equal, but not the same value)."""
+    def fields(c: Case) -> str:
+        return repr((c.label, c.group, list(c.objects), c.object_features, c.parameters,
+                     c.metadata))
+    ta, tb = a.trajectory, b.trajectory
+    same_traj = (ta is None) == (tb is None) and (ta is None or np.array_equal(ta, tb))
+    return same_traj and fields(a) == fields(b)

@@ -426,9 +426,10 @@ def _dump(doc: Any) -> str:
 
 
 def write_manifest(root: Path, name: str, entries: list[dict[str, Any]],
-                   description: Any = None, text: ManifestText | None = None) -> None:
+                   description: Any = None, text: ManifestText | None = None) -> bytes:
     """Write ``cases.yaml`` atomically: a crash leaves either the old or the new manifest.
-    ``text``: a writer's ``ManifestText``, which dumps only the entries it has not dumped."""
+    ``text``: a writer's ``ManifestText``, which dumps only the entries it has not dumped.
+    Returns the bytes written."""
     root.mkdir(parents=True, exist_ok=True)
     text = (text or ManifestText())(name, entries, description)
     fd, tmp = tempfile.mkstemp(dir=root, prefix=".cases.", suffix=".yaml.tmp")
@@ -448,6 +449,7 @@ def write_manifest(root: Path, name: str, entries: list[dict[str, Any]],
         os.fsync(dfd)
     finally:
         os.close(dfd)
+    return text.encode("utf-8")
 
 
 def save_library(library_dir: str | Path, name: str, cases: list[Case]) -> None:

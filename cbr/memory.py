@@ -257,6 +257,7 @@ class CaseMemory:
         if not isinstance(case, Case):
             raise InputError(f"retain needs a Case, not {type(case).__name__}")
         self._writable("retain")
+        self.refresh()                  # an id another process removed is free again
         if case.id in self.caseset:
             raise InputError(f"case {case.id}: field 'id' is a duplicate")
         case.load()  # fail before anything is written

@@ -41,9 +41,10 @@ from filelock import FileLock, Timeout
 
 from cbr.case import Case, ImageSource
 from cbr.errors import InputError, StoreError
-from cbr.files import ALLOW_OUTSIDE, under, within
-from cbr.library import (MANIFEST, case_from_entry, case_entry, entry_key, parse_cases, plain,
-                         ManifestText, read_manifest, write_manifest, write_trajectory)
+from cbr.files import ALLOW_OUTSIDE, read_file, under, within
+from cbr.library import (MANIFEST, MAX_MANIFEST_BYTES, ManifestText, case_entry, case_from_entry,
+                         entry_key, parse_cases, plain, read_manifest, write_manifest,
+                         write_trajectory)
 
 log = logging.getLogger(__name__)
 LOCK_NAME = ".vcbr.lock"
@@ -88,8 +89,9 @@ class LibraryWriter:
         #: (os.stat of the manifest, its entries) as this writer last wrote them
         self.written: tuple[os.stat_result, list[dict[str, Any]]] | None = None
         #: the manifest as last written (name, entries, description), and its entries' YAML
-        self._doc: tuple[str, list[Any], Any] | None = None
+        self._doc: tuple[bytes, str, list[Any], Any] | None = None
         self._text = ManifestText()
+        self.reread = True
         #: whether this library had a manifest when the writer was made (or has been written):
         #: one missing later was moved or deleted, and is not started again from nothing
         self.had_manifest = os.path.lexists(self.root / MANIFEST)
@@ -118,8 +120,10 @@ class LibraryWriter:
         entries are checked again: the others were checked when they were written."""
         with self.locked():
             doc = self._as_written()
+            #: whether this transaction read a manifest another process (or hand) wrote
+            self.reread = doc is None
             if doc is not None:
-                pass                               # no one wrote it since: not read again
+                pass                               # no one wrote it since: not parsed again
             elif os.path.lexists(self.root / MANIFEST):
                 doc = read_manifest(self.root)     # a FIFO, a folder, an empty file: refused
             elif self.had_manifest or self._holds_retained():
@@ -139,27 +143,27 @@ class LibraryWriter:
                 raise InputError("the change would give two cases the same id")
             parse_cases(self.root, changed, check_images=False)
             self._doc = None
-            write_manifest(self.root, manifest.name, manifest.entries, manifest.description,
-                           self._text)
+            data = write_manifest(self.root, manifest.name, manifest.entries,
+                                  manifest.description, self._text)
             self.written = ((self.root / MANIFEST).stat(), manifest.entries)
-            self._doc = (manifest.name, [dict(e) if isinstance(e, dict) else e      # the entries
-                                         for e in manifest.entries], manifest.description)  # as written
+            self._doc = (data, manifest.name, [dict(e) if isinstance(e, dict) else e   # entries
+                                               for e in manifest.entries], manifest.description)
             self.had_manifest = True
 
     def _as_written(self) -> dict[str, Any] | None:
         """The manifest as this writer last wrote it (each entry a copy: a transaction may
-        change them), when the file on disk is still that one (inode, size, time); else None."""
-        if self._doc is None or self.written is None:
+        change them), when the file on disk holds exactly the bytes it wrote (read and compared:
+        a file's inode, size and time can all be the same after another write on a file system
+        of coarse times); else None, and the manifest is read and parsed."""
+        if self._doc is None:
             return None
         try:
-            now = (self.root / MANIFEST).stat()
-        except OSError:
+            now = read_file(self.root / MANIFEST, MAX_MANIFEST_BYTES, "manifest", InputError)
+        except (InputError, OSError):
             return None
-        was = self.written[0]
-        if (now.st_ino, now.st_size, now.st_mtime_ns, now.st_dev) != \
-                (was.st_ino, was.st_size, was.st_mtime_ns, was.st_dev):
+        data, name, entries, description = self._doc
+        if now != data:
             return None
-        name, entries, description = self._doc
         return {"name": name, "description": description,
                 "cases": [dict(e) if isinstance(e, dict) else e for e in entries]}
 

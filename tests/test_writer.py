@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from cbr import CaseMemory, Config
-from cbr.case import Case, VCBRError
+from cbr.case import Case, Demonstration, VCBRError
 from cbr.library import MANIFEST
 from cbr.retained import RETAINED, LibraryWriter, escape_id
 from tests.conftest import TOY_CONFIG, scene
@@ -401,3 +401,51 @@ def test_folders_the_manifest_names_are_kept_without_resolving_every_entry(toy_l
     writer.relabel("dark/000", "y")
     assert resolved == [1] and not orphan.exists()
     assert (toy_library / RETAINED / escape_id("kept/1")).is_dir()
+
+
+def test_a_case_removed_and_retained_again_elsewhere_with_other_images_is_scored_anew(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    other = LibraryWriter(toy_library, "toy")
+    dark, bright = (scene(8, 40), scene(9, 40)), (scene(8, 230), scene(9, 230))
+    other.retain(Case(*dark, id="re/y", label="dark"))
+    memory.refresh()
+    assert memory.retrieve(Demonstration(*dark), k=1).candidates[0].case.id == "re/y"
+    other.remove("re/y")
+    other.retain(Case(*bright, id="re/y", label="dark"))     # the same id, entry and paths
+    memory.refresh()
+    scores = memory.scores(Demonstration(*bright))["test-histogram"]
+    fresh = CaseMemory.from_cases(CaseMemory.open(toy_library, config=TOY).cases, config=TOY)
+    np.testing.assert_allclose(scores, fresh.scores(Demonstration(*bright))["test-histogram"])
+    assert scores[memory.index_of("re/y")] == pytest.approx(scores.max())
+
+
+def test_a_value_changed_to_an_equal_one_of_another_type_is_taken_in(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.relabel("dark/000", metadata={"x": 1, "l": [0]})
+    memory.relabel("dark/000", metadata={"x": True, "l": [False]})
+    meta = memory.case("dark/000").metadata
+    assert meta["x"] is True and meta["l"][0] is False
+    assert _doc(toy_library)["cases"][0]["x"] is True
+
+
+def test_an_edit_that_keeps_the_manifest_s_size_inode_and_time_is_not_overwritten(toy_library):
+    memory = CaseMemory.open(toy_library, config=TOY)
+    memory.relabel("dark/000", "abcd")
+    path = toy_library / MANIFEST
+    st = path.stat()
+    text = path.read_text().replace("label: abcd", "label: ABCD")
+    with open(path, "r+", encoding="utf-8") as fh:           # in place: the same inode and size
+        fh.write(text)
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))       # a file system of coarse times
+    assert (path.stat().st_ino, path.stat().st_size, path.stat().st_mtime_ns) == \
+        (st.st_ino, st.st_size, st.st_mtime_ns)
+    memory.relabel("dark/001", "other")
+    labels = {c["id"]: c["label"] for c in _doc(toy_library)["cases"]}
+    assert labels["dark/000"] == "ABCD" and labels["dark/001"] == "other"
+
+
+def test_an_id_another_memory_removed_can_be_retained_at_once(toy_library):
+    first, second = CaseMemory.open(toy_library, config=TOY), CaseMemory.open(toy_library, config=TOY)
+    first.remove("dark/000")
+    second.retain(Case(scene(3, 40), scene(4, 40), id="dark/000", label="dark"))
+    assert "dark/000" in {c["id"] for c in _doc(toy_library)["cases"]}
