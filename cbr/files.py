@@ -372,19 +372,29 @@ def map_npz(path: Path) -> dict[str, np.ndarray]:
     return read_npz(path, 1 << 36)   # a file named without a recorded size
 
 
-def npz_bytes(arrays: Mapping[str, np.ndarray]) -> bytes:
-    """An uncompressed .npz of ``arrays`` whose bytes depend on the arrays alone (no time stamp),
-    so two processes saving one segment write the same file, of the same digest."""
+def write_npz(path: Path, arrays: Mapping[str, np.ndarray]) -> tuple[int, str]:
+    """An uncompressed .npz of ``arrays`` written atomically to ``path``, whose bytes depend on
+    the arrays alone (no time stamp: two processes saving one segment write the same file, of
+    the same digest), streamed to the file rather than held in memory (a 10,000-case fractal
+    index is 700 MB); its (size, sha256), read back in chunks."""
+    _atomic(path, lambda fh: _npz(fh, arrays))
+    h, size = hashlib.sha256(), 0
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 22), b""):
+            h.update(chunk)
+            size += len(chunk)
+    return size, h.hexdigest()
+
+
+def _npz(out: Any, arrays: Mapping[str, np.ndarray]) -> None:
     from numpy.lib import format as npformat
 
-    out = io.BytesIO()
     with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
         for key, arr in arrays.items():
             info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
             info.external_attr = 0o644 << 16
             with zf.open(info, "w", force_zip64=True) as member:
                 npformat.write_array(member, np.asanyarray(arr), allow_pickle=False)
-    return out.getvalue()
 
 
 def _safe(name: str) -> str:

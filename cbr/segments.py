@@ -64,7 +64,7 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.errors import InputError, StoreError
-from cbr.files import _atomic_write, _safe, load_json, map_npz, npz_bytes, read_json, read_npz, set_aside, sha256  # noqa: E501,F401
+from cbr.files import _atomic_write, _safe, load_json, map_npz, read_json, read_npz, set_aside, sha256, write_npz  # noqa: E501,F401
 from cbr.protocols import PersistentPrepared, SegmentPrepared, index_variant, prepared_types
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -410,9 +410,8 @@ class StrategyIndex:
             for seg in self.segments:
                 name = self._segment_name(seg)
                 if seg.file != name or seg.sha256 is None or not (self.folder / name).is_file():
-                    data = npz_bytes(_save_arrays(self.strategy, seg.prepared))
-                    _atomic_write(self.folder / name, data)
-                    seg.file, seg.size, seg.sha256 = name, len(data), sha256(data)
+                    size, digest = write_npz(self.folder / name, _save_arrays(self.strategy, seg.prepared))
+                    seg.file, seg.size, seg.sha256 = name, size, digest
             listing = {"format": LISTING_FORMAT, "version": LISTING_VERSION,
                        "strategy": self.strategy.name, "key": self.key, "created": time.time(),
                        "segments": [{"file": s.file, "size": s.size, "sha256": s.sha256,
