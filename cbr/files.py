@@ -375,8 +375,8 @@ def map_npz(path: Path) -> dict[str, np.ndarray]:
 def write_npz(path: Path, arrays: Mapping[str, np.ndarray]) -> tuple[int, str]:
     """An uncompressed .npz of ``arrays`` written atomically to ``path``, whose bytes depend on
     the arrays alone (no time stamp: two processes saving one segment write the same file, of
-    the same digest), streamed to the file rather than held in memory (a 10,000-case fractal
-    index is 700 MB); its (size, sha256), read back in chunks."""
+    the same digest), streamed to the file rather than held in memory (a 10,000-case index can
+    be 700 MB); its (size, sha256), read back in chunks."""
     _atomic(path, lambda fh: _npz(fh, arrays))
     h, size = hashlib.sha256(), 0
     with open(path, "rb") as fh:

@@ -409,8 +409,9 @@ class ManifestText:
         if description is not None:
             doc["description"] = description
         head = _dump({**doc, "cases": []})
-        if not entries or not head.endswith("cases: []\n"):
-            return _dump({**doc, "cases": entries})
+        if not entries or not head.endswith("cases: []\n") or \
+                not all(isinstance(e, dict) for e in entries):   # a list of plain values is
+            return _dump({**doc, "cases": entries})               # dumped in flow style
         kept, parts = {}, []
         for entry in entries:
             key = repr(entry)

@@ -332,6 +332,9 @@ def test_the_manifest_text_is_the_whole_dump_and_a_write_dumps_only_new_entries(
         doc = {"name": "lib"} | ({"description": description} if description else {})
         assert text("lib", entries, description) == yaml.dump(doc | {"cases": entries}, **kw)
         assert text("lib", [], description) == yaml.dump(doc | {"cases": []}, **kw)
+        odd = entries[:2] + ["just text", 7] + entries[2:]          # entries a hand edit left
+        assert text("lib", odd, description) == yaml.dump(doc | {"cases": odd}, **kw)
+        assert text("lib", ["a", "b"], description) == yaml.dump(doc | {"cases": ["a", "b"]}, **kw)
     text("lib", entries)
     dumped = []
     monkeypatch.setattr(library, "_dump", lambda doc: dumped.append(doc) or yaml.dump(doc, **kw))
