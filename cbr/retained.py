@@ -91,6 +91,7 @@ class LibraryWriter:
         #: the manifest as last written (name, entries, description), and its entries' YAML
         self._doc: tuple[bytes, str, list[Any], Any] | None = None
         self._text = ManifestText()
+        #: whether the last transaction read a manifest another process (or a hand) wrote
         self.reread = True
         #: whether this library had a manifest when the writer was made (or has been written):
         #: one missing later was moved or deleted, and is not started again from nothing
@@ -119,19 +120,10 @@ class LibraryWriter:
         written atomically. An exception leaves the manifest as it was. Only new or edited
         entries are checked again: the others were checked when they were written."""
         with self.locked():
-            doc = self._as_written()
-            #: whether this transaction read a manifest another process (or hand) wrote
+            doc = self._as_written()             # no one wrote it since: not parsed again
             self.reread = doc is None
-            if doc is not None:
-                pass                               # no one wrote it since: not parsed again
-            elif os.path.lexists(self.root / MANIFEST):
-                doc = read_manifest(self.root)     # a FIFO, a folder, an empty file: refused
-            elif self.had_manifest or self._holds_retained():
-                raise StoreError(f"{self.root}: {MANIFEST} is missing (moved or deleted?); nothing "
-                                 "is written: a new manifest would leave out every case of the "
-                                 "library (put it back, or remove the folder's retained/ cases)")
-            else:
-                doc = {"name": self.name, "cases": []}
+            if doc is None:
+                doc = self._read()
             manifest = Manifest(str(doc.get("name") or self.name), list(doc["cases"]),
                                 doc.get("description"))
             self._clean_orphans(manifest.entries)
@@ -149,6 +141,17 @@ class LibraryWriter:
             self._doc = (data, manifest.name, [dict(e) if isinstance(e, dict) else e   # entries
                                                for e in manifest.entries], manifest.description)
             self.had_manifest = True
+
+    def _read(self) -> dict[str, Any]:
+        """The manifest on disk (a FIFO, a folder, an empty file: refused); a library without
+        one starts empty, unless it had one (moved or deleted: nothing is written)."""
+        if os.path.lexists(self.root / MANIFEST):
+            return read_manifest(self.root)
+        if self.had_manifest or self._holds_retained():
+            raise StoreError(f"{self.root}: {MANIFEST} is missing (moved or deleted?); nothing "
+                             "is written: a new manifest would leave out every case of the "
+                             "library (put it back, or remove the folder's retained/ cases)")
+        return {"name": self.name, "cases": []}
 
     def _as_written(self) -> dict[str, Any] | None:
         """The manifest as this writer last wrote it (each entry a copy: a transaction may
