@@ -120,7 +120,7 @@ class CaseSet:
         for case in fresh:
             i = old.get(case.id)
             mine = self.cases[i] if i is not None else None
-            same = mine is not None and _same_files(mine, case)
+            same = mine is not None and (mine is case or _same_files(mine, case))
             if same and _same_entry(mine, case):   # type: ignore[arg-type]
                 case = mine                        # type: ignore[assignment]
             cases.append(case)
