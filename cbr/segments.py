@@ -64,7 +64,7 @@ from typing import TYPE_CHECKING, Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from cbr.errors import InputError, StoreError
-from cbr.files import _atomic_write, _safe, load_json, map_npz, read_json, read_npz, set_aside, sha256, write_npz  # noqa: E501,F401
+from cbr.files import _atomic_write, _safe, load_json, map_npz, read_json, read_npz, set_aside, write_npz  # noqa: E501,F401
 from cbr.protocols import PersistentPrepared, SegmentPrepared, index_variant, prepared_types
 
 if TYPE_CHECKING:  # pragma: no cover
